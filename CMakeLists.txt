@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.16)
+project(dynobs VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DYNOBS_BUILD_TESTS "Build the unit and end-to-end tests" ON)
+option(DYNOBS_USE_ASAN "Build with AddressSanitizer and UBSan" OFF)
+
+include(cmake/CompilerOptions.cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d imgcodecs videoio ximgproc)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+
+# Core: algorithms over plain types. No file I/O, no YAML, no PCL.
+add_library(dynobs_core STATIC
+  src/dynobs/core/types.cpp
+  src/dynobs/core/point_grid.cpp
+  src/dynobs/core/stereo.cpp
+  src/dynobs/core/point_cloud.cpp
+  src/dynobs/core/filters.cpp
+  src/dynobs/core/dbscan.cpp
+  src/dynobs/core/box_association.cpp
+  src/dynobs/core/tracker.cpp
+  src/dynobs/core/kalman.cpp
+  src/dynobs/core/motion.cpp
+  src/dynobs/core/motion_classifier.cpp
+  src/dynobs/core/cost_grid.cpp)
+target_link_libraries(dynobs_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d
+                                         opencv_ximgproc)
+dynobs_target_options(dynobs_core)
+
+# Pipeline: composes the core modules.
+add_library(dynobs_pipeline STATIC
+  src/dynobs/pipeline/pipeline.cpp
+  src/dynobs/pipeline/timing.cpp)
+target_link_libraries(dynobs_pipeline PUBLIC dynobs_core Threads::Threads)
+dynobs_target_options(dynobs_pipeline)
+
+# Simulator: renders stereo sequences with ground truth (no file I/O).
+add_library(dynobs_sim STATIC
+  src/dynobs/sim/scene.cpp
+  src/dynobs/sim/renderer.cpp)
+target_link_libraries(dynobs_sim PUBLIC dynobs_core opencv_core)
+dynobs_target_options(dynobs_sim)
+
+# I/O: datasets, calibration, YAML <-> config, writers, pictures.
+add_library(dynobs_io STATIC
+  src/dynobs/io/dataset.cpp
+  src/dynobs/io/calibration.cpp
+  src/dynobs/io/poses.cpp
+  src/dynobs/io/config_yaml.cpp
+  src/dynobs/io/writers.cpp
+  src/dynobs/io/visualization.cpp)
+target_link_libraries(dynobs_io PUBLIC dynobs_pipeline dynobs_sim yaml-cpp opencv_imgcodecs
+                                       opencv_videoio)
+dynobs_target_options(dynobs_io)
+
+add_executable(dynobs
+  apps/dynobs.cpp
+  apps/commands.cpp)
+target_link_libraries(dynobs PRIVATE dynobs_io)
+dynobs_target_options(dynobs)
+set_target_properties(dynobs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(DYNOBS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

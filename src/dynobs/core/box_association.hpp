@@ -1,0 +1,46 @@
+#pragma once
+/// People boxes <-> 3-D clusters (paper Sections III-C1 and III-E): association of a box to the
+/// cluster with the most points projecting inside it, and the refinement of clusters by boxes.
+#include <string>
+#include <vector>
+
+#include "dynobs/core/types.hpp"
+
+namespace dynobs {
+
+struct BoxRefinementConfig {
+    /// A cluster whose fraction of points inside its associated box is below this is separated
+    /// into its in-box part and the rest (a person next to a wall or a table) [0..1].
+    double min_inside_fraction{0.6};
+    /// Fewest points of a cluster inside a box for the box to be associated with it.
+    int min_points_in_box{10};
+    /// Parts smaller than this after a split are dropped to noise.
+    int min_part_points{10};
+};
+
+/// Empty string if valid, else a message naming the bad field.
+std::string Validate(const BoxRefinementConfig& config);
+
+/// Pixel of every world point in the camera (nullopt behind the camera).
+std::vector<std::optional<Eigen::Vector2f>> ProjectToImage(const Cloud& points_world,
+                                                          const PinholeCamera& camera,
+                                                          const Eigen::Isometry3f& T_world_camera);
+
+/// For each box, the index of the cluster with the most points projecting inside it (at least
+/// min_points_in_box), or -1. `pixels` is ProjectToImage of the cloud the clusters index.
+std::vector<int> AssociateBoxes(const std::vector<Box2D>& boxes,
+                                const std::vector<Cluster>& clusters,
+                                const std::vector<std::optional<Eigen::Vector2f>>& pixels,
+                                const BoxRefinementConfig& config);
+
+/// Splits clusters associated with more than one box (each point goes to the box it projects
+/// into; a point inside several or none goes to the part whose in-box centroid is nearest in 3-D),
+/// and separates a cluster whose fraction inside its single box is below min_inside_fraction.
+/// Clusters with no box are returned unchanged. Output clusters index the same `points`.
+std::vector<Cluster> RefineClustersWithBoxes(const Cloud& points,
+                                             const std::vector<Cluster>& clusters,
+                                             const std::vector<Box2D>& boxes,
+                                             const std::vector<std::optional<Eigen::Vector2f>>& pixels,
+                                             const BoxRefinementConfig& config);
+
+}  // namespace dynobs

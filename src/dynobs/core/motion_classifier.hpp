@@ -1,0 +1,78 @@
+#pragma once
+/// Static / dynamic classification by per-point voting (paper Section III-D): each point of a
+/// cluster in the filtered cloud h^s_t votes dynamic when its nearest neighbour in the dense cloud
+/// h^d_{t-delta} is at least l_NN * delta away. Points outside the previous field of view, and
+/// points previously occluded by a cluster of another track, do not vote.
+#include <deque>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "dynobs/core/types.hpp"
+
+namespace dynobs {
+
+struct ClassifierConfig {
+    double delta_s{0.4};                 ///< delta: time between the compared clouds [s]
+    double velocity_threshold_mps{0.45}; ///< l_NN: a point votes dynamic when d / delta >= this
+    int min_dynamic_votes{100};          ///< l_dyn^abs: dynamic votes that make a cluster dynamic
+    double min_dynamic_fraction{0.8};    ///< l_dyn^rel: fraction of dynamic votes that does too
+    double tau_s{0.4};                   ///< tau: a class inconsistent within tau is uncertain [s]
+    int min_votes{5};                    ///< fewer voting points: no decision in this frame
+    /// Points of h^d_{t-delta} sampled (seeded) to approximate the previous depth map g_{t-delta}.
+    int occlusion_samples{6000};
+    /// 2-D nearest-neighbour search radius on the previous image plane [px of that camera].
+    double occlusion_radius_px{3.0};
+    /// The previous point occludes when it is nearer than the query by more than this [m].
+    double occlusion_depth_margin_m{0.15};
+};
+
+/// Empty string if valid, else a message naming the bad field.
+std::string Validate(const ClassifierConfig& config);
+
+/// What the classifier needs of one frame (the current one, or one kept from delta earlier).
+struct ClassifierFrame {
+    double time_s{0.0};
+    Cloud dense;                     ///< h^d, world frame
+    Cloud filtered;                  ///< h^s, world frame
+    std::vector<int> point_track_ids;  ///< track id per point of `filtered`, -1 for none
+    PinholeCamera camera;            ///< image plane for the field-of-view and occlusion tests
+    Eigen::Isometry3f T_world_camera{Eigen::Isometry3f::Identity()};
+    double max_depth_m{5.0};         ///< l_d of that frame: farther points were not observed
+};
+
+struct ClusterVotes {
+    int num_static{0};
+    int num_dynamic{0};
+    int num_outside_fov{0};  ///< excluded: outside the previous field of view
+    int num_occluded{0};     ///< excluded: previously occluded by another track
+    /// kStatic or kDynamic by l_dyn^abs / l_dyn^rel, kUncertain with fewer than min_votes.
+    ObjectClass frame_class{ObjectClass::kUncertain};
+};
+
+/// Votes of each cluster of `current` (indices into current.filtered, one track id each) against
+/// `previous`. Deterministic for given inputs (the occlusion sample is seeded).
+std::vector<ClusterVotes> VoteClusters(const ClassifierFrame& current,
+                                       const std::vector<Cluster>& clusters,
+                                       const std::vector<int>& cluster_track_ids,
+                                       const ClassifierFrame& previous,
+                                       const ClassifierConfig& config);
+
+/// Per-track class over the horizon tau: the frame class when all decisions of the track within
+/// the last tau seconds agree, kUncertain when they do not or when there is none yet.
+class ClassHistory {
+public:
+    explicit ClassHistory(double tau_s) : tau_s_(tau_s) {}
+    /// Adds the frame decision (kUncertain adds none) and returns the track's class.
+    ObjectClass Update(int track_id, double time_s, ObjectClass frame_class);
+    /// Moves the history of `from_id` to `to_id` (track re-association).
+    void Relabel(int from_id, int to_id);
+    /// Forgets tracks not updated since before time_s - tau_s.
+    void Prune(double time_s);
+
+private:
+    double tau_s_;
+    std::map<int, std::deque<std::pair<double, ObjectClass>>> history_;
+};
+
+}  // namespace dynobs

@@ -1,0 +1,68 @@
+#pragma once
+/// Disparity from a rectified stereo pair (paper Section III-A). The only core module that sees
+/// cv::Mat; its output is our own DisparityImage.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "dynobs/core/types.hpp"
+
+namespace dynobs {
+
+/// Disparity of the left image in pixels of the image it was computed on; <= 0 is invalid.
+struct DisparityImage {
+    int width{0}, height{0};
+    std::vector<float> values;  ///< row-major, width * height
+    float at(int u, int v) const { return values[static_cast<size_t>(v * width + u)]; }
+};
+
+/// Semi-global block matching (Hirschmuller 2007) + weighted-least-squares filter (Min 2014).
+struct StereoConfig {
+    int downsample_factor{2};   ///< images are shrunk by this factor before matching (paper: 2)
+    int num_disparities{64};    ///< disparity search range at the downsampled size [px], % 16 == 0
+    int block_size{5};          ///< SGBM block size [px], odd
+    int uniqueness_ratio{10};   ///< SGBM uniqueness margin [%]
+    int speckle_window{100};    ///< SGBM speckle filter window [px] (0 = off)
+    int speckle_range{2};       ///< SGBM speckle filter disparity range [px]
+    bool three_way{true};       ///< cv::StereoSGBM::MODE_SGBM_3WAY (about 2x faster on two threads)
+    bool wls_filter{true};      ///< apply the ximgproc WLS filter (needs the right matcher too)
+    double wls_lambda{8000.0};  ///< WLS smoothness weight
+    double wls_sigma{1.5};      ///< WLS colour sensitivity
+    /// Pixels whose WLS confidence (0..255) is below this are invalidated (0 keeps all).
+    double min_wls_confidence{0.0};
+};
+
+/// Empty string if valid, else a message naming the bad field.
+std::string Validate(const StereoConfig& config);
+
+/// Anything that turns a rectified pair into a disparity image: block matching, a learned network,
+/// or a depth camera converted to disparity. `camera` is the full-resolution left camera.
+class DisparitySource {
+public:
+    virtual ~DisparitySource() = default;
+    /// Disparity at the source's own resolution (see CameraAt()).
+    virtual DisparityImage Compute(const cv::Mat& left, const cv::Mat& right) = 0;
+    /// The camera matching the disparity resolution, for a full-resolution `camera`.
+    virtual PinholeCamera CameraAt(const PinholeCamera& camera) const = 0;
+};
+
+/// SGBM + WLS on grey images downsampled by StereoConfig::downsample_factor.
+class SgbmDisparity final : public DisparitySource {
+public:
+    explicit SgbmDisparity(const StereoConfig& config);
+    ~SgbmDisparity() override;
+    DisparityImage Compute(const cv::Mat& left, const cv::Mat& right) override;
+    PinholeCamera CameraAt(const PinholeCamera& camera) const override;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// Converts a metric depth image (CV_32F metres or CV_16U millimetres, 0 = invalid) of the
+/// left camera to disparity d = fx * baseline / z, so a depth camera plugs into the pipeline.
+DisparityImage DisparityFromDepth(const cv::Mat& depth, const PinholeCamera& camera);
+
+}  // namespace dynobs

@@ -1,0 +1,86 @@
+#pragma once
+/// The whole pipeline of the paper (Fig. 2): stereo -> point cloud -> filtering -> clustering
+/// (refined by people boxes) -> 3-D tracking -> static/dynamic classification -> motion
+/// estimation -> three-layer cost grid. One Process() call per rectified stereo frame.
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "dynobs/core/box_association.hpp"
+#include "dynobs/core/cost_grid.hpp"
+#include "dynobs/core/dbscan.hpp"
+#include "dynobs/core/filters.hpp"
+#include "dynobs/core/motion.hpp"
+#include "dynobs/core/motion_classifier.hpp"
+#include "dynobs/core/stereo.hpp"
+#include "dynobs/core/tracker.hpp"
+#include "dynobs/pipeline/timing.hpp"
+
+namespace dynobs {
+
+struct PipelineConfig {
+    StereoConfig stereo;
+    FilterConfig filter;
+    DbscanConfig clustering;
+    BoxRefinementConfig boxes;
+    TrackerConfig tracking;
+    ClassifierConfig classification;
+    MotionConfig motion;
+    CostGridConfig cost_grid;
+    /// Worker threads for OpenCV and the pipeline stages (explicit, never a hidden global).
+    int num_threads{2};
+    /// Stride over the depth-cropped points used as clearing rays of the static layer.
+    int clearing_stride{16};
+};
+
+/// Empty string if valid, else "section.field: message" for the first bad field.
+std::string Validate(const PipelineConfig& config);
+
+/// One rectified stereo frame with its pose.
+struct StereoFrame {
+    double time_s{0.0};
+    cv::Mat left, right;  ///< rectified, same size, CV_8UC1 or CV_8UC3
+    PinholeCamera camera;  ///< full-resolution left camera
+    Eigen::Isometry3d T_world_camera{Eigen::Isometry3d::Identity()};
+    /// People boxes for this frame (rectified left image pixels), empty without a detector.
+    std::vector<Box2D> people;
+};
+
+/// A cluster of this frame with its track and class.
+struct TrackedObject {
+    int track_id{-1};
+    ObjectClass object_class{ObjectClass::kUncertain};
+    Cluster cluster;  ///< indices into FrameResult::filtered
+    Eigen::Vector2d velocity{Eigen::Vector2d::Zero()};  ///< Kalman estimate for moving ones [m/s]
+    Eigen::Vector2d filtered_position{Eigen::Vector2d::Zero()};  ///< Kalman x-y, else centroid
+    ClusterVotes votes;
+};
+
+struct FrameResult {
+    double time_s{0.0};
+    Cloud dense;     ///< h^d
+    Cloud filtered;  ///< h^s
+    std::vector<int> point_labels;  ///< index into `objects` per point of `filtered`, -1 none
+    std::vector<TrackedObject> objects;
+    std::vector<MovingObject> lost;  ///< moving tracks predicted through an occlusion
+    ModuleTimes times;
+};
+
+class Pipeline {
+public:
+    /// The config must be valid (see Validate); the disparity source defaults to SGBM + WLS.
+    explicit Pipeline(const PipelineConfig& config,
+                      std::unique_ptr<DisparitySource> disparity = nullptr);
+    ~Pipeline();
+    FrameResult Process(const StereoFrame& frame);
+    const CostGrid& cost_grid() const;
+
+private:
+    struct State;
+    std::unique_ptr<State> state_;
+};
+
+}  // namespace dynobs

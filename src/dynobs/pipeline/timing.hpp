@@ -1,0 +1,54 @@
+#pragma once
+/// Per-module wall-clock times, in the rows of the paper's Table I.
+#include <array>
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace dynobs {
+
+enum class Module : int {
+    kPointCloudGeneration,  ///< matching + WLS + reprojection
+    kPeopleDetector,
+    kFiltering,
+    kClustering,  ///< clustering, box refinement and 3-D tracking
+    kClassification,
+    kMotion,      ///< Kalman filters and re-association
+    kCostGrid,
+    kCount
+};
+const char* ToString(Module m);
+
+/// Milliseconds per module for one frame.
+struct ModuleTimes {
+    std::array<double, static_cast<int>(Module::kCount)> ms{};
+    double total_ms() const;
+};
+
+/// Times a scope into ModuleTimes: `{ ScopedTimer t(times, Module::kFiltering); ... }`.
+class ScopedTimer {
+public:
+    ScopedTimer(ModuleTimes& times, Module m)
+        : times_(times), m_(m), start_(std::chrono::steady_clock::now()) {}
+    ~ScopedTimer() {
+        const auto dt = std::chrono::steady_clock::now() - start_;
+        times_.ms[static_cast<int>(m_)] += std::chrono::duration<double, std::milli>(dt).count();
+    }
+    ScopedTimer(const ScopedTimer&) = delete;
+    ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+private:
+    ModuleTimes& times_;
+    Module m_;
+    std::chrono::steady_clock::time_point start_;
+};
+
+/// Median of each module over frames, and its share of the summed medians [%], as Table I.
+struct TimingRow {
+    std::string module;
+    double median_ms{0.0};
+    double percent{0.0};
+};
+std::vector<TimingRow> SummarizeTimes(const std::vector<ModuleTimes>& frames);
+
+}  // namespace dynobs

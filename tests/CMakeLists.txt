@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary per module, test_<module>.cpp mirroring src/dynobs/.
+set(DYNOBS_TESTS
+  test_types test_point_grid test_stereo test_point_cloud test_filters test_dbscan test_box_association
+  test_tracker test_kalman test_motion test_motion_classifier test_cost_grid test_timing
+  test_pipeline test_sim test_calibration test_poses test_dataset test_config_yaml test_writers
+  test_cli test_end_to_end)
+foreach(name ${DYNOBS_TESTS})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE dynobs_io GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    DYNOBS_CLI="$<TARGET_FILE:dynobs>"
+    DYNOBS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  dynobs_target_options(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()
+add_dependencies(test_cli dynobs)

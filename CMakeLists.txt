@@ -53,8 +53,11 @@ add_library(dynobs_io STATIC
   src/dynobs/io/calibration.cpp
   src/dynobs/io/poses.cpp
   src/dynobs/io/config_yaml.cpp
+  src/dynobs/io/config_keys.cpp
   src/dynobs/io/writers.cpp
-  src/dynobs/io/visualization.cpp)
+  src/dynobs/io/visualization.cpp
+  src/dynobs/io/run_recorder.cpp
+  src/dynobs/io/sim_writer.cpp)
 target_link_libraries(dynobs_io PUBLIC dynobs_pipeline dynobs_sim yaml-cpp opencv_imgcodecs
                                        opencv_videoio)
 dynobs_target_options(dynobs_io)

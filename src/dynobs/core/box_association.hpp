@@ -1,6 +1,7 @@
 #pragma once
 /// People boxes <-> 3-D clusters (paper Sections III-C1 and III-E): association of a box to the
 /// cluster with the most points projecting inside it, and the refinement of clusters by boxes.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,10 +22,11 @@ struct BoxRefinementConfig {
 /// Empty string if valid, else a message naming the bad field.
 std::string Validate(const BoxRefinementConfig& config);
 
-/// Pixel of every world point in the camera (nullopt behind the camera).
+/// Pixel of every world point in the camera (nullopt behind the camera). Pixels outside the
+/// image are kept: the boxes decide what counts.
 std::vector<std::optional<Eigen::Vector2f>> ProjectToImage(const Cloud& points_world,
-                                                          const PinholeCamera& camera,
-                                                          const Eigen::Isometry3f& T_world_camera);
+                                                           const PinholeCamera& camera,
+                                                           const Eigen::Isometry3f& T_world_camera);
 
 /// For each box, the index of the cluster with the most points projecting inside it (at least
 /// min_points_in_box), or -1. `pixels` is ProjectToImage of the cloud the clusters index.
@@ -34,13 +36,13 @@ std::vector<int> AssociateBoxes(const std::vector<Box2D>& boxes,
                                 const BoxRefinementConfig& config);
 
 /// Splits clusters associated with more than one box (each point goes to the box it projects
-/// into; a point inside several or none goes to the part whose in-box centroid is nearest in 3-D),
-/// and separates a cluster whose fraction inside its single box is below min_inside_fraction.
-/// Clusters with no box are returned unchanged. Output clusters index the same `points`.
-std::vector<Cluster> RefineClustersWithBoxes(const Cloud& points,
-                                             const std::vector<Cluster>& clusters,
-                                             const std::vector<Box2D>& boxes,
-                                             const std::vector<std::optional<Eigen::Vector2f>>& pixels,
-                                             const BoxRefinementConfig& config);
+/// into; a point inside several or none goes to the part whose centroid of exclusive in-box
+/// points is nearest in the world x-y plane, as people stand upright), and separates a cluster
+/// (or such a part) whose fraction inside its single box is below min_inside_fraction into
+/// the in-box part and the rest. Parts below min_part_points are dropped (noise). Clusters
+/// with no box are returned unchanged. Output follows the input order; it indexes `points`.
+std::vector<Cluster> RefineClustersWithBoxes(
+    const Cloud& points, const std::vector<Cluster>& clusters, const std::vector<Box2D>& boxes,
+    const std::vector<std::optional<Eigen::Vector2f>>& pixels, const BoxRefinementConfig& config);
 
 }  // namespace dynobs

@@ -2,6 +2,7 @@
 /// Three-layer 2-D cost grid (paper Section III-H): static (raytraced clearing), dynamic (costs
 /// expanded along the velocity), uncertain (short-lived), and their aggregate for planning.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,16 +11,18 @@
 namespace dynobs {
 
 struct CostGridConfig {
-    double resolution_m{0.05};    ///< cell size [m]
-    int width_cells{400};         ///< cells along world x
-    int height_cells{400};        ///< cells along world y
-    double origin_x_m{-10.0};     ///< world x of the lower-left corner of cell (0, 0) [m]
-    double origin_y_m{-10.0};     ///< world y of that corner [m]
+    double resolution_m{0.05};      ///< cell size [m]
+    int width_cells{400};           ///< cells along world x
+    int height_cells{400};          ///< cells along world y
+    double origin_x_m{-10.0};       ///< world x of the lower-left corner of cell (0, 0) [m]
+    double origin_y_m{-10.0};       ///< world y of that corner [m]
     double dynamic_horizon_s{1.5};  ///< dynamic costs are expanded over this prediction time [s]
-    double object_radius_m{0.3};  ///< footprint radius added around each dynamic object [m]
+    /// Smallest footprint radius of a dynamic object: its disc has radius
+    /// max(DynamicObstacle::radius_m, object_radius_m) [m].
+    double object_radius_m{0.3};
     double uncertain_lifetime_s{1.0};  ///< uncertain costs decay to zero over this time [s]
-    int static_hit_increment{60};  ///< cost added to a static cell per hit (max 254)
-    int static_clear_decrement{40};  ///< cost removed from a cell a ray passes through
+    int static_hit_increment{60};    ///< cost added to a static cell per frame with a hit (max 254)
+    int static_clear_decrement{40};  ///< cost removed per frame from a cell a ray passes through
     double max_raytrace_range_m{5.0};  ///< rays are cleared up to this range [m]
 };
 
@@ -27,6 +30,8 @@ struct CostGridConfig {
 std::string Validate(const CostGridConfig& config);
 
 inline constexpr std::uint8_t kLethalCost = 254;
+/// Cost of the dynamic layer at the end of the prediction horizon (linear from kLethalCost).
+inline constexpr std::uint8_t kDynamicHorizonCost = 50;
 
 /// One layer; cell (ix, iy) covers [origin + ix*res, origin + (ix+1)*res) in x, likewise y.
 struct GridLayer {
@@ -44,9 +49,12 @@ struct DynamicObstacle {
 
 class CostGrid {
 public:
+    /// The config must be valid (see Validate).
     explicit CostGrid(const CostGridConfig& config);
     /// Static layer: clears the cells on the rays from the sensor to each clearing endpoint
     /// (any observed point, ground included) and to each obstacle, then adds hits at obstacles.
+    /// Per call a cell is decremented at most once and incremented at most once; a cell with a
+    /// hit in this call is not decremented in it (as costmap_2d marks after clearing).
     void UpdateStatic(const Eigen::Vector3f& sensor_world, const Cloud& obstacle_points,
                       const Cloud& clearing_points);
     /// Dynamic layer, rebuilt each frame: lethal footprint at each object, and costs decaying
@@ -66,9 +74,18 @@ private:
     CostGridConfig config_;
     GridLayer static_, dynamic_;
     std::vector<double> uncertain_stamp_s_;  ///< last time each cell was seen uncertain
+    std::vector<std::uint8_t> frame_flags_;  ///< per-call hit/clear flags, all 0 between calls
+    std::vector<int> touched_;               ///< cells with a non-zero flag in this call
 };
 
 /// Cell (ix, iy) of a world point, or nullopt when outside the grid.
 std::optional<Eigen::Vector2i> WorldToCell(const GridLayer& layer, double x, double y);
+/// World x-y of the centre of cell (ix, iy) [m].
+Eigen::Vector2d CellCenter(const GridLayer& layer, int ix, int iy);
+/// Cells crossed by the segment from `from` to `to` (world x-y [m]) in traversal order
+/// (Amanatides-Woo), clipped to max_range_m from `from` and to the grid, without the cell that
+/// holds `to`: the free cells of a ray ending at an obstacle.
+std::vector<Eigen::Vector2i> RaytraceCells(const GridLayer& layer, const Eigen::Vector2d& from,
+                                           const Eigen::Vector2d& to, double max_range_m);
 
 }  // namespace dynobs

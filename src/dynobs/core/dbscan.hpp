@@ -19,7 +19,8 @@ struct DbscanConfig {
 std::string Validate(const DbscanConfig& config);
 
 /// One label per input point: cluster id 0..n-1 in order of first seed, or kNoise. Border
-/// points go to the first cluster that reaches them, so the result is deterministic.
+/// points go to the first cluster that reaches them, so the result is deterministic (and equal
+/// to the textbook O(n^2) algorithm run in index order). Points must be finite, as h^s is.
 std::vector<int> Dbscan(const Cloud& points, const DbscanConfig& config);
 
 }  // namespace dynobs

@@ -8,8 +8,10 @@
 namespace dynobs {
 
 struct KalmanConfig {
-    /// Continuous white-noise acceleration density q for Q (piecewise-constant model) [m^2/s^3].
-    double process_noise{0.5};
+    /// Continuous white-noise acceleration density q for Q [m^2/s^3]. The paper gives no value;
+    /// 0.05 keeps the velocity of a walker within 0.1 m/s from noisy stereo centroids (the
+    /// end-to-end test) while still following a turn within about a second.
+    double process_noise{0.05};
     /// Standard deviation of a centroid measurement (R = sigma^2 I) [m].
     double measurement_noise_m{0.1};
     /// Initial velocity standard deviation of a new track [m/s].

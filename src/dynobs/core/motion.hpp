@@ -28,24 +28,28 @@ struct MovingObject {
     Eigen::Vector2d position{Eigen::Vector2d::Zero()};  ///< filtered x-y [m], world frame
     Eigen::Vector2d velocity{Eigen::Vector2d::Zero()};  ///< [m/s]
     Eigen::Matrix4d covariance{Eigen::Matrix4d::Identity()};
-    bool lost{false};       ///< not measured this frame, predicted only
-    int num_updates{0};     ///< measurements so far
+    bool lost{false};    ///< not measured this frame, predicted only
+    int num_updates{0};  ///< measurements so far
 };
 
 struct Measurement {
     int track_id{-1};
     Eigen::Vector2d position{Eigen::Vector2d::Zero()};  ///< centroid x-y [m]
     bool is_new_track{false};  ///< the cluster tracker started this track this frame
+    /// The track was classified moving (dynamic or person) in its last decision. Only filters
+    /// last updated by a moving measurement are candidates for re-association.
+    bool is_moving{false};
 };
 
 class MotionEstimator {
 public:
     explicit MotionEstimator(const MotionConfig& config) : config_(config) {}
 
-    /// One frame at time_s: predicts every filter to time_s, first re-associates each new track
-    /// with the most likely lost filter (returned as new id -> old id, so the caller relabels),
-    /// then updates the filters of the measured tracks (creating filters for unknown ids) and
-    /// drops lost filters older than max_lost_time_s.
+    /// One frame at time_s (non-decreasing): predicts every filter to time_s, first
+    /// re-associates new tracks with lost moving filters, most likely pair first, each at most
+    /// once (returned as new id -> old id, so the caller relabels), then updates the filters of
+    /// the measured tracks (creating filters for unknown ids), marks the others lost and drops
+    /// lost filters older than max_lost_time_s. Track ids of `measurements` must be unique.
     std::map<int, int> Update(double time_s, std::vector<Measurement> measurements);
 
     /// Every filter (measured and lost), ordered by track id.
@@ -58,8 +62,11 @@ private:
         ConstantVelocityKalman filter;
         double last_update_s;
         int num_updates;
-        bool lost;
+        bool lost;    ///< not measured in the last Update
+        bool moving;  ///< the last measurement was moving (a re-association candidate)
     };
+    /// Joins new tracks with lost filters; rewrites their ids in `measurements`.
+    std::map<int, int> Reassociate(std::vector<Measurement>& measurements) const;
     MotionConfig config_;
     std::map<int, Entry> filters_;
     double time_s_{0.0};

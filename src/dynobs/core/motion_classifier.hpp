@@ -6,20 +6,27 @@
 #include <deque>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dynobs/core/types.hpp"
 
 namespace dynobs {
 
+class PointGrid;
+
 struct ClassifierConfig {
-    double delta_s{0.4};                 ///< delta: time between the compared clouds [s]
-    double velocity_threshold_mps{0.45}; ///< l_NN: a point votes dynamic when d / delta >= this
+    /// delta: the caller compares clouds about this far apart [s]; the votes use the actual dt.
+    double delta_s{0.4};
+    double velocity_threshold_mps{0.45}; ///< l_NN: a point votes dynamic when d / dt >= this
     int min_dynamic_votes{100};          ///< l_dyn^abs: dynamic votes that make a cluster dynamic
     double min_dynamic_fraction{0.8};    ///< l_dyn^rel: fraction of dynamic votes that does too
     double tau_s{0.4};                   ///< tau: a class inconsistent within tau is uncertain [s]
     int min_votes{5};                    ///< fewer voting points: no decision in this frame
-    /// Points of h^d_{t-delta} sampled (seeded) to approximate the previous depth map g_{t-delta}.
+    /// A class needs this many agreeing decisions within tau (one noisy frame is no evidence).
+    int min_consistent_decisions{3};
+    /// Points of h^d_{t-delta} sampled (seeded) to approximate the previous depth map g_{t-delta};
+    /// 0 disables the occlusion test.
     int occlusion_samples{6000};
     /// 2-D nearest-neighbour search radius on the previous image plane [px of that camera].
     double occlusion_radius_px{3.0};
@@ -44,34 +51,51 @@ struct ClassifierFrame {
 struct ClusterVotes {
     int num_static{0};
     int num_dynamic{0};
-    int num_outside_fov{0};  ///< excluded: outside the previous field of view
+    int num_outside_fov{0};  ///< excluded: outside the previous field of view (or beyond l_d)
     int num_occluded{0};     ///< excluded: previously occluded by another track
     /// kStatic or kDynamic by l_dyn^abs / l_dyn^rel, kUncertain with fewer than min_votes.
     ObjectClass frame_class{ObjectClass::kUncertain};
 };
 
+/// Class of one cluster from its static and dynamic votes (l_dyn^abs or l_dyn^rel, min_votes).
+ObjectClass DecideClass(const ClusterVotes& votes, const ClassifierConfig& config);
+
 /// Votes of each cluster of `current` (indices into current.filtered, one track id each) against
-/// `previous`. Deterministic for given inputs (the occlusion sample is seeded).
+/// `previous`. Deterministic for given inputs (the occlusion sample is seeded). With dt <= 0 or
+/// an empty previous.dense nothing was observed twice: every cluster gets no vote (kUncertain).
 std::vector<ClusterVotes> VoteClusters(const ClassifierFrame& current,
                                        const std::vector<Cluster>& clusters,
                                        const std::vector<int>& cluster_track_ids,
                                        const ClassifierFrame& previous,
                                        const ClassifierConfig& config);
 
+/// The same with a prebuilt grid over exactly previous.dense, so that a caller may build it once
+/// per frame. Any cell size is correct; a cell >= l_NN * dt (e.g. l_NN times the largest dt
+/// used) keeps each query to 3^3 cells, a cell even slightly smaller makes it 5^3.
+std::vector<ClusterVotes> VoteClusters(const ClassifierFrame& current,
+                                       const std::vector<Cluster>& clusters,
+                                       const std::vector<int>& cluster_track_ids,
+                                       const ClassifierFrame& previous,
+                                       const PointGrid& previous_dense_grid,
+                                       const ClassifierConfig& config);
+
 /// Per-track class over the horizon tau: the frame class when all decisions of the track within
-/// the last tau seconds agree, kUncertain when they do not or when there is none yet.
+/// the last tau seconds agree and there are at least min_decisions of them, kUncertain when they
+/// disagree or are too few.
 class ClassHistory {
 public:
-    explicit ClassHistory(double tau_s) : tau_s_(tau_s) {}
+    explicit ClassHistory(double tau_s, int min_decisions = 1)
+        : tau_s_(tau_s), min_decisions_(min_decisions) {}
     /// Adds the frame decision (kUncertain adds none) and returns the track's class.
     ObjectClass Update(int track_id, double time_s, ObjectClass frame_class);
-    /// Moves the history of `from_id` to `to_id` (track re-association).
+    /// Moves the history of `from_id` to `to_id` (track re-association), merged by time.
     void Relabel(int from_id, int to_id);
-    /// Forgets tracks not updated since before time_s - tau_s.
+    /// Forgets decisions older than time_s - tau_s, and tracks left with none.
     void Prune(double time_s);
 
 private:
     double tau_s_;
+    int min_decisions_;
     std::map<int, std::deque<std::pair<double, ObjectClass>>> history_;
 };
 

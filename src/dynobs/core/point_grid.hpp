@@ -24,7 +24,8 @@ public:
     template <typename F>
     bool VisitWithin(const Eigen::Vector3f& q, float radius_m, F&& f) const {
         const float r2 = radius_m * radius_m;
-        const int reach = static_cast<int>(std::ceil(radius_m * inv_cell_));
+        // The epsilon keeps a radius equal to the cell size (up to rounding) at one ring of cells.
+        const int reach = static_cast<int>(std::ceil(radius_m * inv_cell_ - 1e-4f));
         const Eigen::Vector3i c = CellOf(q);
         for (int dz = -reach; dz <= reach; ++dz)
             for (int dy = -reach; dy <= reach; ++dy)

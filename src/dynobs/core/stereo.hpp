@@ -30,8 +30,14 @@ struct StereoConfig {
     bool wls_filter{true};      ///< apply the ximgproc WLS filter (needs the right matcher too)
     double wls_lambda{8000.0};  ///< WLS smoothness weight
     double wls_sigma{1.5};      ///< WLS colour sensitivity
-    /// Pixels whose WLS confidence (0..255) is below this are invalidated (0 keeps all).
-    double min_wls_confidence{0.0};
+    /// Pixels whose WLS confidence (0..255, low at depth edges and in occlusions) is below
+    /// this are invalidated: the WLS fill-in there smears foreground into background, making
+    /// flying points that join people to walls (0 keeps all).
+    double min_wls_confidence{200.0};
+    /// Pad both images on the left by num_disparities columns before matching, so that the left
+    /// band u < num_disparities (17 % of a 376 px image) gets disparities too; without it an
+    /// object entering from the left loses its leading edge and its centroid lags.
+    bool pad_left_border{true};
 };
 
 /// Empty string if valid, else a message naming the bad field.

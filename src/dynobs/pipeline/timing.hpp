@@ -50,5 +50,7 @@ struct TimingRow {
     double percent{0.0};
 };
 std::vector<TimingRow> SummarizeTimes(const std::vector<ModuleTimes>& frames);
+/// The rows as a text table in the layout of the paper's Table I, with a total row.
+std::string FormatTimingTable(const std::vector<TimingRow>& rows);
 
 }  // namespace dynobs

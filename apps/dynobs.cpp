@@ -1,0 +1,51 @@
+/// dynobs: dynamic obstacle detection and tracking from a stereo camera and its pose.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "dynobs/io/errors.hpp"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: dynobs <command> [options]
+
+commands:
+  run DATASET [--config FILE] [--out DIR] [--video] [--grid-every N] [--pictures-every N]
+              [--ply-every N] [--max-frames N] [--skip-missing-poses]
+      run the pipeline on a dataset folder (docs/dataset-format.md)
+  demo [--out DIR] [--config FILE] [--video]
+      render the built-in synthetic scene and run the pipeline on it (default out/demo)
+  config --dump | --reference | --check FILE
+      print every key with its default and unit, the Markdown reference, or check a file
+
+exit codes: 0 ok, 1 bad input (the message names the file or field), 2 bad usage
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace dynobs::cli;
+    if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+        std::fputs(kUsage, argc < 2 ? stderr : stdout);
+        return argc < 2 ? 2 : 0;
+    }
+    const char* command = argv[1];
+    try {
+        if (!std::strcmp(command, "run")) return RunCommand(argc, argv);
+        if (!std::strcmp(command, "demo")) return DemoCommand(argc, argv);
+        if (!std::strcmp(command, "config")) return ConfigCommand(argc, argv);
+        std::fprintf(stderr, "dynobs: unknown command '%s'\n\n%s", command, kUsage);
+        return 2;
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "dynobs %s: %s\n", command, e.what());
+        return 2;
+    } catch (const dynobs::InputError& e) {
+        std::fprintf(stderr, "dynobs %s: error: %s\n", command, e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "dynobs %s: unexpected error: %s\n", command, e.what());
+        return 1;
+    }
+}

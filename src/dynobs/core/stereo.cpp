@@ -1,0 +1,205 @@
+#include "dynobs/core/stereo.hpp"
+
+#include <cassert>
+#include <cmath>
+#include <cstdint>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc/disparity_filter.hpp>
+
+namespace dynobs {
+namespace {
+
+/// Left-right consistency tolerance of SGBM [px]; 1 is OpenCV's effective minimum.
+constexpr int kDisp12MaxDiff = 1;
+/// Truncation of the Sobel-like prefilter, as in OpenCV's stereo_match and WLS samples.
+constexpr int kPreFilterCap = 63;
+/// SGBM and WLS return fixed-point disparities with 4 fractional bits.
+constexpr float kDispScale = 1.f / 16.f;
+
+/// 8-bit grey view of an 8-bit grey, BGR or BGRA image (a no-copy header for grey input).
+cv::Mat ToGrey(const cv::Mat& image) {
+    if (image.channels() == 1) return image;
+    cv::Mat grey;
+    cv::cvtColor(image, grey, image.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+    return grey;
+}
+
+/// Shrinks by `factor` with pixel-area averaging. The image is first cropped to a multiple of
+/// the factor, so that a downsampled pixel covers exactly factor x factor input pixels and the
+/// geometry matches PinholeCamera::Downsampled.
+cv::Mat Shrink(const cv::Mat& grey, int factor) {
+    if (factor == 1) return grey;
+    const int w = grey.cols / factor, h = grey.rows / factor;
+    cv::Mat small;
+    cv::resize(grey(cv::Rect(0, 0, w * factor, h * factor)), small, cv::Size(w, h), 0.0, 0.0,
+               cv::INTER_AREA);
+    return small;
+}
+
+/// True for an image SgbmDisparity accepts: non-empty, 8 bit, 1, 3 or 4 channels.
+bool IsSupportedImage(const cv::Mat& image) {
+    const int cn = image.channels();
+    return !image.empty() && image.depth() == CV_8U && (cn == 1 || cn == 3 || cn == 4);
+}
+
+/// An all-invalid (0) disparity image of the given size.
+DisparityImage InvalidDisparity(cv::Size size) {
+    DisparityImage out;
+    out.width = size.width;
+    out.height = size.height;
+    out.values.assign(static_cast<size_t>(out.width) * static_cast<size_t>(out.height), 0.f);
+    return out;
+}
+
+/// Fixed-point CV_16S disparity -> DisparityImage [px]. Pixels left of `first_valid_u` (where
+/// the search range leaves the right image), non-positive ones and, when `confidence` is given,
+/// those below `min_confidence` are written as 0 (invalid).
+DisparityImage ToDisparityImage(const cv::Mat& disp16, int first_valid_u, const cv::Mat& confidence,
+                                double min_confidence) {
+    DisparityImage out = InvalidDisparity(disp16.size());
+    const auto min_conf = static_cast<float>(min_confidence);
+    for (int v = 0; v < disp16.rows; ++v) {
+        const auto* d = disp16.ptr<std::int16_t>(v);
+        const float* c = confidence.empty() ? nullptr : confidence.ptr<float>(v);
+        float* o = out.values.data() + static_cast<size_t>(v) * static_cast<size_t>(out.width);
+        for (int u = first_valid_u; u < disp16.cols; ++u) {
+            if (d[u] <= 0 || (c != nullptr && c[u] < min_conf)) continue;
+            o[u] = static_cast<float>(d[u]) * kDispScale;
+        }
+    }
+    return out;
+}
+
+/// `image` with `columns` copies of its first column prepended (replicated border).
+cv::Mat PadLeft(const cv::Mat& image, int columns) {
+    if (columns == 0) return image;
+    cv::Mat padded;
+    cv::copyMakeBorder(image, padded, 0, 0, columns, 0, cv::BORDER_REPLICATE);
+    return padded;
+}
+
+}  // namespace
+
+std::string Validate(const StereoConfig& c) {
+    if (c.downsample_factor < 1 || c.downsample_factor > 8)
+        return "downsample_factor must be in [1, 8]";
+    if (c.num_disparities <= 0 || c.num_disparities % 16 != 0)
+        return "num_disparities must be a positive multiple of 16";
+    if (c.block_size < 1 || c.block_size > 31 || c.block_size % 2 == 0)
+        return "block_size must be odd and in [1, 31]";
+    if (c.uniqueness_ratio < 0 || c.uniqueness_ratio > 100)
+        return "uniqueness_ratio must be in [0, 100]";
+    if (c.speckle_window < 0) return "speckle_window must be >= 0";
+    if (c.speckle_range < 0) return "speckle_range must be >= 0";
+    if (!(std::isfinite(c.wls_lambda) && c.wls_lambda > 0.0)) return "wls_lambda must be > 0";
+    if (!(std::isfinite(c.wls_sigma) && c.wls_sigma > 0.0)) return "wls_sigma must be > 0";
+    if (!(c.min_wls_confidence >= 0.0 && c.min_wls_confidence <= 255.0))
+        return "min_wls_confidence must be in [0, 255]";
+    return {};
+}
+
+/// Matchers and filter are built once and reused for every frame (their buffers too).
+struct SgbmDisparity::Impl {
+    StereoConfig config;
+    cv::Ptr<cv::StereoSGBM> left_matcher;
+    cv::Ptr<cv::StereoMatcher> right_matcher;       ///< only with wls_filter
+    cv::Ptr<cv::ximgproc::DisparityWLSFilter> wls;  ///< only with wls_filter
+    cv::Mat left_disp, right_disp, filtered_disp;   ///< reused CV_16S buffers
+};
+
+SgbmDisparity::SgbmDisparity(const StereoConfig& config) : impl_(std::make_unique<Impl>()) {
+    assert(Validate(config).empty());
+    impl_->config = config;
+    const int block = config.block_size;
+    const int cn = 1;  // matching runs on grey images
+    // P1, P2: SGM smoothness penalties for disparity changes of 1 and > 1 px (Hirschmuller 2007),
+    // scaled with the block area as recommended by the OpenCV documentation.
+    impl_->left_matcher = cv::StereoSGBM::create(
+        0, config.num_disparities, block, 8 * cn * block * block, 32 * cn * block * block,
+        kDisp12MaxDiff, kPreFilterCap, config.uniqueness_ratio, config.speckle_window,
+        config.speckle_range,
+        config.three_way ? cv::StereoSGBM::MODE_SGBM_3WAY : cv::StereoSGBM::MODE_SGBM);
+    if (config.wls_filter) {
+        impl_->right_matcher = cv::ximgproc::createRightMatcher(impl_->left_matcher);
+        impl_->wls = cv::ximgproc::createDisparityWLSFilter(impl_->left_matcher);
+        impl_->wls->setLambda(config.wls_lambda);
+        impl_->wls->setSigmaColor(config.wls_sigma);
+    }
+}
+
+SgbmDisparity::~SgbmDisparity() = default;
+
+DisparityImage SgbmDisparity::Compute(const cv::Mat& left, const cv::Mat& right) {
+    // Contract: both images 8-bit grey/BGR/BGRA of the same size. Violations are programmer
+    // errors: they assert in debug builds and give an empty DisparityImage in release builds.
+    const bool ok = IsSupportedImage(left) && IsSupportedImage(right) &&
+                    left.size() == right.size() && left.type() == right.type();
+    assert(ok && "SgbmDisparity::Compute: left/right must be 8-bit images of the same size");
+    if (!ok) return {};
+    Impl& m = *impl_;
+    const int factor = m.config.downsample_factor;
+    const cv::Size small_size(left.cols / factor, left.rows / factor);
+    // Columns u < num_disparities have no complete search range in the right image. An image no
+    // wider than that (or with no rows) has no valid pixel at all, and OpenCV 4.6 SGBM/WLS abort
+    // on it: an expected result, not an error.
+    const int pad = m.config.pad_left_border ? m.config.num_disparities : 0;
+    const int first_valid_u = m.config.num_disparities;
+    if (small_size.width + pad <= first_valid_u || small_size.height == 0)
+        return InvalidDisparity(small_size);
+    const cv::Mat left_small = PadLeft(Shrink(ToGrey(left), factor), pad);
+    const cv::Mat right_small = PadLeft(Shrink(ToGrey(right), factor), pad);
+    const cv::Rect image(pad, 0, small_size.width, small_size.height);
+    m.left_matcher->compute(left_small, right_small, m.left_disp);
+    if (!m.config.wls_filter)
+        return ToDisparityImage(m.left_disp(image), first_valid_u - pad, cv::Mat(), 0.0);
+
+    // WLS (Min 2014) guided by the left image, with left-right confidence from the right matcher.
+    m.right_matcher->compute(right_small, left_small, m.right_disp);
+    m.wls->filter(m.left_disp, left_small, m.filtered_disp, m.right_disp);
+    const cv::Mat confidence =
+        m.config.min_wls_confidence > 0.0 ? m.wls->getConfidenceMap()(image) : cv::Mat();
+    return ToDisparityImage(m.filtered_disp(image), first_valid_u - pad, confidence,
+                            m.config.min_wls_confidence);
+}
+
+PinholeCamera SgbmDisparity::CameraAt(const PinholeCamera& camera) const {
+    return camera.Downsampled(impl_->config.downsample_factor);
+}
+
+namespace {
+
+/// Depth [m] of one pixel of a CV_32F (metres) or CV_16U (millimetres) image.
+float DepthAt(const cv::Mat& depth, int u, int v) {
+    if (depth.depth() == CV_16U) return 1e-3f * static_cast<float>(depth.at<std::uint16_t>(v, u));
+    return depth.at<float>(v, u);
+}
+
+}  // namespace
+
+DisparityImage DisparityFromDepth(const cv::Mat& depth, const PinholeCamera& camera) {
+    // Contract: single-channel CV_32F/CV_16U depth of the camera's size, baseline_m > 0 (for a
+    // depth camera any positive virtual baseline works, DisparityToCloud divides it out again).
+    const bool ok = !depth.empty() && depth.channels() == 1 &&
+                    (depth.depth() == CV_32F || depth.depth() == CV_16U) &&
+                    depth.cols == camera.width && depth.rows == camera.height &&
+                    camera.baseline_m > 0.0 && camera.fx > 0.0;
+    assert(ok && "DisparityFromDepth: CV_32F/CV_16U depth of the camera size, baseline_m > 0");
+    if (!ok) return {};
+    DisparityImage out;
+    out.width = depth.cols;
+    out.height = depth.rows;
+    out.values.assign(static_cast<size_t>(out.width) * static_cast<size_t>(out.height), 0.f);
+    const auto fx_b = static_cast<float>(camera.fx * camera.baseline_m);
+    for (int v = 0; v < depth.rows; ++v) {
+        for (int u = 0; u < depth.cols; ++u) {
+            const float z = DepthAt(depth, u, v);
+            // 0, negative, NaN and inf depths stay 0 (invalid).
+            if (z > 0.f && std::isfinite(z))
+                out.values[static_cast<size_t>(v * out.width + u)] = fx_b / z;
+        }
+    }
+    return out;
+}
+
+}  // namespace dynobs

@@ -1,0 +1,172 @@
+#include "dynobs/io/poses.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "dynobs/io/errors.hpp"
+
+namespace dynobs {
+namespace {
+
+const char* const kTumFields[] = {"time", "tx", "ty", "tz", "qx", "qy", "qz", "qw"};
+
+/// Shortest text that reads back as the same double.
+std::string Shortest(double value) {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+    return std::string(buffer, result.ptr);
+}
+
+/// The whitespace-separated tokens of a line, without a '#' comment.
+std::vector<std::string> Tokens(const std::string& line) {
+    std::istringstream in(line.substr(0, line.find('#')));
+    std::vector<std::string> tokens;
+    for (std::string t; in >> t;) tokens.push_back(t);
+    return tokens;
+}
+
+/// A finite number parsed from the whole token, else InputError naming file, line and field.
+double ParseFinite(const std::string& token, const std::string& where, const char* field) {
+    errno = 0;
+    char* end = nullptr;
+    const double value = std::strtod(token.c_str(), &end);
+    if (end == token.c_str() || *end != '\0' || errno == ERANGE)
+        throw InputError(where + ": field '" + field + "' is not a number: '" + token + "'");
+    if (!std::isfinite(value))
+        throw InputError(where + ": field '" + field + "' is not finite: '" + token + "'");
+    return value;
+}
+
+/// Calls fn(tokens, "path:line") for each non-empty, non-comment line of the file.
+template <typename Fn>
+void ForEachDataLine(const std::string& path, Fn fn) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+        const std::vector<std::string> tokens = Tokens(line);
+        if (!tokens.empty()) fn(tokens, path + ":" + std::to_string(number));
+    }
+    if (in.bad()) throw InputError(path + ": read error");
+}
+
+void CheckIncreasing(double previous, double time, const std::string& where) {
+    if (!(time > previous))
+        throw InputError(where + ": time " + Shortest(time) + " s does not strictly increase " +
+                         "(previous " + Shortest(previous) + " s)");
+}
+
+/// Parses "time tx ty tz qx qy qz qw" into a pose with a unit quaternion.
+StampedPose ParsePoseLine(const std::vector<std::string>& tokens, const std::string& where) {
+    if (tokens.size() != 8)
+        throw InputError(where + ": expected 8 fields (time tx ty tz qx qy qz qw), got " +
+                         std::to_string(tokens.size()));
+    double v[8];
+    for (int i = 0; i < 8; ++i)
+        v[i] = ParseFinite(tokens[static_cast<size_t>(i)], where, kTumFields[i]);
+    Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);  // Eigen's constructor order is (w, x, y, z)
+    const double norm = q.norm();
+    if (!(norm >= 0.9 && norm <= 1.1))
+        throw InputError(where + ": quaternion (qx qy qz qw) has norm " + std::to_string(norm) +
+                         ", expected 1 (values with norm in [0.9, 1.1] are normalised)");
+    q.normalize();
+    StampedPose stamped;
+    stamped.time_s = v[0];
+    stamped.pose.linear() = q.toRotationMatrix();
+    stamped.pose.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
+    return stamped;
+}
+
+/// Linear in translation, slerp in rotation; alpha in [0, 1] from a to b.
+Eigen::Isometry3d Interpolate(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                              double alpha) {
+    const Eigen::Quaterniond qa(a.rotation()), qb(b.rotation());
+    Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+    out.linear() = qa.slerp(alpha, qb).toRotationMatrix();  // slerp takes the shorter arc
+    out.translation() = (1.0 - alpha) * a.translation() + alpha * b.translation();
+    return out;
+}
+
+}  // namespace
+
+PoseTrack LoadPoses(const std::string& path) {
+    PoseTrack track;
+    ForEachDataLine(path, [&](const std::vector<std::string>& tokens, const std::string& where) {
+        StampedPose pose = ParsePoseLine(tokens, where);
+        if (!track.poses.empty()) CheckIncreasing(track.poses.back().time_s, pose.time_s, where);
+        track.poses.push_back(pose);
+    });
+    return track;
+}
+
+void WritePoses(const std::string& path, const PoseTrack& track) {
+    std::ofstream out(path);
+    if (!out) throw InputError(path + ": cannot open file for writing");
+    out << "# time tx ty tz qx qy qz qw\n";
+    for (const StampedPose& p : track.poses) {
+        const Eigen::Quaterniond q(p.pose.rotation());
+        const Eigen::Vector3d& t = p.pose.translation();
+        out << Shortest(p.time_s);
+        for (const double v : {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()})
+            out << ' ' << Shortest(v);
+        out << '\n';
+    }
+    out.flush();
+    if (!out) throw InputError(path + ": write error");
+}
+
+std::optional<Eigen::Isometry3d> PoseAt(const PoseTrack& track, double t, double tolerance_s,
+                                        double max_gap_s) {
+    const std::vector<StampedPose>& p = track.poses;
+    if (p.empty() || !std::isfinite(t)) return std::nullopt;
+    if (t <= p.front().time_s)
+        return p.front().time_s - t <= tolerance_s ? std::optional(p.front().pose) : std::nullopt;
+    if (t >= p.back().time_s)
+        return t - p.back().time_s <= tolerance_s ? std::optional(p.back().pose) : std::nullopt;
+    // First pose strictly after t; its predecessor is at or before t.
+    const auto after = std::upper_bound(
+        p.begin(), p.end(), t, [](double time, const StampedPose& s) { return time < s.time_s; });
+    const StampedPose& a = *(after - 1);
+    const StampedPose& b = *after;
+    if (t == a.time_s) return a.pose;  // exact match: no round trip through quaternions
+    if (b.time_s - a.time_s > max_gap_s) {
+        const StampedPose& nearest = (t - a.time_s <= b.time_s - t) ? a : b;
+        if (std::abs(t - nearest.time_s) <= tolerance_s) return nearest.pose;
+        return std::nullopt;
+    }
+    return Interpolate(a.pose, b.pose, (t - a.time_s) / (b.time_s - a.time_s));
+}
+
+PoseTrack ComposeTrack(const PoseTrack& T_world_body, const Eigen::Isometry3d& T_body_camera) {
+    PoseTrack out = T_world_body;
+    for (StampedPose& p : out.poses) p.pose = p.pose * T_body_camera;
+    return out;
+}
+
+std::vector<double> LoadTimes(const std::string& path) {
+    std::vector<double> times;
+    ForEachDataLine(path, [&](const std::vector<std::string>& tokens, const std::string& where) {
+        if (tokens.size() != 1)
+            throw InputError(where + ": expected 1 timestamp per line, got " +
+                             std::to_string(tokens.size()) + " fields");
+        const double time = ParseFinite(tokens[0], where, "time");
+        if (!times.empty()) CheckIncreasing(times.back(), time, where);
+        times.push_back(time);
+    });
+    return times;
+}
+
+void WriteTimes(const std::string& path, const std::vector<double>& times) {
+    std::ofstream out(path);
+    if (!out) throw InputError(path + ": cannot open file for writing");
+    for (const double t : times) out << Shortest(t) << '\n';
+    out.flush();
+    if (!out) throw InputError(path + ": write error");
+}
+
+}  // namespace dynobs

@@ -1,0 +1,161 @@
+#include "dynobs/io/run_recorder.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "dynobs/io/errors.hpp"
+#include "dynobs/io/visualization.hpp"
+#include "dynobs/io/writers.hpp"
+
+namespace dynobs {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string Numbered(const std::string& dir, const char* stem, int index, const char* ext) {
+    char name[64];
+    std::snprintf(name, sizeof name, "%s_%06d%s", stem, index, ext);
+    return (fs::path(dir) / name).string();
+}
+
+void MakeDir(const fs::path& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw InputError(dir.string() + ": cannot create the output folder: " + ec.message());
+}
+
+/// The four layers of the grid at time_s under their file stems.
+void WriteGridLayers(const std::string& dir, int index, double time_s, const CostGrid& grid) {
+    WriteGridMap(Numbered(dir, "static", index, ""), grid.static_layer());
+    WriteGridMap(Numbered(dir, "dynamic", index, ""), grid.dynamic_layer());
+    WriteGridMap(Numbered(dir, "uncertain", index, ""), grid.uncertain_layer(time_s));
+    const GridLayer aggregate = grid.Aggregate(time_s);
+    WriteGridMap(Numbered(dir, "aggregate", index, ""), aggregate);
+    WriteGridRaw(Numbered(dir, "aggregate", index, ".raw"), aggregate);
+}
+
+/// `left` and `right` next to each other, `right` scaled to the height of `left`; BGR.
+cv::Mat SideBySide(const cv::Mat& left, const cv::Mat& right) {
+    cv::Mat scaled;
+    const double s = static_cast<double>(left.rows) / right.rows;
+    cv::resize(right, scaled, cv::Size(static_cast<int>(right.cols * s + 0.5), left.rows));
+    cv::Mat both;
+    cv::hconcat(left, scaled, both);
+    return both;
+}
+
+}  // namespace
+
+struct RunRecorder::Impl {
+    RecorderOptions options;
+    TracksCsvWriter tracks;
+    BirdsEyeTrails trails;
+    std::optional<VideoSink> video;
+    std::vector<ModuleTimes> times;
+    double process_ms_sum{0.0};
+    /// Frames per class for every track id.
+    std::map<int, std::map<ObjectClass, int>> class_counts;
+    int last_index{-1};
+    double last_time_s{0.0};
+
+    explicit Impl(const RecorderOptions& o) : options(o), tracks(o.out_dir) {}
+    std::string Dir(const char* sub) const { return (fs::path(options.out_dir) / sub).string(); }
+};
+
+RunRecorder::RunRecorder(const RecorderOptions& options) {
+    for (const char* sub : {"", "grid", "images", "clouds"}) MakeDir(fs::path(options.out_dir) / sub);
+    impl_ = std::make_unique<Impl>(options);
+}
+
+RunRecorder::~RunRecorder() = default;
+
+void RunRecorder::Add(int index, const StereoFrame& frame, const FrameResult& result,
+                      const CostGrid& grid, double process_ms) {
+    Impl& s = *impl_;
+    s.tracks.Write(index, result);
+    s.times.push_back(result.times);
+    s.process_ms_sum += process_ms;
+    s.last_index = index;
+    s.last_time_s = result.time_s;
+    for (const TrackedObject& o : result.objects) ++s.class_counts[o.track_id][o.object_class];
+    s.trails.Add(result);
+
+    const auto every = [&](int n) { return n > 0 && index % n == 0; };
+    if (every(s.options.grid_every)) WriteGridLayers(s.Dir("grid"), index, result.time_s, grid);
+    if (every(s.options.ply_every))
+        WriteClassifiedPly(Numbered(s.Dir("clouds"), "cloud", index, ".ply"), result);
+    const bool pictures = every(s.options.pictures_every);
+    if (!pictures && !s.options.video) return;
+    const cv::Mat overlay = DrawImageOverlay(frame.left, result, frame.camera, frame.T_world_camera,
+                                             frame.people);
+    const cv::Mat birds_eye = DrawBirdsEye(result, grid.Aggregate(result.time_s),
+                                           frame.T_world_camera, s.trails, frame.camera);
+    if (pictures) {
+        cv::imwrite(Numbered(s.Dir("images"), "overlay", index, ".png"), overlay);
+        cv::imwrite(Numbered(s.Dir("images"), "birds_eye", index, ".png"), birds_eye);
+    }
+    if (s.options.video) {
+        const cv::Mat both = SideBySide(overlay, birds_eye);
+        if (!s.video) s.video.emplace(s.Dir("video.mp4"), s.options.video_fps, both.size());
+        s.video->Write(both);
+    }
+}
+
+RunSummary RunRecorder::Finish(const CostGrid& grid) {
+    Impl& s = *impl_;
+    if (s.last_index >= 0) WriteGridLayers(s.Dir("grid"), s.last_index, s.last_time_s, grid);
+    s.video.reset();
+    RunSummary summary;
+    summary.num_frames = static_cast<int>(s.times.size());
+    summary.mean_hz = s.process_ms_sum > 0.0 ? 1000.0 * summary.num_frames / s.process_ms_sum : 0.0;
+    summary.timing = SummarizeTimes(s.times);
+    summary.out_dir = s.options.out_dir;
+    for (const auto& [id, counts] : s.class_counts) {
+        auto best = counts.begin();
+        for (auto it = counts.begin(); it != counts.end(); ++it)
+            if (it->second > best->second) best = it;
+        ++summary.tracks_by_class[best->first];
+    }
+    const std::string path = s.Dir("summary.json");
+    std::ofstream out(path);
+    if (!out) throw InputError(path + ": cannot write the run summary");
+    out << "{\n  \"num_frames\": " << summary.num_frames << ",\n  \"mean_hz\": " << summary.mean_hz
+        << ",\n  \"tracks_by_class\": {";
+    const char* sep = "";
+    for (const auto& [c, n] : summary.tracks_by_class) {
+        out << sep << "\"" << ToString(c) << "\": " << n;
+        sep = ", ";
+    }
+    out << "},\n  \"timing_median_ms\": {";
+    sep = "";
+    for (const TimingRow& r : summary.timing) {
+        out << sep << "\"" << r.module << "\": " << r.median_ms;
+        sep = ", ";
+    }
+    out << "}\n}\n";
+    return summary;
+}
+
+std::string FormatSummary(const RunSummary& s) {
+    std::string out = "frames: " + std::to_string(s.num_frames);
+    char rate[64];
+    std::snprintf(rate, sizeof rate, ", %.1f Hz (sequential, process time only)\n", s.mean_hz);
+    out += rate;
+    out += "tracks by class (most frequent class of each track id):";
+    for (const ObjectClass c : {ObjectClass::kStatic, ObjectClass::kDynamic, ObjectClass::kPerson,
+                                ObjectClass::kUncertain}) {
+        const auto it = s.tracks_by_class.find(c);
+        out += std::string(" ") + ToString(c) + " " +
+               std::to_string(it == s.tracks_by_class.end() ? 0 : it->second);
+    }
+    out += "\nper-module median times (paper Table I layout):\n" + FormatTimingTable(s.timing);
+    return out + "results in " + s.out_dir + "/\n";
+}
+
+}  // namespace dynobs

@@ -1,0 +1,51 @@
+#pragma once
+/// Everything `dynobs run` writes for a sequence: tracks.csv, cost-grid layers, classified clouds,
+/// pictures (image overlay and bird's-eye view), an optional MP4, and summary.json at the end.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dynobs/pipeline/pipeline.hpp"
+
+namespace dynobs {
+
+struct RecorderOptions {
+    std::string out_dir{"out/run"};
+    int grid_every{10};      ///< write the cost-grid layers every N frames (and the last frame)
+    int pictures_every{10};  ///< write the overlay and bird's-eye PNGs every N frames
+    int ply_every{0};        ///< write a classified PLY every N frames (0 = never)
+    bool video{false};       ///< also write video.mp4: overlay and bird's-eye side by side
+    double video_fps{20.0};  ///< frame rate of the video [Hz]
+};
+
+/// What a run found, for the summary printed at the end.
+struct RunSummary {
+    int num_frames{0};
+    double mean_hz{0.0};  ///< frames / summed Process() wall time
+    /// Distinct track ids by the class they had most often.
+    std::map<ObjectClass, int> tracks_by_class;
+    std::vector<TimingRow> timing;
+    std::string out_dir;
+};
+
+class RunRecorder {
+public:
+    /// Creates out_dir and its sub-folders; throws InputError when it cannot.
+    explicit RunRecorder(const RecorderOptions& options);
+    ~RunRecorder();
+    /// Records frame `index`; `process_ms` is the wall time of Pipeline::Process for it.
+    void Add(int index, const StereoFrame& frame, const FrameResult& result, const CostGrid& grid,
+             double process_ms);
+    /// Writes the last grid and summary.json; returns the summary.
+    RunSummary Finish(const CostGrid& grid);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// The human-readable summary: tracks by class, mean rate and the Table I timing layout.
+std::string FormatSummary(const RunSummary& summary);
+
+}  // namespace dynobs

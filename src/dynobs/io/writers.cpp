@@ -1,0 +1,250 @@
+#include "dynobs/io/writers.hpp"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <iomanip>
+#include <locale>
+#include <sstream>
+#include <stdexcept>
+
+#include "dynobs/io/errors.hpp"
+
+namespace dynobs {
+namespace {
+
+constexpr char kRawMagic[4] = {'D', 'G', 'R', 'D'};
+constexpr std::uint32_t kRawVersion = 1;
+constexpr size_t kRawHeaderBytes = 40;
+
+std::string CannotWrite(const std::string& path) {
+    return "cannot write '" + path + "': " + std::strerror(errno);
+}
+
+void WriteFile(const std::string& path, const std::string& bytes) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(CannotWrite(path));
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) throw InputError(CannotWrite(path));
+}
+
+std::string ReadFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError("cannot open '" + path + "': " + std::strerror(errno));
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    if (in.bad()) throw InputError("cannot read '" + path + "'");
+    return bytes.str();
+}
+
+/// Appends the bytes of an unsigned integer, least significant first, whatever the host order.
+template <typename U>
+void AppendLittleEndian(std::string& bytes, U value) {
+    for (size_t i = 0; i < sizeof(U); ++i)
+        bytes.push_back(static_cast<char>((value >> (8 * i)) & 0xFFu));
+}
+
+void AppendFloat(std::string& bytes, float v) {
+    std::uint32_t bits = 0;
+    std::memcpy(&bits, &v, sizeof(bits));
+    AppendLittleEndian(bytes, bits);
+}
+
+void AppendDouble(std::string& bytes, double v) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof(bits));
+    AppendLittleEndian(bytes, bits);
+}
+
+template <typename U>
+U ReadLittleEndian(const std::string& bytes, size_t offset) {
+    U value = 0;
+    for (size_t i = 0; i < sizeof(U); ++i)
+        value |= static_cast<U>(static_cast<unsigned char>(bytes[offset + i])) << (8 * i);
+    return value;
+}
+
+double ReadDouble(const std::string& bytes, size_t offset) {
+    const std::uint64_t bits = ReadLittleEndian<std::uint64_t>(bytes, offset);
+    double v = 0.0;
+    std::memcpy(&v, &bits, sizeof(v));
+    return v;
+}
+
+/// Shortest text that parses back to exactly v.
+std::string FormatDouble(double v) {
+    char buf[64];
+    const auto result = std::to_chars(buf, buf + sizeof(buf), v);
+    std::string text(buf, result.ptr);
+    if (std::isfinite(v) && text.find_first_of(".e") == std::string::npos) text += ".0";
+    return text;
+}
+
+void CheckLayer(const std::string& path, const GridLayer& layer) {
+    if (layer.width <= 0 || layer.height <= 0 ||
+        layer.cost.size() != static_cast<size_t>(layer.width) * static_cast<size_t>(layer.height))
+        throw std::invalid_argument(path + ": grid layer of " + std::to_string(layer.width) +
+                                    " x " + std::to_string(layer.height) + " cells has " +
+                                    std::to_string(layer.cost.size()) + " costs");
+}
+
+/// map_server reads occupancy p = (255 - pixel) / 255, so pixel = 255 - cost * 255 / 254 makes
+/// p = cost / 254: 0 free (white), 254 lethal (black).
+std::uint8_t CostToPixel(std::uint8_t cost) {
+    const int c = std::min<int>(cost, kLethalCost);
+    return static_cast<std::uint8_t>(255 - (c * 255 + kLethalCost / 2) / kLethalCost);
+}
+
+}  // namespace
+
+std::array<std::uint8_t, 3> ClassColour(ObjectClass c) {
+    switch (c) {
+        case ObjectClass::kStatic:
+            return {220, 40, 40};
+        case ObjectClass::kDynamic:
+            return {255, 200, 0};
+        case ObjectClass::kUncertain:
+            return {180, 180, 180};
+        case ObjectClass::kPerson:
+            return {30, 110, 255};
+    }
+    return kNoObjectColour;
+}
+
+TracksCsvWriter::TracksCsvWriter(const std::string& dir)
+    : path_((std::filesystem::path(dir) / "tracks.csv").string()), out_(path_, std::ios::trunc) {
+    if (!out_) throw InputError("cannot create '" + path_ + "': " + std::strerror(errno));
+    out_.imbue(std::locale::classic());  // '.' decimals whatever the global locale
+    out_ << kHeader << '\n' << std::fixed << std::setprecision(4);
+    out_.flush();
+    if (!out_) throw InputError(CannotWrite(path_));
+}
+
+void TracksCsvWriter::Write(int frame_index, const FrameResult& result) {
+    for (const TrackedObject& o : result.objects) {
+        const Cluster& c = o.cluster;
+        const bool moving = IsMoving(o.object_class);
+        const double x = moving ? o.filtered_position.x() : c.centroid.x();
+        const double y = moving ? o.filtered_position.y() : c.centroid.y();
+        out_ << frame_index << ',' << result.time_s << ',' << o.track_id << ','
+             << ToString(o.object_class) << ',' << x << ',' << y << ',' << c.centroid.z() << ','
+             << o.velocity.x() << ',' << o.velocity.y() << ',' << c.indices.size();
+        for (const Eigen::Vector3f* corner : {&c.min, &c.max})
+            for (int i = 0; i < 3; ++i) out_ << ',' << (*corner)[i];
+        out_ << '\n';
+    }
+    out_.flush();
+    if (!out_) throw InputError(CannotWrite(path_));
+}
+
+void WriteGridMap(const std::string& stem, const GridLayer& layer) {
+    const std::string pgm_path = stem + ".pgm";
+    CheckLayer(pgm_path, layer);
+    std::string pgm =
+        "P5\n" + std::to_string(layer.width) + " " + std::to_string(layer.height) + "\n255\n";
+    const size_t header = pgm.size();
+    pgm.resize(header + layer.cost.size());
+    const auto width = static_cast<size_t>(layer.width);
+    for (int row = 0; row < layer.height; ++row) {
+        // Image rows go down, world y goes up: image row 0 is cell row iy = height - 1.
+        const size_t iy = static_cast<size_t>(layer.height - 1 - row);
+        for (size_t ix = 0; ix < width; ++ix)
+            pgm[header + static_cast<size_t>(row) * width + ix] =
+                static_cast<char>(CostToPixel(layer.cost[iy * width + ix]));
+    }
+    WriteFile(pgm_path, pgm);
+    // origin: the world pose of the lower-left pixel, which is the corner of cell (0, 0).
+    const std::string yaml = "image: " + std::filesystem::path(pgm_path).filename().string() +
+                             "\nresolution: " + FormatDouble(layer.resolution_m) + "\norigin: [" +
+                             FormatDouble(layer.origin_x_m) + ", " +
+                             FormatDouble(layer.origin_y_m) +
+                             ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+    WriteFile(stem + ".yaml", yaml);
+}
+
+void WriteGridRaw(const std::string& path, const GridLayer& layer) {
+    CheckLayer(path, layer);
+    std::string bytes(kRawMagic, sizeof(kRawMagic));
+    AppendLittleEndian(bytes, kRawVersion);
+    AppendLittleEndian(bytes, static_cast<std::uint32_t>(layer.width));
+    AppendLittleEndian(bytes, static_cast<std::uint32_t>(layer.height));
+    AppendDouble(bytes, layer.resolution_m);
+    AppendDouble(bytes, layer.origin_x_m);
+    AppendDouble(bytes, layer.origin_y_m);
+    bytes.append(layer.cost.begin(), layer.cost.end());
+    WriteFile(path, bytes);
+}
+
+GridLayer ReadGridRaw(const std::string& path) {
+    const std::string bytes = ReadFile(path);
+    if (bytes.size() < kRawHeaderBytes || bytes.compare(0, 4, kRawMagic, 4) != 0)
+        throw InputError(path + ": not a raw grid layer (no \"DGRD\" header)");
+    if (ReadLittleEndian<std::uint32_t>(bytes, 4) != kRawVersion)
+        throw InputError(path + ": unsupported raw grid version " +
+                         std::to_string(ReadLittleEndian<std::uint32_t>(bytes, 4)));
+    const std::uint32_t width = ReadLittleEndian<std::uint32_t>(bytes, 8);
+    const std::uint32_t height = ReadLittleEndian<std::uint32_t>(bytes, 12);
+    const std::uint64_t cells = std::uint64_t{width} * height;
+    if (width == 0 || height == 0 || width > 1u << 20 || height > 1u << 20 ||
+        bytes.size() - kRawHeaderBytes != cells)
+        throw InputError(path + ": header says " + std::to_string(width) + " x " +
+                         std::to_string(height) + " cells but the file holds " +
+                         std::to_string(bytes.size() - kRawHeaderBytes) + " cost bytes");
+    GridLayer layer;
+    layer.width = static_cast<int>(width);
+    layer.height = static_cast<int>(height);
+    layer.resolution_m = ReadDouble(bytes, 16);
+    layer.origin_x_m = ReadDouble(bytes, 24);
+    layer.origin_y_m = ReadDouble(bytes, 32);
+    if (!(std::isfinite(layer.resolution_m) && layer.resolution_m > 0.0))
+        throw InputError(path + ": field 'resolution_m' must be a positive number of metres");
+    if (!std::isfinite(layer.origin_x_m) || !std::isfinite(layer.origin_y_m))
+        throw InputError(path + ": fields 'origin_x_m' and 'origin_y_m' must be finite");
+    layer.cost.assign(bytes.begin() + kRawHeaderBytes, bytes.end());
+    return layer;
+}
+
+void WritePly(const std::string& path, const Cloud& points,
+              const std::vector<std::array<std::uint8_t, 3>>& colours) {
+    if (!colours.empty() && colours.size() != points.size())
+        throw std::invalid_argument(path + ": " + std::to_string(colours.size()) + " colours for " +
+                                    std::to_string(points.size()) + " points");
+    std::string bytes =
+        "ply\nformat binary_little_endian 1.0\ncomment dynobs, world frame [m]\n"
+        "element vertex " +
+        std::to_string(points.size()) +
+        "\nproperty float x\nproperty float y\nproperty float z\n"
+        "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+        "end_header\n";
+    bytes.reserve(bytes.size() + 15 * points.size());
+    for (size_t i = 0; i < points.size(); ++i) {
+        for (int k = 0; k < 3; ++k) AppendFloat(bytes, points[i][k]);
+        const std::array<std::uint8_t, 3> rgb =
+            colours.empty() ? std::array<std::uint8_t, 3>{255, 255, 255} : colours[i];
+        for (const std::uint8_t channel : rgb) bytes.push_back(static_cast<char>(channel));
+    }
+    WriteFile(path, bytes);
+}
+
+void WriteClassifiedPly(const std::string& path, const FrameResult& result) {
+    if (result.point_labels.size() != result.filtered.size())
+        throw std::invalid_argument(path + ": " + std::to_string(result.point_labels.size()) +
+                                    " labels for " + std::to_string(result.filtered.size()) +
+                                    " filtered points");
+    std::vector<std::array<std::uint8_t, 3>> colours(result.filtered.size(), kNoObjectColour);
+    for (size_t i = 0; i < colours.size(); ++i) {
+        const int label = result.point_labels[i];
+        if (label < 0) continue;
+        if (static_cast<size_t>(label) >= result.objects.size())
+            throw std::invalid_argument(path + ": point label " + std::to_string(label) +
+                                        " but only " + std::to_string(result.objects.size()) +
+                                        " objects");
+        colours[i] = ClassColour(result.objects[static_cast<size_t>(label)].object_class);
+    }
+    WritePly(path, result.filtered, colours);
+}
+
+}  // namespace dynobs

@@ -1,0 +1,61 @@
+#pragma once
+/// Result writers: per-frame tracks as CSV, cost-grid layers as ROS map_server maps and as a raw
+/// layer format, and point clouds as PLY. Every writer throws InputError naming the file when it
+/// cannot be created or written.
+#include <array>
+#include <cstdint>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "dynobs/core/cost_grid.hpp"
+#include "dynobs/pipeline/pipeline.hpp"
+
+namespace dynobs {
+
+/// Colour of a point of an object of class c (the paper's figures: static red, dynamic yellow,
+/// people blue; uncertain light grey). One palette for the PLY writer and the visualisation.
+std::array<std::uint8_t, 3> ClassColour(ObjectClass c);
+/// Colour of a filtered point that belongs to no object.
+inline constexpr std::array<std::uint8_t, 3> kNoObjectColour{90, 90, 90};
+
+/// DIR/tracks.csv with one row per TrackedObject and frame; values in the world frame [m, m/s].
+class TracksCsvWriter {
+public:
+    /// The columns, in order (the first line of the file).
+    static constexpr const char* kHeader =
+        "frame,time,track_id,class,x,y,z,vx,vy,num_points,min_x,min_y,min_z,max_x,max_y,max_z";
+    /// Creates (or truncates) DIR/tracks.csv and writes the header; DIR must exist.
+    explicit TracksCsvWriter(const std::string& dir);
+    /// One row per object of `result`: x, y are the Kalman-filtered position for moving objects
+    /// (dynamic, person) and the centroid otherwise; z is the centroid height. Flushed per frame.
+    void Write(int frame_index, const FrameResult& result);
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+    std::ofstream out_;
+};
+
+/// ROS map_server map: stem.pgm (P5, image row 0 = the highest y, pixel = 255 - cost * 255 / 254
+/// so free is white and lethal black) and stem.yaml (image, resolution, origin, negate: 0,
+/// occupied_thresh: 0.65, free_thresh: 0.196). Costs above 254 are written as lethal.
+void WriteGridMap(const std::string& stem, const GridLayer& layer);
+
+/// Raw layer, little-endian: a 40-byte header, magic "DGRD", uint32 version (1), uint32 width,
+/// uint32 height, float64 resolution_m, float64 origin_x_m, float64 origin_y_m; then
+/// width * height uint8 costs, row-major with row 0 = iy 0 (the lowest y), as GridLayer::cost.
+void WriteGridRaw(const std::string& path, const GridLayer& layer);
+/// Reads a file of WriteGridRaw; throws InputError for a wrong magic, version or size.
+GridLayer ReadGridRaw(const std::string& path);
+
+/// Binary little-endian PLY of vertices (float x, y, z; uchar red, green, blue). `colours` has
+/// one entry per point, or is empty for white points (else std::invalid_argument).
+void WritePly(const std::string& path, const Cloud& points,
+              const std::vector<std::array<std::uint8_t, 3>>& colours);
+
+/// The filtered cloud of `result`, each point coloured by the class of its object (ClassColour),
+/// points of no object with kNoObjectColour.
+void WriteClassifiedPly(const std::string& path, const FrameResult& result);
+
+}  // namespace dynobs

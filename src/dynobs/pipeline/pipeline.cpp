@@ -1,0 +1,260 @@
+#include "dynobs/pipeline/pipeline.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <map>
+
+#include <opencv2/core/utility.hpp>
+
+#include "dynobs/core/point_cloud.hpp"
+
+namespace dynobs {
+
+namespace {
+
+/// "section.message" when `message` is not empty.
+std::string Prefixed(const char* section, const std::string& message) {
+    return message.empty() ? message : std::string(section) + "." + message;
+}
+
+/// The earliest and latest separation accepted for the voting frame, as fractions of delta: a
+/// shorter separation makes l_NN * dt drown in the stereo noise.
+constexpr double kMinDeltaFraction = 0.5;
+constexpr double kMaxDeltaFraction = 2.0;
+
+std::vector<Eigen::Vector3f> Centroids(const std::vector<Cluster>& clusters) {
+    std::vector<Eigen::Vector3f> c;
+    c.reserve(clusters.size());
+    for (const Cluster& cluster : clusters) c.push_back(cluster.centroid);
+    return c;
+}
+
+/// The x-y measurement of a cluster for the motion model: its centroid (Section III-G).
+Eigen::Vector2d GroundPosition(const Cluster& c) { return c.centroid.head<2>().cast<double>(); }
+
+/// Every stride-th depth-cropped camera point, in the world frame: the clearing rays.
+Cloud ClearingPoints(const Cloud& points_camera, const Eigen::Isometry3f& T_world_camera,
+                     double max_depth_m, int stride) {
+    Cloud out;
+    out.reserve(points_camera.size() / static_cast<size_t>(stride) + 1);
+    for (size_t i = 0; i < points_camera.size(); i += static_cast<size_t>(stride)) {
+        const Eigen::Vector3f& p = points_camera[i];
+        if (p.z() > 0.f && p.z() <= max_depth_m) out.push_back(T_world_camera * p);
+    }
+    return out;
+}
+
+}  // namespace
+
+std::string Validate(const PipelineConfig& c) {
+    for (const std::string& e : {Prefixed("stereo", Validate(c.stereo)),
+                                 Prefixed("filter", Validate(c.filter)),
+                                 Prefixed("clustering", Validate(c.clustering)),
+                                 Prefixed("boxes", Validate(c.boxes)),
+                                 Prefixed("tracking", Validate(c.tracking)),
+                                 Prefixed("classification", Validate(c.classification)),
+                                 Prefixed("motion", Validate(c.motion)),
+                                 Prefixed("cost_grid", Validate(c.cost_grid))}) {
+        if (!e.empty()) return e;
+    }
+    if (c.num_threads < 1 || c.num_threads > 64) return "num_threads must be in [1, 64]";
+    if (c.clearing_stride < 1) return "clearing_stride must be >= 1";
+    return {};
+}
+
+struct Pipeline::State {
+    PipelineConfig config;
+    std::unique_ptr<DisparitySource> disparity;
+    ClusterTracker tracker;
+    ClassHistory class_history;
+    MotionEstimator motion;
+    CostGrid cost_grid;
+    std::deque<ClassifierFrame> history;  ///< frames kept for voting, oldest first
+    std::map<int, ObjectClass> last_class;  ///< last class output per track id
+
+    explicit State(const PipelineConfig& c, std::unique_ptr<DisparitySource> source)
+        : config(c),
+          disparity(source ? std::move(source) : std::make_unique<SgbmDisparity>(c.stereo)),
+          tracker(c.tracking),
+          class_history(c.classification.tau_s, c.classification.min_consistent_decisions),
+          motion(c.motion),
+          cost_grid(c.cost_grid) {}
+
+    const ClassifierFrame* VotingFrame(double time_s) const;
+    void Remember(ClassifierFrame frame);
+    /// Keeps last_class bounded: only tracks of this frame and live motion filters.
+    void ForgetStaleClasses(const FrameResult& r);
+    void UpdateCostGrid(const FrameResult& r, const Eigen::Vector3f& sensor, const Cloud& clearing);
+};
+
+const ClassifierFrame* Pipeline::State::VotingFrame(double time_s) const {
+    const double delta = config.classification.delta_s;
+    const ClassifierFrame* best = nullptr;
+    double best_error = 0.0;
+    for (const ClassifierFrame& f : history) {
+        const double dt = time_s - f.time_s;
+        if (dt < kMinDeltaFraction * delta || dt > kMaxDeltaFraction * delta) continue;
+        const double error = std::abs(dt - delta);
+        if (best == nullptr || error < best_error) {
+            best = &f;
+            best_error = error;
+        }
+    }
+    return best;
+}
+
+void Pipeline::State::Remember(ClassifierFrame frame) {
+    const double horizon = kMaxDeltaFraction * config.classification.delta_s;
+    history.push_back(std::move(frame));
+    while (!history.empty() && history.back().time_s - history.front().time_s > horizon)
+        history.pop_front();
+}
+
+void Pipeline::State::ForgetStaleClasses(const FrameResult& r) {
+    std::map<int, ObjectClass> kept;
+    for (const TrackedObject& o : r.objects) kept[o.track_id] = o.object_class;
+    for (const MovingObject& m : motion.Objects()) {
+        const auto it = last_class.find(m.track_id);
+        if (it != last_class.end()) kept.emplace(m.track_id, it->second);
+    }
+    last_class = std::move(kept);
+}
+
+void Pipeline::State::UpdateCostGrid(const FrameResult& r, const Eigen::Vector3f& sensor,
+                                     const Cloud& clearing) {
+    Cloud static_points, uncertain_points;
+    std::vector<DynamicObstacle> dynamic;
+    for (size_t i = 0; i < r.filtered.size(); ++i) {
+        const int label = r.point_labels[i];
+        const ObjectClass c = label < 0 ? ObjectClass::kUncertain
+                                        : r.objects[static_cast<size_t>(label)].object_class;
+        if (c == ObjectClass::kStatic) static_points.push_back(r.filtered[i]);
+        if (c == ObjectClass::kUncertain) uncertain_points.push_back(r.filtered[i]);
+    }
+    for (const TrackedObject& o : r.objects) {
+        if (!IsMoving(o.object_class)) continue;
+        const Eigen::Vector3f extent = o.cluster.max - o.cluster.min;
+        dynamic.push_back({o.filtered_position, o.velocity,
+                           0.5 * static_cast<double>(std::max(extent.x(), extent.y()))});
+    }
+    for (const MovingObject& o : r.lost) dynamic.push_back({o.position, o.velocity, 0.0});
+    cost_grid.UpdateStatic(sensor, static_points, clearing);
+    cost_grid.SetDynamic(dynamic);
+    cost_grid.UpdateUncertain(r.time_s, uncertain_points);
+}
+
+Pipeline::Pipeline(const PipelineConfig& config, std::unique_ptr<DisparitySource> disparity)
+    : state_(std::make_unique<State>(config, std::move(disparity))) {
+    assert(Validate(config).empty());
+    // OpenCV's thread pool is process-wide; the pipeline sets it from its explicit config.
+    cv::setNumThreads(config.num_threads);
+}
+
+Pipeline::~Pipeline() = default;
+
+const CostGrid& Pipeline::cost_grid() const { return state_->cost_grid; }
+
+FrameResult Pipeline::Process(const StereoFrame& frame) {
+    State& s = *state_;
+    const PipelineConfig& cfg = s.config;
+    FrameResult r;
+    r.time_s = frame.time_s;
+    const Eigen::Isometry3f T_wc = frame.T_world_camera.cast<float>();
+    const PinholeCamera camera_d = s.disparity->CameraAt(frame.camera);
+
+    // Section III-A: disparity and reprojection.
+    Cloud points_camera;
+    {
+        ScopedTimer t(r.times, Module::kPointCloudGeneration);
+        points_camera = DisparityToCloud(s.disparity->Compute(frame.left, frame.right), camera_d);
+    }
+    // Section III-B: h^d and h^s.
+    Cloud clearing;
+    {
+        ScopedTimer t(r.times, Module::kFiltering);
+        FilteredClouds clouds = FilterCloud(points_camera, T_wc, cfg.filter);
+        r.dense = std::move(clouds.dense);
+        r.filtered = std::move(clouds.filtered);
+        clearing = ClearingPoints(points_camera, T_wc, cfg.filter.max_depth_m, cfg.clearing_stride);
+    }
+    // Section III-C: DBSCAN, refinement by people boxes, closest-centroid tracking.
+    std::vector<Cluster> clusters;
+    TrackAssignment tracks;
+    {
+        ScopedTimer t(r.times, Module::kClustering);
+        clusters = ClustersFromLabels(r.filtered, Dbscan(r.filtered, cfg.clustering));
+        if (!frame.people.empty()) {
+            const auto pixels = ProjectToImage(r.filtered, frame.camera, T_wc);
+            clusters = RefineClustersWithBoxes(r.filtered, clusters, frame.people, pixels, cfg.boxes);
+        }
+        tracks = s.tracker.Update(Centroids(clusters));
+    }
+    // Section III-D: voting against the dense cloud of about delta earlier.
+    ClassifierFrame current{frame.time_s, r.dense, r.filtered,
+                            std::vector<int>(r.filtered.size(), -1), camera_d, T_wc,
+                            cfg.filter.max_depth_m};
+    std::vector<ClusterVotes> votes(clusters.size());
+    {
+        ScopedTimer t(r.times, Module::kClassification);
+        if (const ClassifierFrame* previous = s.VotingFrame(frame.time_s))
+            votes = VoteClusters(current, clusters, tracks.track_ids, *previous,
+                                 cfg.classification);
+    }
+    // Section III-G: Kalman filters; a new track may continue a lost moving one.
+    {
+        ScopedTimer t(r.times, Module::kMotion);
+        std::vector<Measurement> measurements;
+        for (size_t k = 0; k < clusters.size(); ++k) {
+            const int id = tracks.track_ids[k];
+            const auto last = s.last_class.find(id);
+            const bool moving = last != s.last_class.end() && IsMoving(last->second);
+            measurements.push_back(
+                {id, GroundPosition(clusters[k]), tracks.is_new[k], moving});
+        }
+        for (const auto& [new_id, old_id] : s.motion.Update(frame.time_s, measurements)) {
+            s.tracker.Relabel(new_id, old_id);
+            s.class_history.Relabel(new_id, old_id);
+            std::replace(tracks.track_ids.begin(), tracks.track_ids.end(), new_id, old_id);
+        }
+    }
+    {
+        ScopedTimer t(r.times, Module::kClassification);
+        r.point_labels.assign(r.filtered.size(), -1);
+        for (size_t k = 0; k < clusters.size(); ++k) {
+            TrackedObject o;
+            o.track_id = tracks.track_ids[k];
+            o.votes = votes[k];
+            o.object_class = s.class_history.Update(o.track_id, frame.time_s, votes[k].frame_class);
+            for (const int i : clusters[k].indices) {
+                r.point_labels[static_cast<size_t>(i)] = static_cast<int>(k);
+                current.point_track_ids[static_cast<size_t>(i)] = o.track_id;
+            }
+            o.cluster = std::move(clusters[k]);
+            o.filtered_position = GroundPosition(o.cluster);
+            if (IsMoving(o.object_class)) {
+                if (const auto m = s.motion.Find(o.track_id)) {
+                    o.filtered_position = m->position;
+                    o.velocity = m->velocity;
+                }
+            }
+            s.last_class[o.track_id] = o.object_class;
+            r.objects.push_back(std::move(o));
+        }
+        for (const MovingObject& m : s.motion.Objects()) {
+            const auto last = s.last_class.find(m.track_id);
+            if (m.lost && last != s.last_class.end() && IsMoving(last->second)) r.lost.push_back(m);
+        }
+        s.class_history.Prune(frame.time_s);
+        s.ForgetStaleClasses(r);
+        s.Remember(std::move(current));
+    }
+    // Section III-H: the three cost layers.
+    {
+        ScopedTimer t(r.times, Module::kCostGrid);
+        s.UpdateCostGrid(r, T_wc.translation(), clearing);
+    }
+    return r;
+}
+
+}  // namespace dynobs

@@ -1,0 +1,69 @@
+#include "dynobs/pipeline/timing.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+
+namespace dynobs {
+
+const char* ToString(Module m) {
+    switch (m) {
+        case Module::kPointCloudGeneration: return "Point Cloud Generation";
+        case Module::kPeopleDetector: return "2D People Detector";
+        case Module::kFiltering: return "Point Cloud Filtering";
+        case Module::kClustering: return "Clustering and 3D Tracking";
+        case Module::kClassification: return "Classification as Dynamic or Static";
+        case Module::kMotion: return "Motion Estimation";
+        case Module::kCostGrid: return "2D Cost Grid";
+        case Module::kCount: break;
+    }
+    return "unknown";
+}
+
+double ModuleTimes::total_ms() const { return std::accumulate(ms.begin(), ms.end(), 0.0); }
+
+namespace {
+double Median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    const size_t mid = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
+    const double upper = v[mid];
+    if (v.size() % 2 == 1) return upper;
+    return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid)));
+}
+}  // namespace
+
+std::vector<TimingRow> SummarizeTimes(const std::vector<ModuleTimes>& frames) {
+    std::vector<TimingRow> rows;
+    double sum = 0.0;
+    for (int m = 0; m < static_cast<int>(Module::kCount); ++m) {
+        std::vector<double> values;
+        values.reserve(frames.size());
+        for (const ModuleTimes& f : frames) values.push_back(f.ms[static_cast<size_t>(m)]);
+        rows.push_back({ToString(static_cast<Module>(m)), Median(std::move(values)), 0.0});
+        sum += rows.back().median_ms;
+    }
+    for (TimingRow& r : rows) r.percent = sum > 0.0 ? 100.0 * r.median_ms / sum : 0.0;
+    return rows;
+}
+
+std::string FormatTimingTable(const std::vector<TimingRow>& rows) {
+    std::string out;
+    char line[128];
+    std::snprintf(line, sizeof line, "%-38s %12s %12s\n", "Module", "Timing [ms]", "Portion [%]");
+    out += line;
+    out += std::string(64, '-') + "\n";
+    double total = 0.0;
+    for (const TimingRow& r : rows) {
+        std::snprintf(line, sizeof line, "%-38s %12.2f %12.1f\n", r.module.c_str(), r.median_ms,
+                      r.percent);
+        out += line;
+        total += r.median_ms;
+    }
+    out += std::string(64, '-') + "\n";
+    std::snprintf(line, sizeof line, "%-38s %12.2f %12.1f\n", "Total (sum of medians)", total,
+                  total > 0.0 ? 100.0 : 0.0);
+    return out + line;
+}
+
+}  // namespace dynobs

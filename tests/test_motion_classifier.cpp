@@ -1,0 +1,414 @@
+#include "dynobs/core/motion_classifier.hpp"
+
+#include <functional>
+#include <limits>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "dynobs/core/point_grid.hpp"
+#include "test_utils.hpp"
+
+namespace dynobs {
+namespace {
+
+using test::Concat;
+
+/// 320 x 240 camera, horizontal half field of view atan(160 / 300) = 28 deg.
+PinholeCamera TestCamera() {
+    PinholeCamera c;
+    c.fx = c.fy = 300.0;
+    c.cx = 159.5;
+    c.cy = 119.5;
+    c.width = 320;
+    c.height = 240;
+    return c;
+}
+
+/// Camera 1 m above the origin looking along world +x, turned left by yaw_rad about z.
+Eigen::Isometry3f CameraPose(float yaw_rad) {
+    Eigen::Matrix3f R_world_optical;
+    R_world_optical << 0.f, 0.f, 1.f, -1.f, 0.f, 0.f, 0.f, -1.f, 0.f;
+    Eigen::Isometry3f T = Eigen::Isometry3f::Identity();
+    T.linear() = Eigen::AngleAxisf(yaw_rad, Eigen::Vector3f::UnitZ()) * R_world_optical;
+    T.translation() = Eigen::Vector3f(0.f, 0.f, 1.f);
+    return T;
+}
+
+/// Vertical grid of points at x, covering [y0, y1] x [z0, z1] (a wall, or the visible face of
+/// a box or person).
+Cloud Wall(float x, float y0, float y1, float z0, float z1, float spacing_m) {
+    Cloud points = test::MakeHorizontalPatch(y0, y1, z0, z1, x, spacing_m);
+    for (auto& p : points) p = Eigen::Vector3f(p.z(), p.x(), p.y());
+    return points;
+}
+
+Cloud Jitter(Cloud points, float sigma_m, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<float> g(0.f, sigma_m);
+    for (auto& p : points) p += Eigen::Vector3f(g(rng), g(rng), g(rng));
+    return points;
+}
+
+ClassifierFrame Frame(double time_s, Cloud dense, Cloud filtered, std::vector<int> ids) {
+    ClassifierFrame f;
+    f.time_s = time_s;
+    f.dense = std::move(dense);
+    f.filtered = std::move(filtered);
+    f.point_track_ids = std::move(ids);
+    if (f.point_track_ids.empty()) f.point_track_ids.assign(f.filtered.size(), -1);
+    f.camera = TestCamera();
+    f.T_world_camera = CameraPose(0.f);
+    return f;
+}
+
+/// Cluster of the points [begin, end) of `points` (all of them by default).
+Cluster Range(const Cloud& points, int begin = 0, int end = -1) {
+    std::vector<int> indices;
+    for (int i = begin; i < (end < 0 ? static_cast<int>(points.size()) : end); ++i)
+        indices.push_back(i);
+    return MakeCluster(points, indices);
+}
+
+/// Naive reference: dynamic votes by brute-force nearest neighbour distance d >= r.
+int NaiveDynamicVotes(const Cloud& current, const Cluster& cluster, const Cloud& dense, float r) {
+    int dynamic = 0;
+    for (const int i : cluster.indices) {
+        float best = std::numeric_limits<float>::infinity();
+        for (const auto& p : dense) best = std::min(best, (p - current[size_t(i)]).norm());
+        dynamic += best >= r;
+    }
+    return dynamic;
+}
+
+TEST(MotionClassifier, DefaultsAreThePaperValuesAndValid) {
+    const ClassifierConfig c;
+    EXPECT_DOUBLE_EQ(c.delta_s, 0.4);
+    EXPECT_DOUBLE_EQ(c.velocity_threshold_mps, 0.45);
+    EXPECT_EQ(c.min_dynamic_votes, 100);
+    EXPECT_DOUBLE_EQ(c.min_dynamic_fraction, 0.8);
+    EXPECT_DOUBLE_EQ(c.tau_s, 0.4);
+    EXPECT_EQ(c.min_votes, 5);
+    EXPECT_EQ(c.min_consistent_decisions, 3);
+    EXPECT_EQ(c.occlusion_samples, 6000);
+    EXPECT_DOUBLE_EQ(c.occlusion_radius_px, 3.0);
+    EXPECT_DOUBLE_EQ(c.occlusion_depth_margin_m, 0.15);
+    EXPECT_EQ(Validate(c), "");
+}
+
+TEST(MotionClassifier, ValidateRejectsEachBadFieldByName) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const std::vector<std::pair<std::string, std::function<void(ClassifierConfig&)>>> cases = {
+        {"delta_s", [](auto& c) { c.delta_s = 0.0; }},
+        {"delta_s", [&](auto& c) { c.delta_s = nan; }},
+        {"velocity_threshold_mps", [](auto& c) { c.velocity_threshold_mps = -0.1; }},
+        {"min_dynamic_votes", [](auto& c) { c.min_dynamic_votes = 0; }},
+        {"min_dynamic_fraction", [](auto& c) { c.min_dynamic_fraction = 0.0; }},
+        {"min_dynamic_fraction", [](auto& c) { c.min_dynamic_fraction = 1.01; }},
+        {"tau_s", [](auto& c) { c.tau_s = -0.1; }},
+        {"min_votes", [](auto& c) { c.min_votes = 0; }},
+        {"min_consistent_decisions", [](auto& c) { c.min_consistent_decisions = 0; }},
+        {"occlusion_samples", [](auto& c) { c.occlusion_samples = -1; }},
+        {"occlusion_radius_px", [](auto& c) { c.occlusion_radius_px = 0.0; }},
+        {"occlusion_depth_margin_m", [](auto& c) { c.occlusion_depth_margin_m = -0.01; }},
+    };
+    for (const auto& [field, mutate] : cases) {
+        ClassifierConfig c;
+        mutate(c);
+        EXPECT_NE(Validate(c).find(field), std::string::npos) << field << ": " << Validate(c);
+    }
+    ClassifierConfig edge;  // the inclusive ends of each range are valid
+    edge.min_dynamic_fraction = 1.0;
+    edge.tau_s = 0.0;
+    edge.occlusion_samples = 0;
+    edge.occlusion_depth_margin_m = 0.0;
+    EXPECT_EQ(Validate(edge), "");
+}
+
+TEST(MotionClassifier, AbsoluteOrRelativeDynamicVotesMakeAClusterDynamic) {
+    const ClassifierConfig c;
+    auto decide = [&](int s, int d) { return DecideClass({s, d, 7, 7, {}}, c); };
+    EXPECT_EQ(decide(2, 2), ObjectClass::kUncertain);  // 4 votes < min_votes
+    EXPECT_EQ(decide(5, 0), ObjectClass::kStatic);
+    EXPECT_EQ(decide(1000, 100), ObjectClass::kDynamic);  // l_dyn^abs
+    EXPECT_EQ(decide(1000, 99), ObjectClass::kStatic);
+    EXPECT_EQ(decide(2, 8), ObjectClass::kDynamic);  // l_dyn^rel: 0.8 exactly
+    EXPECT_EQ(decide(3, 8), ObjectClass::kStatic);
+}
+
+TEST(MotionClassifier, StaticWallSeenTwiceVotesStatic) {
+    const Cloud wall = Wall(3.f, -1.f, 1.f, 0.2f, 1.8f, 0.03f);
+    const auto previous = Frame(0.0, Jitter(wall, 0.01f, 1), Jitter(wall, 0.01f, 2), {});
+    const auto current = Frame(0.4, Jitter(wall, 0.01f, 3), Jitter(wall, 0.01f, 4), {});
+    const auto votes = VoteClusters(current, {Range(current.filtered)}, {0}, previous, {});
+    ASSERT_EQ(votes.size(), 1u);
+    EXPECT_EQ(votes[0].num_static, static_cast<int>(wall.size()));
+    EXPECT_EQ(votes[0].num_dynamic + votes[0].num_outside_fov + votes[0].num_occluded, 0);
+    EXPECT_EQ(votes[0].frame_class, ObjectClass::kStatic);
+}
+
+TEST(MotionClassifier, BoxMovedSidewaysVotesDynamicAtItsLeadingEdge) {
+    // A 1 m wide face moved 0.5 m in 0.4 s, in front of a background wall.
+    const Cloud background = Wall(5.f, -2.f, 2.f, 0.f, 2.f, 0.05f);
+    const Cloud before = Wall(3.f, -0.5f, 0.5f, 0.2f, 1.8f, 0.03f);
+    Cloud after = before;
+    for (auto& p : after) p.y() += 0.5f;
+    const auto previous = Frame(0.0, Concat(before, background), before, {});
+    const auto current = Frame(0.4, Concat(after, background), after, {});
+    const Cluster box = Range(after);
+    const auto votes = VoteClusters(current, {box}, {0}, previous, {});
+    const int expected = NaiveDynamicVotes(after, box, previous.dense, 0.45f * 0.4f);
+    EXPECT_GT(expected, 300);
+    EXPECT_EQ(votes[0].num_dynamic, expected);
+    EXPECT_EQ(votes[0].num_static, static_cast<int>(after.size()) - expected);
+    EXPECT_LT(votes[0].num_dynamic, 0.8 * static_cast<int>(after.size()));  // by l_dyn^abs
+    EXPECT_EQ(votes[0].frame_class, ObjectClass::kDynamic);
+}
+
+TEST(MotionClassifier, SmallBoxIsDynamicOnlyWithALowerAbsoluteThreshold) {
+    const Cloud before = Wall(3.f, -0.2f, 0.2f, 0.8f, 1.2f, 0.02f);
+    Cloud after = before;
+    for (auto& p : after) p.y() += 0.25f;  // leading 0.07 m are >= 0.18 m from the old face
+    const auto previous = Frame(0.0, before, before, {});
+    const auto current = Frame(0.4, after, after, {});
+    ClassifierConfig config;
+    const auto votes = VoteClusters(current, {Range(after)}, {0}, previous, config);
+    EXPECT_EQ(votes[0].num_dynamic, 4 * 21);
+    EXPECT_EQ(votes[0].frame_class, ObjectClass::kStatic);
+    config.min_dynamic_votes = 80;
+    EXPECT_EQ(VoteClusters(current, {Range(after)}, {0}, previous, config)[0].frame_class,
+              ObjectClass::kDynamic);
+}
+
+TEST(MotionClassifier, RadiusUsesTheActualTimeBetweenTheFrames) {
+    const Cloud before = Wall(3.f, -0.2f, 0.2f, 0.8f, 1.2f, 0.02f);
+    Cloud after = before;
+    for (auto& p : after) p.y() += 0.25f;
+    const auto previous = Frame(0.0, before, before, {});
+    const auto late = Frame(0.8, after, after, {});  // 0.25 m in 0.8 s is below l_NN
+    const auto votes = VoteClusters(late, {Range(after)}, {0}, previous, {});
+    EXPECT_EQ(votes[0].num_dynamic, 0);
+    EXPECT_EQ(votes[0].num_static, static_cast<int>(after.size()));
+}
+
+TEST(MotionClassifier, PointsOutsideThePreviousFieldOfViewDoNotVote) {
+    // Seen by the previous camera at yaw 0, the wall is inside the image for -1.6 < y <= 1.6.
+    const Cloud wall = Wall(3.f, -3.f, 3.f, 0.5f, 1.5f, 0.07f);
+    auto previous = Frame(0.0, wall, wall, {});
+    const auto current = Frame(0.4, wall, wall, {});
+    int outside = 0;
+    for (const auto& p : wall) outside += p.y() > 1.6f || p.y() <= -1.6f;
+    ASSERT_GT(outside, 0);
+    auto votes = VoteClusters(current, {Range(wall)}, {0}, previous, {});
+    EXPECT_EQ(votes[0].num_outside_fov, outside);
+    EXPECT_EQ(votes[0].num_static, static_cast<int>(wall.size()) - outside);
+    // The previous camera looked 90 deg to the left: nothing of the wall was in view.
+    previous.T_world_camera = CameraPose(static_cast<float>(EIGEN_PI / 2));
+    votes = VoteClusters(current, {Range(wall)}, {0}, previous, {});
+    EXPECT_EQ(votes[0].num_outside_fov, static_cast<int>(wall.size()));
+    EXPECT_EQ(votes[0].frame_class, ObjectClass::kUncertain);
+}
+
+TEST(MotionClassifier, PointsBeyondThePreviousMaxDepthDoNotVote) {
+    const Cloud far_wall = Wall(6.f, -1.f, 1.f, 0.5f, 1.5f, 0.05f);
+    auto previous = Frame(0.0, far_wall, far_wall, {});
+    const auto current = Frame(0.4, far_wall, far_wall, {});
+    EXPECT_EQ(VoteClusters(current, {Range(far_wall)}, {0}, previous, {})[0].num_outside_fov,
+              static_cast<int>(far_wall.size()));  // max_depth_m 5 < 6
+    previous.max_depth_m = 7.0;
+    const auto votes = VoteClusters(current, {Range(far_wall)}, {0}, previous, {});
+    EXPECT_EQ(votes[0].num_outside_fov, 0);
+    EXPECT_EQ(votes[0].num_static, static_cast<int>(far_wall.size()));
+}
+
+/// Previous frame: a pillar (track 7) at x = 2 hides the area behind it, and the background at
+/// x = 6 is seen beside it (|y| > 1.5). Current frame: the pillar, and a person (track 3) at
+/// x = 4 right behind it.
+struct PillarScene {
+    Cloud pillar = Wall(2.f, -0.5f, 0.5f, 0.3f, 1.7f, 0.01f);
+    Cloud person = Wall(4.f, -0.3f, 0.3f, 0.3f, 1.7f, 0.02f);
+    Cloud background = Concat(Wall(6.f, -3.f, -1.55f, 0.f, 2.f, 0.05f),
+                              Wall(6.f, 1.55f, 3.f, 0.f, 2.f, 0.05f));
+    ClassifierFrame previous = Frame(0.0, Concat(pillar, background), pillar,
+                                     std::vector<int>(pillar.size(), 7));
+    ClassifierFrame current = Frame(0.4, Concat(Concat(pillar, person), background),
+                                    Concat(pillar, person), {});
+    std::vector<Cluster> clusters = {Range(current.filtered, 0, int(pillar.size())),
+                                     Range(current.filtered, int(pillar.size()))};
+};
+
+TEST(MotionClassifier, ClusterEmergingFromBehindAnotherTrackIsExcluded) {
+    PillarScene s;
+    ClassifierConfig config;
+    config.occlusion_samples = 1 << 30;  // the whole dense cloud as depth map
+    auto votes = VoteClusters(s.current, s.clusters, {7, 3}, s.previous, config);
+    EXPECT_EQ(votes[0].num_static, static_cast<int>(s.pillar.size()));
+    EXPECT_EQ(votes[0].num_occluded, 0);
+    EXPECT_EQ(votes[1].num_occluded, static_cast<int>(s.person.size()));
+    EXPECT_EQ(votes[1].frame_class, ObjectClass::kUncertain);
+    // The paper's sample of 6000 points still excludes nearly all of it.
+    votes = VoteClusters(s.current, s.clusters, {7, 3}, s.previous, {});
+    EXPECT_GT(votes[1].num_occluded, 0.9 * static_cast<double>(s.person.size()));
+    // Without the occlusion test the unseen person would vote dynamic.
+    config.occlusion_samples = 0;
+    votes = VoteClusters(s.current, s.clusters, {7, 3}, s.previous, config);
+    EXPECT_EQ(votes[1].num_dynamic, static_cast<int>(s.person.size()));
+}
+
+TEST(MotionClassifier, OccluderWithoutTrackCountsAsAnotherObject) {
+    PillarScene s;
+    s.previous.point_track_ids.assign(s.pillar.size(), -1);
+    ClassifierConfig config;
+    config.occlusion_samples = 1 << 30;
+    const auto votes = VoteClusters(s.current, s.clusters, {-1, 3}, s.previous, config);
+    EXPECT_EQ(votes[1].num_occluded, static_cast<int>(s.person.size()));
+}
+
+TEST(MotionClassifier, PersonWalkingAwayIsNotExcludedBySelfOcclusion) {
+    // Track 3 walks straight away from the camera: 0.5 m in 0.4 s, its old points in front.
+    const Cloud before = Wall(3.f, -0.25f, 0.25f, 0.2f, 1.8f, 0.02f);
+    Cloud after = before;
+    for (auto& p : after) p.x() += 0.5f;
+    auto previous = Frame(0.0, before, before, std::vector<int>(before.size(), 3));
+    const auto current = Frame(0.4, after, after, {});
+    ClassifierConfig config;
+    config.occlusion_samples = 1 << 30;
+    auto votes = VoteClusters(current, {Range(after)}, {3}, previous, config);
+    EXPECT_EQ(votes[0].num_occluded, 0);
+    EXPECT_EQ(votes[0].num_dynamic, static_cast<int>(after.size()));
+    EXPECT_EQ(votes[0].frame_class, ObjectClass::kDynamic);
+    // Had those front points belonged to another track, they would have hidden the person.
+    previous.point_track_ids.assign(before.size(), 9);
+    votes = VoteClusters(current, {Range(after)}, {3}, previous, config);
+    EXPECT_EQ(votes[0].num_occluded, static_cast<int>(after.size()));
+}
+
+/// Random blobs in front of the camera, moved by a random shift between the frames.
+std::pair<ClassifierFrame, ClassifierFrame> RandomScene(unsigned seed, std::vector<Cluster>* out) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(-1.f, 1.f);
+    Cloud before, after;
+    std::vector<int> ids;
+    for (int k = 0; k < 6; ++k) {  // all inside the field of view and l_d
+        const Eigen::Vector3f c(3.5f + 0.5f * u(rng), 0.5f * u(rng), 1.f + 0.3f * u(rng));
+        const Eigen::Vector3f shift(0.3f * u(rng), 0.3f * u(rng), 0.f);
+        const Cloud b = test::MakeBlob(c, 300, 0.15f, seed * 10 + unsigned(k));
+        const Cloud a = Jitter(b, 0.02f, seed * 20 + unsigned(k));
+        out->push_back(Range(Concat(after, a), int(after.size())));
+        before = Concat(before, b);
+        for (const auto& p : a) after.push_back(p + shift);
+        ids.insert(ids.end(), b.size(), k);
+    }
+    return {Frame(0.0, before, before, ids), Frame(0.4, after, after, {})};
+}
+
+TEST(MotionClassifier, VotesMatchNaiveNearestNeighbourReference) {
+    ClassifierConfig config;
+    config.occlusion_samples = 0;
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+        std::vector<Cluster> clusters;
+        const auto [previous, current] = RandomScene(seed, &clusters);
+        const std::vector<int> ids = {0, 1, 2, 3, 4, 5};
+        const auto votes = VoteClusters(current, clusters, ids, previous, config);
+        const PointGrid coarse(previous.dense, 0.5f);  // prebuilt, any cell size
+        const auto again = VoteClusters(current, clusters, ids, previous, coarse, config);
+        for (size_t k = 0; k < clusters.size(); ++k) {
+            const int naive = NaiveDynamicVotes(current.filtered, clusters[k], previous.dense,
+                                                0.18f);
+            EXPECT_EQ(votes[k].num_dynamic, naive) << "seed " << seed << " cluster " << k;
+            EXPECT_EQ(votes[k].num_static + votes[k].num_dynamic,
+                      static_cast<int>(clusters[k].indices.size()));
+            EXPECT_EQ(again[k].num_dynamic, votes[k].num_dynamic);
+            EXPECT_EQ(again[k].num_static, votes[k].num_static);
+        }
+    }
+}
+
+TEST(MotionClassifier, SameInputsGiveTheSameVotes) {
+    std::vector<Cluster> clusters;
+    const auto [previous, current] = RandomScene(5, &clusters);
+    const std::vector<int> ids = {0, 1, 9, 3, 9, 5};
+    const auto a = VoteClusters(current, clusters, ids, previous, {});
+    const ClassifierFrame previous_copy = previous;
+    const auto b = VoteClusters(current, clusters, ids, previous_copy, {});
+    int occluded = 0;
+    for (size_t k = 0; k < a.size(); ++k) {
+        EXPECT_EQ(a[k].num_static, b[k].num_static);
+        EXPECT_EQ(a[k].num_dynamic, b[k].num_dynamic);
+        EXPECT_EQ(a[k].num_occluded, b[k].num_occluded);
+        EXPECT_EQ(a[k].num_outside_fov, b[k].num_outside_fov);
+        occluded += a[k].num_occluded;
+    }
+    EXPECT_GT(occluded, 0);  // the occlusion sample is exercised
+}
+
+TEST(MotionClassifier, FramesThatCannotBeComparedGiveNoVotes) {
+    const Cloud wall = Wall(3.f, -1.f, 1.f, 0.5f, 1.5f, 0.05f);
+    const auto previous = Frame(0.4, wall, wall, {});
+    const auto same_time = Frame(0.4, wall, wall, {});
+    auto votes = VoteClusters(same_time, {Range(wall)}, {0}, previous, {});
+    EXPECT_EQ(votes[0].num_static + votes[0].num_dynamic + votes[0].num_outside_fov, 0);
+    EXPECT_EQ(votes[0].frame_class, ObjectClass::kUncertain);
+    const auto empty = Frame(0.0, {}, {}, {});
+    votes = VoteClusters(Frame(0.4, wall, wall, {}), {Range(wall)}, {0}, empty, {});
+    EXPECT_EQ(votes[0].num_dynamic, 0);
+    EXPECT_EQ(votes[0].frame_class, ObjectClass::kUncertain);
+}
+
+TEST(ClassHistory, ConsistentDecisionsGiveThatClassAndUncertainAddsNone) {
+    ClassHistory h(0.4);
+    EXPECT_EQ(h.Update(1, 0.0, ObjectClass::kUncertain), ObjectClass::kUncertain);
+    EXPECT_EQ(h.Update(1, 0.1, ObjectClass::kDynamic), ObjectClass::kDynamic);
+    EXPECT_EQ(h.Update(1, 0.2, ObjectClass::kDynamic), ObjectClass::kDynamic);
+    EXPECT_EQ(h.Update(1, 0.3, ObjectClass::kUncertain), ObjectClass::kDynamic);
+    EXPECT_EQ(h.Update(2, 0.3, ObjectClass::kStatic), ObjectClass::kStatic);  // per track
+}
+
+TEST(ClassHistory, InconsistentDecisionsWithinTauAreUncertainUntilTheyExpire) {
+    ClassHistory h(0.5);
+    EXPECT_EQ(h.Update(1, 0.0, ObjectClass::kStatic), ObjectClass::kStatic);
+    EXPECT_EQ(h.Update(1, 0.25, ObjectClass::kDynamic), ObjectClass::kUncertain);
+    EXPECT_EQ(h.Update(1, 0.5, ObjectClass::kDynamic), ObjectClass::kUncertain);  // 0.0 kept
+    EXPECT_EQ(h.Update(1, 0.75, ObjectClass::kDynamic), ObjectClass::kDynamic);
+}
+
+TEST(ClassHistory, TooFewAgreeingDecisionsAreUncertain) {
+    ClassHistory h(0.4, 3);
+    EXPECT_EQ(h.Update(1, 0.00, ObjectClass::kDynamic), ObjectClass::kUncertain);
+    EXPECT_EQ(h.Update(1, 0.05, ObjectClass::kDynamic), ObjectClass::kUncertain);
+    EXPECT_EQ(h.Update(1, 0.10, ObjectClass::kDynamic), ObjectClass::kDynamic);
+    EXPECT_EQ(h.Update(1, 0.60, ObjectClass::kUncertain), ObjectClass::kUncertain);  // expired
+}
+
+TEST(ClassHistory, DecisionsExpireAfterTau) {
+    ClassHistory h(0.5);
+    h.Update(1, 0.0, ObjectClass::kStatic);
+    EXPECT_EQ(h.Update(1, 0.5, ObjectClass::kUncertain), ObjectClass::kStatic);
+    EXPECT_EQ(h.Update(1, 0.75, ObjectClass::kUncertain), ObjectClass::kUncertain);
+    EXPECT_EQ(h.Update(1, 0.75, ObjectClass::kUncertain), ObjectClass::kUncertain);
+}
+
+TEST(ClassHistory, RelabelMovesAndMergesTheHistory) {
+    ClassHistory h(0.5);
+    h.Update(5, 0.0, ObjectClass::kDynamic);
+    h.Relabel(5, 2);
+    EXPECT_EQ(h.Update(5, 0.25, ObjectClass::kUncertain), ObjectClass::kUncertain);
+    EXPECT_EQ(h.Update(2, 0.25, ObjectClass::kUncertain), ObjectClass::kDynamic);
+    h.Update(8, 0.25, ObjectClass::kStatic);
+    h.Relabel(8, 2);  // the merged history disagrees
+    EXPECT_EQ(h.Update(2, 0.5, ObjectClass::kUncertain), ObjectClass::kUncertain);
+    EXPECT_EQ(h.Update(2, 0.75, ObjectClass::kUncertain), ObjectClass::kStatic);  // 0.0 expired
+}
+
+TEST(ClassHistory, PruneForgetsStaleTracksOnly) {
+    ClassHistory h(0.5);
+    h.Update(1, 0.0, ObjectClass::kStatic);
+    h.Update(2, 1.0, ObjectClass::kDynamic);
+    h.Prune(1.0);
+    // Track 1 is gone: a decision at its old time no longer counts.
+    EXPECT_EQ(h.Update(1, 0.0, ObjectClass::kUncertain), ObjectClass::kUncertain);
+    EXPECT_EQ(h.Update(2, 1.0, ObjectClass::kUncertain), ObjectClass::kDynamic);
+}
+
+}  // namespace
+}  // namespace dynobs

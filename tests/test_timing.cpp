@@ -1,0 +1,62 @@
+#include "dynobs/pipeline/timing.hpp"
+
+#include <thread>
+
+#include <gtest/gtest.h>
+
+namespace dynobs {
+namespace {
+
+TEST(Timing, SummaryGivesMedianPerModuleAndShares) {
+    std::vector<ModuleTimes> frames(3);
+    frames[0].ms[0] = 1.0;
+    frames[1].ms[0] = 9.0;
+    frames[2].ms[0] = 3.0;
+    for (auto& f : frames) f.ms[2] = 1.0;
+    const auto rows = SummarizeTimes(frames);
+    ASSERT_EQ(rows.size(), static_cast<size_t>(Module::kCount));
+    EXPECT_DOUBLE_EQ(rows[0].median_ms, 3.0);
+    EXPECT_DOUBLE_EQ(rows[2].median_ms, 1.0);
+    EXPECT_DOUBLE_EQ(rows[0].percent, 75.0);
+    EXPECT_DOUBLE_EQ(rows[2].percent, 25.0);
+    EXPECT_EQ(rows[0].module, "Point Cloud Generation");
+}
+
+TEST(Timing, MedianOfEvenCountIsMeanOfMiddlePair) {
+    std::vector<ModuleTimes> frames(4);
+    const double values[] = {4.0, 1.0, 3.0, 2.0};
+    for (int i = 0; i < 4; ++i) frames[static_cast<size_t>(i)].ms[1] = values[i];
+    EXPECT_DOUBLE_EQ(SummarizeTimes(frames)[1].median_ms, 2.5);
+}
+
+TEST(Timing, EmptyInputGivesZeroRows) {
+    for (const auto& row : SummarizeTimes({})) {
+        EXPECT_EQ(row.median_ms, 0.0);
+        EXPECT_EQ(row.percent, 0.0);
+    }
+}
+
+TEST(Timing, ScopedTimerAccumulatesElapsedTime) {
+    ModuleTimes t;
+    {
+        ScopedTimer timer(t, Module::kFiltering);
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    EXPECT_GE(t.ms[static_cast<int>(Module::kFiltering)], 1.5);
+    EXPECT_DOUBLE_EQ(t.total_ms(), t.ms[static_cast<int>(Module::kFiltering)]);
+}
+
+TEST(Timing, TableListsEveryModuleAndTheTotal) {
+    std::vector<ModuleTimes> frames(1);
+    frames[0].ms[0] = 3.0;
+    frames[0].ms[1] = 1.0;
+    const std::string table = FormatTimingTable(SummarizeTimes(frames));
+    EXPECT_NE(table.find("Point Cloud Generation"), std::string::npos);
+    EXPECT_NE(table.find("2D People Detector"), std::string::npos);
+    EXPECT_NE(table.find("75.0"), std::string::npos);
+    EXPECT_NE(table.find("Total (sum of medians)"), std::string::npos);
+    EXPECT_NE(table.find("4.00"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace dynobs

@@ -144,7 +144,7 @@ PipelineConfig ModifiedConfig() {
     PipelineConfig c;
     c.stereo = {1, 96, 7, 15, 50, 1, false, false, 6000.5, 0.1 + 0.2, 12.75};
     c.filter = {4.25, 0.1 + 0.05, 2.2, 0.04, 12, 0.35};
-    c.clustering = {0.17, 7};
+    c.clustering = {0.17, 7, 25};
     c.boxes = {0.55, 12, 8};
     c.tracking = {0.75};
     c.classification = {0.3, 0.5, 80, 0.7, 0.6, 4, 2, 5000, 2.5, 0.2};

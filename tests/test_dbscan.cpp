@@ -81,6 +81,7 @@ TEST(Dbscan, DefaultsAreProjectValuesAndValid) {
     const DbscanConfig config;
     EXPECT_EQ(config.eps_m, 0.15);  // three voxels of l_l = 0.05 m
     EXPECT_EQ(config.min_points, 10);
+    EXPECT_EQ(config.min_cluster_points, 20);
     EXPECT_EQ(Validate(config), "");
 }
 
@@ -94,6 +95,10 @@ TEST(Dbscan, ValidateRejectsEachBadFieldByName) {
     DbscanConfig config;
     config.min_points = 0;
     EXPECT_NE(Validate(config).find("min_points"), std::string::npos);
+    config = DbscanConfig{};
+    config.min_cluster_points = 0;
+    EXPECT_NE(Validate(config).find("min_cluster_points"), std::string::npos);
+    config.min_cluster_points = 1;
     config.min_points = 1;
     EXPECT_EQ(Validate(config), "");
 }

@@ -145,5 +145,24 @@ TEST(Tracker, MatchesNaiveGreedyOnRandomFrames) {
     }
 }
 
+TEST(ClusterTracker, PredictionDecidesTheAssociationOfAFastTrack) {
+    ClusterTracker tracker(TrackerConfig{});
+    ASSERT_EQ(tracker.Update({Eigen::Vector3f(0.f, 0.f, 1.f)}).track_ids, (std::vector<int>{0}));
+    // The mover is now at x = 0.55 and a new cluster appeared at 0.05, where the mover was:
+    // by the last centroid the newcomer would take id 0, by the prediction the mover keeps it.
+    tracker.SetPrediction(0, Eigen::Vector2f(0.6f, 0.f));
+    const auto second =
+        tracker.Update({Eigen::Vector3f(0.05f, 0.f, 1.f), Eigen::Vector3f(0.55f, 0.f, 1.f)});
+    EXPECT_EQ(second.track_ids, (std::vector<int>{1, 0}));
+    EXPECT_EQ(second.is_new, (std::vector<bool>{true, false}));
+}
+
+TEST(ClusterTracker, PredictionForAnUnknownTrackIsIgnored) {
+    ClusterTracker tracker(TrackerConfig{});
+    tracker.Update({Eigen::Vector3f(0.f, 0.f, 1.f)});
+    tracker.SetPrediction(7, Eigen::Vector2f(5.f, 5.f));
+    EXPECT_EQ(tracker.Update({Eigen::Vector3f(0.1f, 0.f, 1.f)}).track_ids, (std::vector<int>{0}));
+}
+
 }  // namespace
 }  // namespace dynobs

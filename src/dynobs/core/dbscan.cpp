@@ -43,6 +43,7 @@ std::string Validate(const DbscanConfig& config) {
     if (!std::isfinite(config.eps_m) || config.eps_m <= 0.0)
         return "eps_m must be positive and finite";
     if (config.min_points < 1) return "min_points must be >= 1";
+    if (config.min_cluster_points < 1) return "min_cluster_points must be >= 1";
     return "";
 }
 

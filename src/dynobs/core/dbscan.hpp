@@ -13,6 +13,9 @@ struct DbscanConfig {
     double eps_m{0.15};
     /// Points within eps (the point itself included) that make a core point.
     int min_points{10};
+    /// Clusters with fewer points are dropped to noise before tracking: fragments (a foot, a
+    /// stereo streak) that would each become an object of their own.
+    int min_cluster_points{20};
 };
 
 /// Empty string if valid, else a message naming the bad field.

@@ -68,6 +68,13 @@ TrackAssignment ClusterTracker::Update(const std::vector<Eigen::Vector3f>& centr
     return out;
 }
 
+void ClusterTracker::SetPrediction(int track_id, const Eigen::Vector2f& predicted_xy) {
+    const auto it = std::find(previous_ids_.begin(), previous_ids_.end(), track_id);
+    if (it != previous_ids_.end())
+        previous_centroids_[static_cast<size_t>(it - previous_ids_.begin())].head<2>() =
+            predicted_xy;
+}
+
 void ClusterTracker::Relabel(int from_id, int to_id) {
     if (from_id == to_id) return;
     assert(to_id >= 0);

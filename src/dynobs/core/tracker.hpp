@@ -32,6 +32,9 @@ public:
     /// Gives the current cluster of track `from_id` the id `to_id` (re-association of a new
     /// track with a lost one by the motion model); later frames continue `to_id`.
     void Relabel(int from_id, int to_id);
+    /// Moves the x-y of the stored previous centroid of track `track_id` (if present) to where its
+    /// motion model expects it now, so a moving track is associated by its predicted position.
+    void SetPrediction(int track_id, const Eigen::Vector2f& predicted_xy);
     /// The ids of the last Update (after Relabel).
     const std::vector<int>& current_ids() const { return previous_ids_; }
 

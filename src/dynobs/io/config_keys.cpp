@@ -66,6 +66,8 @@ std::vector<ConfigKey> BuildKeys() {
         DYNOBS_KEY(clustering, eps_m, "m", "DBSCAN neighbourhood radius"),
         DYNOBS_KEY(clustering, min_points, "points",
                    "DBSCAN points within eps (itself included) of a core point"),
+        DYNOBS_KEY(clustering, min_cluster_points, "points",
+                   "smaller clusters are dropped to noise before tracking"),
         // Sections III-C1 and III-E: people boxes.
         DYNOBS_KEY(boxes, min_inside_fraction, "0..1",
                    "a cluster less inside its box than this is split into in-box part and rest"),

@@ -83,6 +83,8 @@ struct Pipeline::State {
 
     const ClassifierFrame* VotingFrame(double time_s) const;
     void Remember(ClassifierFrame frame);
+    /// Moves the previous centroids of moving tracks to their constant-velocity prediction.
+    void PredictMovingTracks(double time_s);
     /// Keeps last_class bounded: only tracks of this frame and live motion filters.
     void ForgetStaleClasses(const FrameResult& r);
     void UpdateCostGrid(const FrameResult& r, const Eigen::Vector3f& sensor, const Cloud& clearing);
@@ -102,6 +104,17 @@ const ClassifierFrame* Pipeline::State::VotingFrame(double time_s) const {
         }
     }
     return best;
+}
+
+void Pipeline::State::PredictMovingTracks(double time_s) {
+    if (history.empty()) return;
+    const double dt = time_s - history.back().time_s;
+    for (const auto& [id, object_class] : last_class) {
+        if (!IsMoving(object_class)) continue;
+        if (const auto m = motion.Find(id); m && !m->lost) {
+            tracker.SetPrediction(id, (m->position + dt * m->velocity).cast<float>());
+        }
+    }
 }
 
 void Pipeline::State::Remember(ClassifierFrame frame) {
@@ -184,10 +197,15 @@ FrameResult Pipeline::Process(const StereoFrame& frame) {
     {
         ScopedTimer t(r.times, Module::kClustering);
         clusters = ClustersFromLabels(r.filtered, Dbscan(r.filtered, cfg.clustering));
+        const auto min_size = static_cast<size_t>(cfg.clustering.min_cluster_points);
+        clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
+                                      [&](const Cluster& c) { return c.indices.size() < min_size; }),
+                       clusters.end());
         if (!frame.people.empty()) {
             const auto pixels = ProjectToImage(r.filtered, frame.camera, T_wc);
             clusters = RefineClustersWithBoxes(r.filtered, clusters, frame.people, pixels, cfg.boxes);
         }
+        s.PredictMovingTracks(frame.time_s);
         tracks = s.tracker.Update(Centroids(clusters));
     }
     // Section III-D: voting against the dense cloud of about delta earlier.

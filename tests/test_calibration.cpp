@@ -6,31 +6,18 @@
 
 #include "dynobs/io/calibration.hpp"
 #include "dynobs/io/errors.hpp"
+#include "temp_dir.hpp"
 
 namespace dynobs {
 namespace {
 namespace fs = std::filesystem;
 
-/// A unique folder under /tmp, removed with everything in it at the end of the test.
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        static int count = 0;
-        path = fs::path("/tmp") / ("dynobs_test_calibration_" + std::to_string(::getpid()) + "_" +
-                                   std::to_string(count++));
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    std::string Write(const std::string& text) const {
-        const std::string file = (path / "calib.yaml").string();
-        std::ofstream(file) << text;
-        return file;
-    }
-};
+using test::TempDir;
+
+/// Writes calib.yaml with `text` into `dir`; returns its path.
+std::string WriteCalib(const TempDir& dir, const std::string& text) {
+    return dir.Write("calib.yaml", text);
+}
 
 const char* const kPinhole =
     "fx: 500.5\nfy: 501\ncx: 320.25\ncy: 240\nbaseline_m: 0.12\nwidth: 640\nheight: 480\n";
@@ -47,8 +34,8 @@ std::string Rig(
 
 /// Expects LoadCalibration(file with `text`) to throw an InputError naming the file and `part`.
 void ExpectCalibError(const std::string& text, const std::string& part) {
-    const TempDir dir;
-    const std::string path = dir.Write(text);
+    const TempDir dir("calibration");
+    const std::string path = WriteCalib(dir, text);
     try {
         LoadCalibration(path);
         ADD_FAILURE() << "no error for:\n" << text;
@@ -65,8 +52,8 @@ std::string Replace(std::string text, const std::string& from, const std::string
 }
 
 TEST(Calibration, ReadsThePinholeForm) {
-    const TempDir dir;
-    const Calibration calib = LoadCalibration(dir.Write(kPinhole));
+    const TempDir dir("calibration");
+    const Calibration calib = LoadCalibration(WriteCalib(dir, kPinhole));
     EXPECT_EQ(calib.camera.fx, 500.5);
     EXPECT_EQ(calib.camera.fy, 501.0);
     EXPECT_EQ(calib.camera.cx, 320.25);
@@ -80,9 +67,9 @@ TEST(Calibration, ReadsThePinholeForm) {
 }
 
 TEST(Calibration, PinholeSizeIsOptional) {
-    const TempDir dir;
+    const TempDir dir("calibration");
     const Calibration calib =
-        LoadCalibration(dir.Write("fx: 500\nfy: 500\ncx: 320\ncy: 240\nbaseline_m: 0.1\n"));
+        LoadCalibration(WriteCalib(dir, "fx: 500\nfy: 500\ncx: 320\ncy: 240\nbaseline_m: 0.1\n"));
     EXPECT_EQ(calib.camera.width, 0);
     EXPECT_EQ(calib.camera.height, 0);
     ExpectCalibError("fx: 500\nfy: 500\ncx: 320\ncy: 240\nbaseline_m: 0.1\nwidth: 640\n",
@@ -90,9 +77,9 @@ TEST(Calibration, PinholeSizeIsOptional) {
 }
 
 TEST(Calibration, ReadsBodyToCameraTransform) {
-    const TempDir dir;
+    const TempDir dir("calibration");
     const Calibration calib = LoadCalibration(
-        dir.Write(std::string(kPinhole) +
+        WriteCalib(dir, std::string(kPinhole) +
                   "T_body_camera: [0, 0, 1, 0.2,  -1, 0, 0, 0.05,  0, -1, 0, 1.1,  0, 0, 0, 1]\n"));
     ASSERT_TRUE(calib.T_body_camera);
     // Camera z (forward) is body x, camera x (right) is body -y: a forward-looking camera.
@@ -102,9 +89,9 @@ TEST(Calibration, ReadsBodyToCameraTransform) {
 }
 
 TEST(Calibration, IdentityRigGivesTheSameCameraAndBaseline) {
-    const TempDir dir;
+    const TempDir dir("calibration");
     const Calibration calib = LoadCalibration(
-        dir.Write("K1: [400, 0, 320, 0, 400, 240, 0, 0, 1]\nD1: [0, 0, 0, 0]\n"
+        WriteCalib(dir, "K1: [400, 0, 320, 0, 400, 240, 0, 0, 1]\nD1: [0, 0, 0, 0]\n"
                   "K2: [400, 0, 320, 0, 400, 240, 0, 0, 1]\nD2: [0, 0, 0, 0, 0]\n"
                   "R: [1, 0, 0, 0, 1, 0, 0, 0, 1]\nT: [-0.1, 0, 0]\nwidth: 640\nheight: 480\n"));
     ASSERT_TRUE(calib.rig);
@@ -119,8 +106,8 @@ TEST(Calibration, IdentityRigGivesTheSameCameraAndBaseline) {
 }
 
 TEST(Calibration, RectifiedRigProjectsPointsOntoTheSameRow) {
-    const TempDir dir;
-    const Calibration calib = LoadCalibration(dir.Write(Rig()));
+    const TempDir dir("calibration");
+    const Calibration calib = LoadCalibration(WriteCalib(dir, Rig()));
     ASSERT_TRUE(calib.rig);
     const Rectification rect = RectifyRig(*calib.rig);
     EXPECT_TRUE(calib.R_rect_raw.isApprox(rect.R1));
@@ -143,8 +130,8 @@ TEST(Calibration, RectifiedRigProjectsPointsOntoTheSameRow) {
 
 TEST(Calibration, RealBahnhofRigGivesTheKnownRectifiedCamera) {
     // Ess et al. BAHNHOF calibration (see ../shared/data/eth-bahnhof-stereo/SOURCE.txt).
-    const TempDir dir;
-    const Calibration calib = LoadCalibration(dir.Write(
+    const TempDir dir("calibration");
+    const Calibration calib = LoadCalibration(WriteCalib(dir, 
         "K1: [500.68330, 0, 318.57250, 0, 500.25257, 247.11452, 0, 0, 1]\n"
         "D1: [-0.22225, 0.10381, 0, 0]\n"
         "K2: [500.80696, 0, 307.20573, 0, 500.39406, 233.52064, 0, 0, 1]\n"
@@ -168,7 +155,7 @@ TEST(Calibration, WriteThenLoadGivesTheSameCamera) {
     camera.width = 641;
     camera.height = 479;
     camera.baseline_m = 0.3 / 7.0;
-    const TempDir dir;
+    const TempDir dir("calibration");
     const std::string path = (dir.path / "calib.yaml").string();
     WriteCalibration(path, camera);
     const PinholeCamera read = LoadCalibration(path).camera;
@@ -283,9 +270,9 @@ TEST(Calibration, WrongMatrixSizesAreRejected) {
 }
 
 TEST(Calibration, EightDistortionCoefficientsAreAccepted) {
-    const TempDir dir;
+    const TempDir dir("calibration");
     const Calibration calib = LoadCalibration(
-        dir.Write(Replace(Rig(), "D1: [-0.1, 0.01, 0, 0]", "D1: [-0.1, 0.01, 0, 0, 0, 0, 0, 0]")));
+        WriteCalib(dir, Replace(Rig(), "D1: [-0.1, 0.01, 0, 0]", "D1: [-0.1, 0.01, 0, 0, 0, 0, 0, 0]")));
     ASSERT_TRUE(calib.rig);
     EXPECT_EQ(calib.rig->D1.size(), 8u);
     EXPECT_EQ(calib.rig->D2.size(), 5u);

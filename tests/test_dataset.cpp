@@ -15,31 +15,13 @@
 
 #include "dynobs/io/dataset.hpp"
 #include "dynobs/io/errors.hpp"
+#include "temp_dir.hpp"
 
 namespace dynobs {
 namespace {
 namespace fs = std::filesystem;
 
-/// A unique folder under /tmp, removed with everything in it at the end of the test.
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        static int count = 0;
-        path = fs::path("/tmp") / ("dynobs_test_dataset_" + std::to_string(::getpid()) + "_" +
-                                   std::to_string(count++));
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    std::string dir() const { return path.string(); }
-    std::string Write(const std::string& name, const std::string& text) const {
-        std::ofstream((path / name).string()) << text;
-        return (path / name).string();
-    }
-};
+using test::TempDir;
 
 PinholeCamera SmallCamera() {
     PinholeCamera c;
@@ -116,14 +98,14 @@ TEST(Dataset, ValidateRejectsEachBadOption) {
     options = DatasetOptions{};
     options.max_pose_gap_s = 0.0;
     EXPECT_NE(Validate(options).find("max_pose_gap_s"), std::string::npos);
-    const TempDir dir;
+    const TempDir dir("dataset");
     WriteSmallDataset(dir, 2);
     ExpectOpenError(dir, {"max_pose_gap_s"}, options);
 }
 
 TEST(Dataset, WriteThenReadGivesTheSameFrames) {
     for (const int type : {CV_8UC1, CV_8UC3}) {
-        const TempDir dir;
+        const TempDir dir("dataset");
         WriteSmallDataset(dir, 3, type);
         const StereoDataset data = StereoDataset::Open(dir.dir());
         ASSERT_EQ(data.size(), 3u);
@@ -151,7 +133,7 @@ TEST(Dataset, WriteThenReadGivesTheSameFrames) {
 }
 
 TEST(Dataset, WriterRejectsBadInput) {
-    const TempDir dir;
+    const TempDir dir("dataset");
     PinholeCamera no_baseline = SmallCamera();
     no_baseline.baseline_m = 0.0;
     ExpectInputError([&] { DatasetWriter(dir.dir(), no_baseline); }, {"baseline_m"});
@@ -171,7 +153,7 @@ TEST(Dataset, WriterRejectsBadInput) {
 
 TEST(Dataset, MissingFoldersAndFilesAreNamed) {
     {
-        const TempDir dir;
+        const TempDir dir("dataset");
         ExpectInputError([&] { StereoDataset::Open(dir.dir() + "/nope"); },
                          {"/nope: dataset folder not found"});
         ExpectOpenError(dir, {"left: folder not found"});
@@ -180,7 +162,7 @@ TEST(Dataset, MissingFoldersAndFilesAreNamed) {
         ExpectOpenError(dir, {"left: no PNG images"});
     }
     for (const char* file : {"times.txt", "calib.yaml", "poses.txt"}) {
-        const TempDir dir;
+        const TempDir dir("dataset");
         WriteSmallDataset(dir, 2);
         fs::remove(dir.path / file);
         ExpectOpenError(dir, {dir.dir() + "/" + file});
@@ -188,14 +170,14 @@ TEST(Dataset, MissingFoldersAndFilesAreNamed) {
 }
 
 TEST(Dataset, UnequalImageCountsAreRejected) {
-    const TempDir dir;
+    const TempDir dir("dataset");
     WriteSmallDataset(dir, 3);
     fs::remove(dir.path / "right" / Frame(2));
     ExpectOpenError(dir, {"3 images in left/ but 2 in right/"});
 }
 
 TEST(Dataset, TimesMustMatchTheImagesAndIncrease) {
-    const TempDir dir;
+    const TempDir dir("dataset");
     WriteSmallDataset(dir, 3);
     dir.Write("times.txt", "0\n0.1\n");
     ExpectOpenError(dir, {"times.txt: 2 timestamps but 3 image pairs"});
@@ -204,7 +186,7 @@ TEST(Dataset, TimesMustMatchTheImagesAndIncrease) {
 }
 
 TEST(Dataset, CalibrationSizeMustMatchTheImages) {
-    const TempDir dir;
+    const TempDir dir("dataset");
     WriteSmallDataset(dir, 2);
     dir.Write("calib.yaml",
               "fx: 60\nfy: 60\ncx: 31.5\ncy: 23.5\nbaseline_m: 0.1\nwidth: 640\nheight: 48\n");
@@ -217,14 +199,14 @@ TEST(Dataset, CalibrationSizeMustMatchTheImages) {
 }
 
 TEST(Dataset, FrameWithoutPoseIsAnErrorNamingFrameAndTime) {
-    const TempDir dir;
+    const TempDir dir("dataset");
     WriteSmallDataset(dir, 4);
     dir.Write("poses.txt", "0 0 0 0 0 0 0 1\n0.1 0 0 0 0 0 0 1\n");
     ExpectOpenError(dir, {"poses.txt: no pose for frame", "left/000002.png", "t = 0.2"});
 }
 
 TEST(Dataset, FramesWithoutPoseCanBeSkipped) {
-    const TempDir dir;
+    const TempDir dir("dataset");
     WriteSmallDataset(dir, 4);
     dir.Write("poses.txt", "0.09 0 0 0 0 0 0 1\n0.21 1 0 0 0 0 0 1\n");
     DatasetOptions options;
@@ -242,7 +224,7 @@ TEST(Dataset, FramesWithoutPoseCanBeSkipped) {
 }
 
 TEST(Dataset, BadImagesAreNamedWhenTheFrameIsRead) {
-    const TempDir dir;
+    const TempDir dir("dataset");
     WriteSmallDataset(dir, 5);
     const StereoDataset data = StereoDataset::Open(dir.dir());
     dir.Write("left/" + Frame(1), "not a png");
@@ -264,7 +246,7 @@ TEST(Dataset, BadImagesAreNamedWhenTheFrameIsRead) {
 }
 
 TEST(Dataset, BodyPosesAreComposedWithBodyToCamera) {
-    const TempDir dir;
+    const TempDir dir("dataset");
     WriteSmallDataset(dir, 3);
     // Camera 0.3 m ahead of the body (body x), looking forward (camera z = body x).
     dir.Write("calib.yaml",
@@ -343,7 +325,7 @@ TEST(Dataset, UnrectifiedRigIsRectifiedSoRowsAlign) {
     const cv::Mat raw_left = RenderRaw(K1, cv::Mat(rig.D1), rect.R1, rect.P1, size, 0.0);
     const cv::Mat raw_right = RenderRaw(K2, cv::Mat(rig.D2), rect.R2, rect.P2, size, disparity);
 
-    const TempDir dir;
+    const TempDir dir("dataset");
     fs::create_directories(dir.path / "left");
     fs::create_directories(dir.path / "right");
     cv::imwrite((dir.path / "left" / Frame(0)).string(), raw_left);
@@ -429,7 +411,7 @@ double MedianRowOffset(const cv::Mat& left_bgr, const cv::Mat& right_bgr, int* s
 TEST(Dataset, RealBahnhofPairsAreRowAlignedAfterRectification) {
     const fs::path source = fs::path(DYNOBS_SHARED_DIR) / "data" / "eth-bahnhof-stereo";
     if (!fs::is_directory(source)) GTEST_SKIP() << "no " << source;
-    const TempDir dir;
+    const TempDir dir("dataset");
     fs::create_directories(dir.path / "left");
     fs::create_directories(dir.path / "right");
     for (int i = 0; i < 2; ++i) {

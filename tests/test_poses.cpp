@@ -8,30 +8,13 @@
 
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/poses.hpp"
+#include "temp_dir.hpp"
 
 namespace dynobs {
 namespace {
 namespace fs = std::filesystem;
 
-/// A unique folder under /tmp, removed with everything in it at the end of the test.
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        static int count = 0;
-        path = fs::path("/tmp") /
-               ("dynobs_test_poses_" + std::to_string(::getpid()) + "_" + std::to_string(count++));
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    std::string Write(const std::string& name, const std::string& text) const {
-        std::ofstream((path / name).string()) << text;
-        return (path / name).string();
-    }
-};
+using test::TempDir;
 
 Eigen::Isometry3d Pose(double yaw_rad, const Eigen::Vector3d& t) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -42,7 +25,7 @@ Eigen::Isometry3d Pose(double yaw_rad, const Eigen::Vector3d& t) {
 
 /// Expects LoadPoses(file with `text`) to throw an InputError whose message contains `part`.
 void ExpectPoseError(const std::string& text, const std::string& part) {
-    const TempDir dir;
+    const TempDir dir("poses");
     const std::string path = dir.Write("poses.txt", text);
     try {
         LoadPoses(path);
@@ -69,7 +52,7 @@ Eigen::Isometry3d ReferenceInterpolation(const Eigen::Isometry3d& a, const Eigen
 }
 
 TEST(Poses, ReadsTumLinesWithCommentsBlankLinesAndCrLf) {
-    const TempDir dir;
+    const TempDir dir("poses");
     const std::string path = dir.Write("poses.txt",
                                        "# time tx ty tz qx qy qz qw\n\n"
                                        "1.0 1 2 3 0 0 0 1\r\n"
@@ -84,7 +67,7 @@ TEST(Poses, ReadsTumLinesWithCommentsBlankLinesAndCrLf) {
 }
 
 TEST(Poses, DocumentedForwardLookingExampleLooksAlongWorldX) {
-    const TempDir dir;
+    const TempDir dir("poses");
     const PoseTrack track =
         LoadPoses(dir.Write("poses.txt", "0.000 0.0 0.0 1.2 -0.5 0.5 -0.5 0.5\n"));
     ASSERT_EQ(track.poses.size(), 1u);
@@ -95,7 +78,7 @@ TEST(Poses, DocumentedForwardLookingExampleLooksAlongWorldX) {
 }
 
 TEST(Poses, NormalisesQuaternionsWithNormNearOne) {
-    const TempDir dir;
+    const TempDir dir("poses");
     const PoseTrack track = LoadPoses(dir.Write("poses.txt", "0 0 0 0 0 0 0 1.05\n"));
     ASSERT_EQ(track.poses.size(), 1u);
     EXPECT_TRUE(track.poses[0].pose.linear().isApprox(Eigen::Matrix3d::Identity(), 1e-12));
@@ -147,7 +130,7 @@ TEST(Poses, WriteThenLoadGivesTheSameTrack) {
         T.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng));
         track.poses.push_back({1000.0 + 0.1 * i + 1e-7 * u(rng), T});
     }
-    const TempDir dir;
+    const TempDir dir("poses");
     const std::string path = (dir.path / "poses.txt").string();
     WritePoses(path, track);
     const PoseTrack read = LoadPoses(path);
@@ -240,7 +223,7 @@ TEST(Poses, ComposeTrackAppliesBodyToCamera) {
 }
 
 TEST(Poses, LoadTimesReadsAndChecksTimestamps) {
-    const TempDir dir;
+    const TempDir dir("poses");
     const auto times = LoadTimes(dir.Write("times.txt", "# t\n0.5\n\n0.75\n1e3\n"));
     EXPECT_EQ(times, (std::vector<double>{0.5, 0.75, 1000.0}));
     EXPECT_THROW(LoadTimes(dir.Write("a.txt", "0.5\n0.5\n")), InputError);

@@ -1,0 +1,58 @@
+#include "eval_commands.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "args.hpp"
+#include "dynobs/eval/clear_mot.hpp"
+#include "dynobs/io/mot_csv.hpp"
+
+namespace dynobs::cli {
+namespace {
+
+/// The option as a finite number, or fallback when absent.
+double GetDouble(const Args& args, const std::string& name, double fallback) {
+    const auto it = args.options.find(name);
+    if (it == args.options.end()) return fallback;
+    errno = 0;
+    char* end = nullptr;
+    const double value = std::strtod(it->second.c_str(), &end);
+    if (it->second.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
+        throw UsageError("--" + name + " expects a number, got '" + it->second + "'");
+    return value;
+}
+
+}  // namespace
+
+int EvalMotCommand(int argc, char** argv) {
+    const Args args = Parse(argc, argv, 2, {"gt", "hyp", "threshold"}, {"boxes", "json"});
+    if (!args.positional.empty()) throw UsageError("takes no positional arguments");
+    if (!args.options.count("gt") || !args.options.count("hyp"))
+        throw UsageError("expects --gt GT.csv and --hyp HYP.csv");
+    const bool boxes = args.Has("boxes");
+    ClearMotConfig config;
+    double& threshold = boxes ? config.min_iou : config.max_distance_m;
+    threshold = GetDouble(args, "threshold", threshold);
+    if (const std::string error = Validate(config); !error.empty())
+        throw UsageError("--threshold: " + error);
+    const std::string gt = args.options.at("gt"), hyp = args.options.at("hyp");
+    const ClearMotResult result =
+        boxes ? EvaluateBoxes(LoadMotBoxes(gt), LoadMotBoxes(hyp), config)
+              : EvaluateGroundPlane(LoadMotPoints(gt), LoadMotPoints(hyp), config);
+    if (args.Has("json")) {
+        std::fputs(MotResultJson(result).c_str(), stdout);
+    } else {
+        if (boxes) {
+            std::printf("CLEAR MOT, 2-D boxes, match when IoU >= %g\n", threshold);
+        } else {
+            std::printf("CLEAR MOT, ground plane, match when distance <= %g m\n", threshold);
+        }
+        std::fputs(MotResultTable(result, boxes ? "(1 - IoU)" : "m").c_str(), stdout);
+    }
+    return 0;
+}
+
+}  // namespace dynobs::cli

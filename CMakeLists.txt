@@ -6,6 +6,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(DYNOBS_BUILD_TESTS "Build the unit and end-to-end tests" ON)
+option(DYNOBS_BUILD_BENCH "Build the Google Benchmark micro-benchmarks (bench/)" OFF)
 option(DYNOBS_USE_ASAN "Build with AddressSanitizer and UBSan" OFF)
 
 include(cmake/CompilerOptions.cmake)
@@ -40,6 +41,10 @@ add_library(dynobs_pipeline STATIC
 target_link_libraries(dynobs_pipeline PUBLIC dynobs_core Threads::Threads)
 dynobs_target_options(dynobs_pipeline)
 
+# Evaluation: pure metrics over plain types (no I/O).
+add_library(dynobs_eval STATIC src/dynobs/eval/clear_mot.cpp)
+dynobs_target_options(dynobs_eval)
+
 # Simulator: renders stereo sequences with ground truth (no file I/O).
 add_library(dynobs_sim STATIC
   src/dynobs/sim/scene.cpp
@@ -57,14 +62,16 @@ add_library(dynobs_io STATIC
   src/dynobs/io/writers.cpp
   src/dynobs/io/visualization.cpp
   src/dynobs/io/run_recorder.cpp
-  src/dynobs/io/sim_writer.cpp)
-target_link_libraries(dynobs_io PUBLIC dynobs_pipeline dynobs_sim yaml-cpp opencv_imgcodecs
+  src/dynobs/io/sim_writer.cpp
+  src/dynobs/io/mot_csv.cpp)
+target_link_libraries(dynobs_io PUBLIC dynobs_pipeline dynobs_sim dynobs_eval yaml-cpp opencv_imgcodecs
                                        opencv_videoio)
 dynobs_target_options(dynobs_io)
 
 add_executable(dynobs
   apps/dynobs.cpp
-  apps/commands.cpp)
+  apps/commands.cpp
+  apps/eval_commands.cpp)
 target_link_libraries(dynobs PRIVATE dynobs_io)
 dynobs_target_options(dynobs)
 set_target_properties(dynobs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -72,4 +79,8 @@ set_target_properties(dynobs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_
 if(DYNOBS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(DYNOBS_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()

@@ -5,6 +5,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "eval_commands.hpp"
 #include "dynobs/io/errors.hpp"
 
 namespace {
@@ -19,6 +20,9 @@ commands:
       render the built-in synthetic scene and run the pipeline on it (default out/demo)
   config --dump | --reference | --check FILE
       print every key with its default and unit, the Markdown reference, or check a file
+  eval-mot --gt GT.csv --hyp HYP.csv [--threshold T] [--boxes] [--json]
+      CLEAR MOT metrics of tracks against ground truth; T = max distance [m] (default 0.4),
+      or min IoU with --boxes (default 0.5) (docs/evaluation.md)
 
 exit codes: 0 ok, 1 bad input (the message names the file or field), 2 bad usage
 )";
@@ -36,6 +40,7 @@ int main(int argc, char** argv) {
         if (!std::strcmp(command, "run")) return RunCommand(argc, argv);
         if (!std::strcmp(command, "demo")) return DemoCommand(argc, argv);
         if (!std::strcmp(command, "config")) return ConfigCommand(argc, argv);
+        if (!std::strcmp(command, "eval-mot")) return EvalMotCommand(argc, argv);
         std::fprintf(stderr, "dynobs: unknown command '%s'\n\n%s", command, kUsage);
         return 2;
     } catch (const UsageError& e) {

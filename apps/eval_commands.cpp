@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "args.hpp"
 #include "dynobs/eval/clear_mot.hpp"
@@ -38,10 +39,16 @@ int EvalMotCommand(int argc, char** argv) {
     threshold = GetDouble(args, "threshold", threshold);
     if (const std::string error = Validate(config); !error.empty())
         throw UsageError("--threshold: " + error);
-    const std::string gt = args.options.at("gt"), hyp = args.options.at("hyp");
-    const ClearMotResult result =
-        boxes ? EvaluateBoxes(LoadMotBoxes(gt), LoadMotBoxes(hyp), config)
-              : EvaluateGroundPlane(LoadMotPoints(gt), LoadMotPoints(hyp), config);
+    const std::string& gt = args.options.at("gt");
+    const std::string& hyp = args.options.at("hyp");
+    ClearMotResult result;
+    if (boxes) {
+        const std::vector<MotBox> gt_boxes = LoadMotBoxes(gt);  // the ground truth is read first
+        result = EvaluateBoxes(gt_boxes, LoadMotBoxes(hyp), config);
+    } else {
+        const std::vector<MotPoint> gt_points = LoadMotPoints(gt);
+        result = EvaluateGroundPlane(gt_points, LoadMotPoints(hyp), config);
+    }
     if (args.Has("json")) {
         std::fputs(MotResultJson(result).c_str(), stdout);
     } else {

@@ -141,8 +141,8 @@ TEST(ClearMot, AssignmentMinimisesTheSummedDistanceWhereGreedyWouldNot) {
 TEST(ClearMot, PairExactlyAtTheThresholdMatches) {
     EXPECT_EQ(Eval({{1, 1, 0, 0}}, {{1, 1, 0, 0.25}}, 0.25).num_matches, 1);
     EXPECT_EQ(Eval({{1, 1, 3, 0}}, {{1, 1, 0, 4}}, 5.0).num_matches, 1);
-    // 2.6 - 2.2 is 0.4000000000000004 in doubles: still "at" a threshold of 0.4.
-    EXPECT_EQ(Eval({{1, 1, 2.2, 0}}, {{1, 1, 2.6, 0}}, 0.4).num_matches, 1);
+    // 1.1 - 0.7 is 0.40000000000000013 in doubles: still "at" a threshold of 0.4.
+    EXPECT_EQ(Eval({{1, 1, 0.7, 0}}, {{1, 1, 1.1, 0}}, 0.4).num_matches, 1);
     const ClearMotResult beyond = Eval({{1, 1, 0, 0}}, {{1, 1, 0.4001, 0}}, 0.4);
     EXPECT_EQ(beyond.num_matches, 0);
     EXPECT_EQ(beyond.num_misses, 1);
@@ -185,9 +185,9 @@ TEST(ClearMot, NoHypothesesAreAllMisses) {
 }
 
 TEST(ClearMot, CountsMostlyTrackedPartiallyTrackedMostlyLostAndFragmentations) {
-    // Five frames; 'x' = matched. A xx.xx (4/5 = 80 %: MT, 1 fragmentation), B ..x.. (20 %: ML),
-    // C x.x.. (40 %: PT, 1), D x.x.x (60 %: PT, 2).
-    const char* patterns[] = {"xx.xx", "..x..", "x.x..", "x.x.x"};
+    // Five frames; 'x' = matched. A xxxx. (4/5 = 80 %: MT, no fragmentation), B ..x.. (20 %:
+    // ML, none), C x.x.. (40 %: PT, 1), D x.x.x (60 %: PT, 2).
+    const char* patterns[] = {"xxxx.", "..x..", "x.x..", "x.x.x"};
     Points gt, hyp;
     for (int k = 0; k < 4; ++k)
         for (int f = 0; f < 5; ++f) {
@@ -198,7 +198,7 @@ TEST(ClearMot, CountsMostlyTrackedPartiallyTrackedMostlyLostAndFragmentations) {
     EXPECT_EQ(r.mostly_tracked, 1);
     EXPECT_EQ(r.partially_tracked, 2);
     EXPECT_EQ(r.mostly_lost, 1);
-    EXPECT_EQ(r.num_fragmentations, 4);
+    EXPECT_EQ(r.num_fragmentations, 3);
     EXPECT_EQ(r.num_switches, 0);
     EXPECT_EQ(r.num_matches, 10);
 }

@@ -9,8 +9,8 @@
 namespace dynobs {
 namespace {
 
-/// Relative slack on the threshold, so that decimal coordinates read from a CSV (2.6 - 2.2 is
-/// 0.4000000000000004 in doubles) still match at exactly the threshold.
+/// Relative slack on the threshold, so that decimal coordinates read from a CSV (1.1 - 0.7 is
+/// 0.40000000000000013 in doubles) still match at exactly the threshold.
 constexpr double kThresholdSlack = 1e-9;
 
 /// Cost of a pair beyond the threshold (real costs, a distance or 1 - IoU, are >= 0).

@@ -51,11 +51,13 @@ struct ClearMotResult {
     std::optional<double> mismatch_rate;  ///< num_switches / num_gt
 };
 
-/// CLEAR MOT with centre distances. Ids must be unique within a frame (the CSV reader checks).
+/// CLEAR MOT with centre distances. Ids must be unique within a frame (the CSV reader checks)
+/// and Validate(config) empty; only config.max_distance_m is used.
 ClearMotResult EvaluateGroundPlane(const std::vector<MotPoint>& gt,
                                    const std::vector<MotPoint>& hyp, const ClearMotConfig& config);
 
-/// CLEAR MOT with image boxes: matches need IoU >= min_iou, MOTP is the mean (1 - IoU).
+/// CLEAR MOT with image boxes (w, h > 0): a match needs IoU >= config.min_iou, and MOTP is
+/// the mean (1 - IoU). Same preconditions as EvaluateGroundPlane.
 ClearMotResult EvaluateBoxes(const std::vector<MotBox>& gt, const std::vector<MotBox>& hyp,
                              const ClearMotConfig& config);
 

@@ -61,6 +61,7 @@ add_library(dynobs_io STATIC
   src/dynobs/io/config_keys.cpp
   src/dynobs/io/writers.cpp
   src/dynobs/io/visualization.cpp
+  src/dynobs/io/birds_eye.cpp
   src/dynobs/io/run_recorder.cpp
   src/dynobs/io/sim_writer.cpp
   src/dynobs/io/mot_csv.cpp)

@@ -1,4 +1,5 @@
 #include "dynobs/io/visualization.hpp"
+#include "dynobs/io/birds_eye.hpp"
 
 #include <gtest/gtest.h>
 

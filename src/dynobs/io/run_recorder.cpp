@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/birds_eye.hpp"
 #include "dynobs/io/visualization.hpp"
 #include "dynobs/io/writers.hpp"
 

@@ -11,6 +11,7 @@
 #include "dynobs/io/dataset.hpp"
 #include "dynobs/io/run_recorder.hpp"
 #include "dynobs/io/sim_writer.hpp"
+#include "dynobs/pipeline/pipelined_runner.hpp"
 
 namespace dynobs::cli {
 
@@ -56,16 +57,21 @@ int RunDataset(const std::string& dataset_dir, const PipelineConfig& config,
     RunRecorder recorder(options);
     const int total = std::min(static_cast<int>(dataset.size()), max_frames);
     ProgressBar bar("run", total);
-    double process_s = 0.0;
-    for (int i = 0; i < total; ++i) {
-        const StereoFrame frame = dataset.Frame(static_cast<size_t>(i));
-        const auto start = std::chrono::steady_clock::now();
-        const FrameResult result = pipeline.Process(frame);
-        const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        process_s += dt;
-        recorder.Add(i, frame, result, pipeline.cost_grid(), 1000.0 * dt);
-        bar.Update(i + 1, (i + 1) / process_s);
-    }
+    int read = 0, done = 0;
+    const auto start = std::chrono::steady_clock::now();
+    // Frame t+1 is read and matched while the core and the writers work on frame t.
+    RunPipelined(
+        pipeline,
+        [&]() -> std::optional<StereoFrame> {
+            if (read >= total) return std::nullopt;
+            return dataset.Frame(static_cast<size_t>(read++));
+        },
+        [&](const StereoFrame& frame, const FrameResult& result, const FrameTiming& timing) {
+            recorder.Add(done++, frame, result, pipeline.cost_grid(), timing);
+            const double s =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            bar.Update(done, done / s);
+        });
     std::fputs(FormatSummary(recorder.Finish(pipeline.cost_grid())).c_str(), stdout);
     return 0;
 }

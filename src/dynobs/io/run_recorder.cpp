@@ -1,5 +1,7 @@
 #include "dynobs/io/run_recorder.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -59,7 +61,9 @@ struct RunRecorder::Impl {
     BirdsEyeTrails trails;
     std::optional<VideoSink> video;
     std::vector<ModuleTimes> times;
+    std::vector<double> latencies_ms;
     double process_ms_sum{0.0};
+    std::chrono::steady_clock::time_point first_add;
     /// Frames per class for every track id.
     std::map<int, std::map<ObjectClass, int>> class_counts;
     int last_index{-1};
@@ -77,11 +81,13 @@ RunRecorder::RunRecorder(const RecorderOptions& options) {
 RunRecorder::~RunRecorder() = default;
 
 void RunRecorder::Add(int index, const StereoFrame& frame, const FrameResult& result,
-                      const CostGrid& grid, double process_ms) {
+                      const CostGrid& grid, const FrameTiming& timing) {
     Impl& s = *impl_;
+    if (s.times.empty()) s.first_add = std::chrono::steady_clock::now();
     s.tracks.Write(index, result);
     s.times.push_back(result.times);
-    s.process_ms_sum += process_ms;
+    s.latencies_ms.push_back(timing.latency_ms);
+    s.process_ms_sum += timing.process_ms;
     s.last_index = index;
     s.last_time_s = result.time_s;
     for (const TrackedObject& o : result.objects) ++s.class_counts[o.track_id][o.object_class];
@@ -114,7 +120,17 @@ RunSummary RunRecorder::Finish(const CostGrid& grid) {
     s.video.reset();
     RunSummary summary;
     summary.num_frames = static_cast<int>(s.times.size());
-    summary.mean_hz = s.process_ms_sum > 0.0 ? 1000.0 * summary.num_frames / s.process_ms_sum : 0.0;
+    summary.mean_process_hz =
+        s.process_ms_sum > 0.0 ? 1000.0 * summary.num_frames / s.process_ms_sum : 0.0;
+    // The first frame's add marks the start: num_frames - 1 intervals until now.
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - s.first_add).count();
+    summary.throughput_hz = summary.num_frames > 1 && wall_s > 0.0 ? (summary.num_frames - 1) / wall_s : 0.0;
+    if (!s.latencies_ms.empty()) {
+        std::vector<double> l = s.latencies_ms;
+        std::nth_element(l.begin(), l.begin() + static_cast<std::ptrdiff_t>(l.size() / 2), l.end());
+        summary.median_latency_ms = l[l.size() / 2];
+    }
     summary.timing = SummarizeTimes(s.times);
     summary.out_dir = s.options.out_dir;
     for (const auto& [id, counts] : s.class_counts) {
@@ -126,7 +142,10 @@ RunSummary RunRecorder::Finish(const CostGrid& grid) {
     const std::string path = s.Dir("summary.json");
     std::ofstream out(path);
     if (!out) throw InputError(path + ": cannot write the run summary");
-    out << "{\n  \"num_frames\": " << summary.num_frames << ",\n  \"mean_hz\": " << summary.mean_hz
+    out << "{\n  \"num_frames\": " << summary.num_frames
+        << ",\n  \"throughput_hz\": " << summary.throughput_hz
+        << ",\n  \"mean_process_hz\": " << summary.mean_process_hz
+        << ",\n  \"median_latency_ms\": " << summary.median_latency_ms
         << ",\n  \"tracks_by_class\": {";
     const char* sep = "";
     for (const auto& [c, n] : summary.tracks_by_class) {
@@ -145,8 +164,11 @@ RunSummary RunRecorder::Finish(const CostGrid& grid) {
 
 std::string FormatSummary(const RunSummary& s) {
     std::string out = "frames: " + std::to_string(s.num_frames);
-    char rate[64];
-    std::snprintf(rate, sizeof rate, ", %.1f Hz (sequential, process time only)\n", s.mean_hz);
+    char rate[160];
+    std::snprintf(rate, sizeof rate,
+                  ", %.1f Hz throughput (pipelined, writing included), %.1f Hz of processing time, "
+                  "median latency %.1f ms\n",
+                  s.throughput_hz, s.mean_process_hz, s.median_latency_ms);
     out += rate;
     out += "tracks by class (most frequent class of each track id):";
     for (const ObjectClass c : {ObjectClass::kStatic, ObjectClass::kDynamic, ObjectClass::kPerson,

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dynobs/pipeline/pipeline.hpp"
+#include "dynobs/pipeline/pipelined_runner.hpp"
 
 namespace dynobs {
 
@@ -22,7 +23,9 @@ struct RecorderOptions {
 /// What a run found, for the summary printed at the end.
 struct RunSummary {
     int num_frames{0};
-    double mean_hz{0.0};  ///< frames / summed Process() wall time
+    double throughput_hz{0.0};  ///< frames / wall time of the whole run (reading and writing included)
+    double mean_process_hz{0.0};  ///< frames / summed processing time (cloud + core)
+    double median_latency_ms{0.0};  ///< images read -> tracks out
     /// Distinct track ids by the class they had most often.
     std::map<ObjectClass, int> tracks_by_class;
     std::vector<TimingRow> timing;
@@ -34,9 +37,9 @@ public:
     /// Creates out_dir and its sub-folders; throws InputError when it cannot.
     explicit RunRecorder(const RecorderOptions& options);
     ~RunRecorder();
-    /// Records frame `index`; `process_ms` is the wall time of Pipeline::Process for it.
+    /// Records frame `index` with its wall-clock timing.
     void Add(int index, const StereoFrame& frame, const FrameResult& result, const CostGrid& grid,
-             double process_ms);
+             const FrameTiming& timing);
     /// Writes the last grid and summary.json; returns the summary.
     RunSummary Finish(const CostGrid& grid);
 

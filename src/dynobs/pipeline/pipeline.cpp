@@ -169,19 +169,27 @@ Pipeline::~Pipeline() = default;
 const CostGrid& Pipeline::cost_grid() const { return state_->cost_grid; }
 
 FrameResult Pipeline::Process(const StereoFrame& frame) {
+    return ProcessCloud(frame, GenerateCloud(frame));
+}
+
+CameraCloud Pipeline::GenerateCloud(const StereoFrame& frame) {
+    DisparitySource& source = *state_->disparity;
+    CameraCloud out;
+    ScopedTimer t(out.times, Module::kPointCloudGeneration);
+    out.camera = source.CameraAt(frame.camera);
+    out.points = DisparityToCloud(source.Compute(frame.left, frame.right), out.camera);
+    return out;
+}
+
+FrameResult Pipeline::ProcessCloud(const StereoFrame& frame, CameraCloud cloud) {
     State& s = *state_;
     const PipelineConfig& cfg = s.config;
     FrameResult r;
     r.time_s = frame.time_s;
+    r.times = cloud.times;
     const Eigen::Isometry3f T_wc = frame.T_world_camera.cast<float>();
-    const PinholeCamera camera_d = s.disparity->CameraAt(frame.camera);
-
-    // Section III-A: disparity and reprojection.
-    Cloud points_camera;
-    {
-        ScopedTimer t(r.times, Module::kPointCloudGeneration);
-        points_camera = DisparityToCloud(s.disparity->Compute(frame.left, frame.right), camera_d);
-    }
+    const PinholeCamera& camera_d = cloud.camera;
+    const Cloud& points_camera = cloud.points;
     // Section III-B: h^d and h^s.
     Cloud clearing;
     {

@@ -69,13 +69,26 @@ struct FrameResult {
     ModuleTimes times;
 };
 
+/// The output of Section III-A for one frame: points in the camera frame.
+struct CameraCloud {
+    Cloud points;          ///< camera frame [m]
+    PinholeCamera camera;  ///< the camera at the disparity resolution
+    ModuleTimes times;     ///< point-cloud generation time so far
+};
+
 class Pipeline {
 public:
     /// The config must be valid (see Validate); the disparity source defaults to SGBM + WLS.
     explicit Pipeline(const PipelineConfig& config,
                       std::unique_ptr<DisparitySource> disparity = nullptr);
     ~Pipeline();
+    /// GenerateCloud then ProcessCloud.
     FrameResult Process(const StereoFrame& frame);
+    /// Section III-A: disparity and reprojection. Touches only the disparity source, so it may
+    /// run for frame t+1 on another thread while ProcessCloud runs for frame t.
+    CameraCloud GenerateCloud(const StereoFrame& frame);
+    /// Everything after Section III-A; frames must come in time order.
+    FrameResult ProcessCloud(const StereoFrame& frame, CameraCloud cloud);
     const CostGrid& cost_grid() const;
 
 private:

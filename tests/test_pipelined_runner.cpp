@@ -1,0 +1,82 @@
+#include "dynobs/pipeline/pipelined_runner.hpp"
+
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "sim_harness.hpp"
+
+namespace dynobs {
+namespace {
+
+/// Frames of the end-to-end scene with perfect depth, rendered on demand by the source.
+struct Source {
+    sim::Simulator sim{sim::EndToEndScene(), 3};
+    test::RenderedDepthDisparity* disparity{nullptr};
+    int next_index{0};
+    int num_frames{24};
+    std::optional<StereoFrame> operator()() {
+        if (next_index >= num_frames) return std::nullopt;
+        const sim::RenderedFrame f = sim.Render(next_index++);
+        disparity->SetDepth(f.depth, sim.camera());
+        return StereoFrame{f.time_s, f.left, f.right, sim.camera(), f.T_world_camera, {}};
+    }
+};
+
+std::vector<FrameResult> RunSequential(int num_frames) {
+    auto* disparity = new test::RenderedDepthDisparity;
+    Pipeline pipeline(PipelineConfig{}, std::unique_ptr<DisparitySource>(disparity));
+    Source source{sim::Simulator(sim::EndToEndScene(), 3), disparity, 0, num_frames};
+    std::vector<FrameResult> results;
+    while (auto frame = source()) results.push_back(pipeline.Process(*frame));
+    return results;
+}
+
+TEST(PipelinedRunner, GivesTheSameResultsAsSequentialProcessing) {
+    const std::vector<FrameResult> expected = RunSequential(24);
+    auto* disparity = new test::RenderedDepthDisparity;
+    Pipeline pipeline(PipelineConfig{}, std::unique_ptr<DisparitySource>(disparity));
+    Source source{sim::Simulator(sim::EndToEndScene(), 3), disparity, 0, 24};
+    std::vector<FrameResult> got;
+    std::vector<double> latencies;
+    const int n = RunPipelined(pipeline, std::ref(source),
+                               [&](const StereoFrame&, const FrameResult& r, const FrameTiming& t) {
+                                   got.push_back(r);
+                                   latencies.push_back(t.latency_ms);
+                               });
+    ASSERT_EQ(n, 24);
+    ASSERT_EQ(got.size(), expected.size());
+    for (size_t i = 0; i < got.size(); ++i) {
+        EXPECT_EQ(got[i].time_s, expected[i].time_s);
+        EXPECT_EQ(got[i].filtered, expected[i].filtered);
+        ASSERT_EQ(got[i].objects.size(), expected[i].objects.size()) << "frame " << i;
+        for (size_t k = 0; k < got[i].objects.size(); ++k) {
+            EXPECT_EQ(got[i].objects[k].track_id, expected[i].objects[k].track_id);
+            EXPECT_EQ(got[i].objects[k].object_class, expected[i].objects[k].object_class);
+            EXPECT_EQ(got[i].objects[k].velocity, expected[i].objects[k].velocity);
+        }
+        EXPECT_GT(latencies[i], 0.0);
+    }
+}
+
+TEST(PipelinedRunner, ErrorOfTheSourceReachesTheCaller) {
+    Pipeline pipeline(PipelineConfig{});
+    int calls = 0;
+    const FrameSource failing = [&]() -> std::optional<StereoFrame> {
+        if (++calls == 1) throw std::runtime_error("frame 0: unreadable");
+        return std::nullopt;
+    };
+    EXPECT_THROW(RunPipelined(pipeline, failing, [](auto&&...) {}), std::runtime_error);
+}
+
+TEST(PipelinedRunner, EmptySourceProcessesNothing) {
+    Pipeline pipeline(PipelineConfig{});
+    int sunk = 0;
+    EXPECT_EQ(RunPipelined(pipeline, [] { return std::optional<StereoFrame>(); },
+                           [&](auto&&...) { ++sunk; }),
+              0);
+    EXPECT_EQ(sunk, 0);
+}
+
+}  // namespace
+}  // namespace dynobs

@@ -12,7 +12,9 @@ option(DYNOBS_USE_ASAN "Build with AddressSanitizer and UBSan" OFF)
 include(cmake/CompilerOptions.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d imgcodecs videoio ximgproc)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d imgcodecs videoio ximgproc dnn
+             objdetect)
+find_package(nanoflann REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -29,9 +31,11 @@ add_library(dynobs_core STATIC
   src/dynobs/core/kalman.cpp
   src/dynobs/core/motion.cpp
   src/dynobs/core/motion_classifier.cpp
-  src/dynobs/core/cost_grid.cpp)
+  src/dynobs/core/cost_grid.cpp
+  src/dynobs/core/people_detector.cpp
+  src/dynobs/core/dnn_detectors.cpp)
 target_link_libraries(dynobs_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d
-                                         opencv_ximgproc)
+                                         opencv_ximgproc opencv_dnn opencv_objdetect)
 dynobs_target_options(dynobs_core)
 
 # Pipeline: composes the core modules.
@@ -43,7 +47,12 @@ target_link_libraries(dynobs_pipeline PUBLIC dynobs_core Threads::Threads)
 dynobs_target_options(dynobs_pipeline)
 
 # Evaluation: pure metrics over plain types (no I/O).
-add_library(dynobs_eval STATIC src/dynobs/eval/clear_mot.cpp)
+add_library(dynobs_eval STATIC
+  src/dynobs/eval/clear_mot.cpp
+  src/dynobs/eval/cloud_metrics.cpp
+  src/dynobs/eval/disparity_metrics.cpp
+  src/dynobs/eval/run_metrics.cpp)
+target_link_libraries(dynobs_eval PUBLIC dynobs_core PRIVATE nanoflann::nanoflann)
 dynobs_target_options(dynobs_eval)
 
 # Simulator: renders stereo sequences with ground truth (no file I/O).
@@ -65,7 +74,12 @@ add_library(dynobs_io STATIC
   src/dynobs/io/birds_eye.cpp
   src/dynobs/io/run_recorder.cpp
   src/dynobs/io/sim_writer.cpp
-  src/dynobs/io/mot_csv.cpp)
+  src/dynobs/io/mot_csv.cpp
+  src/dynobs/io/eval_io.cpp
+  src/dynobs/io/ply_reader.cpp
+  src/dynobs/io/eval_report.cpp
+  src/dynobs/io/detections_csv.cpp
+  src/dynobs/io/detector_factory.cpp)
 target_link_libraries(dynobs_io PUBLIC dynobs_pipeline dynobs_sim dynobs_eval yaml-cpp opencv_imgcodecs
                                        opencv_videoio)
 dynobs_target_options(dynobs_io)
@@ -73,7 +87,9 @@ dynobs_target_options(dynobs_io)
 add_executable(dynobs
   apps/dynobs.cpp
   apps/commands.cpp
-  apps/eval_commands.cpp)
+  apps/eval_commands.cpp
+  apps/eval_run_commands.cpp
+  apps/detect_command.cpp)
 target_link_libraries(dynobs PRIVATE dynobs_io)
 dynobs_target_options(dynobs)
 set_target_properties(dynobs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -5,7 +5,9 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "detect_command.hpp"
 #include "eval_commands.hpp"
+#include "eval_run_commands.hpp"
 #include "dynobs/io/errors.hpp"
 
 namespace {
@@ -23,6 +25,15 @@ commands:
   eval-mot --gt GT.csv --hyp HYP.csv [--threshold T] [--boxes] [--json]
       CLEAR MOT metrics of tracks against ground truth; T = max distance [m] (default 0.4),
       or min IoU with --boxes (default 0.5) (docs/evaluation.md)
+  eval DATASET RUN_DIR [--max-depth M] [--min-visible F] [--json]
+      score a run against a simulated dataset's ground truth: CLEAR MOT of the moving tracks,
+      velocity RMSE, static precision and cloud accuracy/completeness (docs/evaluation.md)
+  eval-disparity DIR | LEFT RIGHT GT.pfm [--calib FILE] [--config FILE] [--json]
+      bad-pixel rates, mean absolute error and density of the disparity against ground truth
+  detect IMAGE_DIR --out DETS.csv [--backend darknet|caffe|onnx|hog|file] [--model PATH]
+              [--weights PATH]
+      run a people detector on every image of a folder (sorted by name) and write
+      image,x,y,w,h,score boxes in image pixels (docs/people-detector.md)
 
 exit codes: 0 ok, 1 bad input (the message names the file or field), 2 bad usage
 )";
@@ -41,6 +52,9 @@ int main(int argc, char** argv) {
         if (!std::strcmp(command, "demo")) return DemoCommand(argc, argv);
         if (!std::strcmp(command, "config")) return ConfigCommand(argc, argv);
         if (!std::strcmp(command, "eval-mot")) return EvalMotCommand(argc, argv);
+        if (!std::strcmp(command, "eval")) return EvalRunCommand(argc, argv);
+        if (!std::strcmp(command, "eval-disparity")) return EvalDisparityCommand(argc, argv);
+        if (!std::strcmp(command, "detect")) return DetectCommand(argc, argv);
         std::fprintf(stderr, "dynobs: unknown command '%s'\n\n%s", command, kUsage);
         return 2;
     } catch (const UsageError& e) {

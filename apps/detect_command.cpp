@@ -1,0 +1,81 @@
+#include "detect_command.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "args.hpp"
+#include "dynobs/io/detections_csv.hpp"
+#include "dynobs/io/detector_factory.hpp"
+#include "dynobs/io/errors.hpp"
+
+namespace dynobs::cli {
+namespace {
+
+bool IsImage(const std::filesystem::path& p) {
+    std::string ext = p.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    for (const char* e : {".png", ".jpg", ".jpeg", ".bmp", ".pgm", ".ppm", ".tif", ".tiff"})
+        if (ext == e) return true;
+    return false;
+}
+
+/// The image files of a folder, sorted by name; InputError when there is none.
+std::vector<std::filesystem::path> ImagesIn(const std::string& dir) {
+    if (!std::filesystem::is_directory(dir)) throw InputError(dir + ": not a folder");
+    std::vector<std::filesystem::path> images;
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+        if (entry.is_regular_file() && IsImage(entry.path())) images.push_back(entry.path());
+    if (images.empty()) throw InputError(dir + ": no image files (.png, .jpg, ...)");
+    std::sort(images.begin(), images.end(),
+              [](const auto& a, const auto& b) { return a.filename() < b.filename(); });
+    return images;
+}
+
+/// The defaults of DetectorConfig with the flags applied.
+DetectorConfig ConfigFrom(const Args& args) {
+    if (args.options.count("config"))
+        throw UsageError("--config: the detector: section is not read yet; use the flags");
+    DetectorConfig config;
+    config.backend = args.Get("backend", config.backend);
+    config.model = args.Get("model", config.model);
+    config.weights = args.Get("weights", config.weights);
+    return config;
+}
+
+}  // namespace
+
+int DetectCommand(int argc, char** argv) {
+    const Args args = Parse(argc, argv, 2, {"config", "backend", "model", "weights", "out"}, {});
+    if (args.positional.size() != 1) throw UsageError("expects one IMAGE_DIR folder");
+    if (!args.options.count("out")) throw UsageError("needs --out DETS.csv");
+    const std::vector<std::filesystem::path> images = ImagesIn(args.positional[0]);
+    const std::unique_ptr<PeopleDetector> detector = MakePeopleDetector(ConfigFrom(args));
+    std::vector<ImageBox> rows;
+    double detect_s = 0.0;
+    for (const std::filesystem::path& path : images) {
+        const cv::Mat image = cv::imread(path.string(), cv::IMREAD_COLOR);
+        if (image.empty()) throw InputError(path.string() + ": cannot be read as an image");
+        const std::string name = path.filename().string();
+        const auto start = std::chrono::steady_clock::now();
+        const std::vector<Box2D> boxes = detector->DetectNamed(image, name);
+        detect_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        for (const Box2D& b : boxes) rows.push_back({name, b});
+    }
+    const std::string out_path = args.options.at("out");
+    std::ofstream out(out_path);
+    if (!out) throw InputError(out_path + ": cannot be written");
+    WriteDetections(out, rows);
+    if (!out.flush()) throw InputError(out_path + ": write error");
+    std::printf("%zu people boxes on %zu images (%.1f ms per image) -> %s\n", rows.size(),
+                images.size(), 1000.0 * detect_s / static_cast<double>(images.size()),
+                out_path.c_str());
+    return 0;
+}
+
+}  // namespace dynobs::cli

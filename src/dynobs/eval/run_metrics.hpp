@@ -1,0 +1,85 @@
+#pragma once
+/// The tracking part of `dynobs eval DATASET RUN_DIR` (docs/evaluation.md): which ground-truth
+/// agent positions count, the run's moving tracks as CLEAR MOT hypotheses, and the velocity
+/// error of matched tracks. Pure functions over the rows of gt/objects.csv and tracks.csv.
+#include <Eigen/Geometry>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dynobs/eval/clear_mot.hpp"
+
+namespace dynobs {
+
+/// One row of a simulated dataset's gt/objects.csv (world frame, z up) [m, m/s].
+struct GtAgentRow {
+    int frame{0};
+    double time_s{0.0};
+    int id{0};
+    std::string kind;  ///< "person", "object", ...
+    Eigen::Vector3d position{Eigen::Vector3d::Zero()};
+    Eigen::Vector2d velocity{Eigen::Vector2d::Zero()};
+    double visible_fraction{0.0};  ///< unoccluded fraction of the agent's pixels, 0..1
+    bool in_fov{false};
+};
+
+/// One row of a run's tracks.csv (world frame) [m, m/s].
+struct TrackRow {
+    int frame{0};
+    double time_s{0.0};
+    int track_id{0};
+    std::string object_class;  ///< "static", "dynamic", "uncertain", "person"
+    Eigen::Vector3d position{Eigen::Vector3d::Zero()};
+    Eigen::Vector2d velocity{Eigen::Vector2d::Zero()};
+    int num_points{0};
+};
+
+/// Which ground-truth positions count. They are checked in this order, and an excluded one is
+/// counted under the first rule it fails.
+struct GtSelectionConfig {
+    double max_depth_m{5.0};           ///< l_d: depth along the true camera's z [m]
+    double min_visible_fraction{0.5};  ///< unoccluded fraction needed, 0..1
+};
+
+std::string Validate(const GtSelectionConfig& config);
+
+struct GtSelection {
+    std::vector<MotPoint> points;  ///< the counted positions (ground plane x, y)
+    int num_rows{0};
+    int no_pose{0};     ///< no true camera pose for the frame
+    int out_of_fov{0};  ///< in_fov == 0
+    int too_far{0};     ///< depth > max_depth_m (or behind the camera)
+    int occluded{0};    ///< visible_fraction < min_visible_fraction
+};
+
+/// The counted positions of `rows`; T_world_camera maps frame -> true camera pose.
+GtSelection SelectGroundTruth(const std::vector<GtAgentRow>& rows,
+                              const std::map<int, Eigen::Isometry3d>& T_world_camera,
+                              const GtSelectionConfig& config);
+
+/// The tracks of class dynamic or person as hypotheses (ground plane x, y).
+std::vector<MotPoint> MovingTracks(const std::vector<TrackRow>& tracks);
+
+/// A matched (ground truth, hypothesis) pair of one frame.
+struct MotMatch {
+    int frame{0}, gt_id{0}, hyp_id{0};
+};
+
+/// Per frame, the exact assignment of CLEAR MOT's step 2 (max matches, then min summed
+/// distance, distance <= config.max_distance_m), without the correspondences carried across
+/// frames; it differs from EvaluateGroundPlane's matches only where a kept correspondence is not
+/// the frame's optimum.
+std::vector<MotMatch> MatchPerFrame(const std::vector<MotPoint>& gt,
+                                    const std::vector<MotPoint>& hyp, const ClearMotConfig& config);
+
+struct VelocityError {
+    int num_matches{0};
+    std::optional<double> rmse_mps;  ///< sqrt(mean |v_gt - v_track|^2), ground plane [m/s]
+};
+
+/// Velocity error over `matches`; velocities are looked up by (frame, id).
+VelocityError VelocityRmse(const std::vector<MotMatch>& matches, const std::vector<GtAgentRow>& gt,
+                           const std::vector<TrackRow>& tracks);
+
+}  // namespace dynobs

@@ -1,0 +1,119 @@
+#include "dynobs/io/detections_csv.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "dynobs/io/errors.hpp"
+
+namespace dynobs {
+namespace {
+
+constexpr const char* kHeader = "image,x,y,w,h,score";
+
+/// The comma-separated fields of a line, each without surrounding blanks (and '\r').
+std::vector<std::string> SplitCsv(const std::string& line) {
+    std::vector<std::string> fields;
+    size_t start = 0;
+    for (;;) {
+        const size_t comma = line.find(',', start);
+        const std::string raw =
+            line.substr(start, comma == std::string::npos ? comma : comma - start);
+        const size_t first = raw.find_first_not_of(" \t\r");
+        const size_t last = raw.find_last_not_of(" \t\r");
+        fields.push_back(first == std::string::npos ? "" : raw.substr(first, last - first + 1));
+        if (comma == std::string::npos) return fields;
+        start = comma + 1;
+    }
+}
+
+float ParseFinite(const std::string& token, const std::string& where, const char* field) {
+    errno = 0;
+    char* end = nullptr;
+    const double value = std::strtod(token.c_str(), &end);
+    if (token.empty() || end != token.c_str() + token.size() || errno == ERANGE)
+        throw InputError(where + ": field '" + field + "' is not a number: '" + token + "'");
+    if (!std::isfinite(value))
+        throw InputError(where + ": field '" + field + "' is not finite: '" + token + "'");
+    return static_cast<float>(value);
+}
+
+ImageBox ParseRow(const std::vector<std::string>& f, const std::string& where) {
+    if (f.size() != 6)
+        throw InputError(where + ": expected 6 fields (" + kHeader + "), got " +
+                         std::to_string(f.size()));
+    if (f[0].empty()) throw InputError(where + ": field 'image' is empty");
+    ImageBox row{f[0], {}};
+    row.box.x = ParseFinite(f[1], where, "x");
+    row.box.y = ParseFinite(f[2], where, "y");
+    row.box.w = ParseFinite(f[3], where, "w");
+    row.box.h = ParseFinite(f[4], where, "h");
+    row.box.score = ParseFinite(f[5], where, "score");
+    if (row.box.w <= 0.f || row.box.h <= 0.f)
+        throw InputError(where + ": w and h must be > 0, got " + f[3] + " x " + f[4]);
+    if (row.box.score < 0.f || row.box.score > 1.f)
+        throw InputError(where + ": field 'score' must be in [0, 1], got " + f[5]);
+    return row;
+}
+
+}  // namespace
+
+std::vector<ImageBox> ReadDetections(std::istream& in, const std::string& name) {
+    std::vector<ImageBox> rows;
+    std::string line;
+    bool header = false;
+    for (int number = 1; std::getline(in, line); ++number) {
+        if (number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
+        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        const std::string where = name + ":" + std::to_string(number);
+        const std::vector<std::string> fields = SplitCsv(line);
+        if (!header) {
+            if (fields != SplitCsv(kHeader))
+                throw InputError(where + ": expected the header '" + kHeader + "', got '" + line +
+                                 "'");
+            header = true;
+            continue;
+        }
+        rows.push_back(ParseRow(fields, where));
+    }
+    if (in.bad()) throw InputError(name + ": read error");
+    return rows;
+}
+
+std::vector<ImageBox> LoadDetections(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path + ": cannot open the detections file");
+    return ReadDetections(in, path);
+}
+
+void WriteDetections(std::ostream& out, const std::vector<ImageBox>& rows) {
+    out << kHeader << '\n';
+    char line[160];
+    for (const ImageBox& r : rows) {
+        if (r.image.empty() || r.image.find_first_of(",\r\n") != std::string::npos)
+            throw InputError("image name '" + r.image + "' cannot be written to a detections CSV");
+        std::snprintf(line, sizeof line, ",%.9g,%.9g,%.9g,%.9g,%.9g\n", r.box.x, r.box.y, r.box.w,
+                      r.box.h, r.box.score);
+        out << r.image << line;
+    }
+}
+
+FileDetector::FileDetector(const std::vector<ImageBox>& rows, double confidence_threshold) {
+    for (const ImageBox& r : rows)
+        if (r.box.score >= confidence_threshold) boxes_[r.image].push_back(r.box);
+}
+
+std::vector<Box2D> FileDetector::Detect(const cv::Mat& /*image*/) {
+    throw std::logic_error("the file detector backend needs the image name (DetectNamed)");
+}
+
+std::vector<Box2D> FileDetector::DetectNamed(const cv::Mat& /*image*/, const std::string& name) {
+    const auto it = boxes_.find(std::filesystem::path(name).filename().string());
+    return it == boxes_.end() ? std::vector<Box2D>{} : it->second;
+}
+
+}  // namespace dynobs

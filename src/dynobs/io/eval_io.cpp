@@ -1,0 +1,205 @@
+#include "dynobs/io/eval_io.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "dynobs/io/errors.hpp"
+#include "dynobs/io/writers.hpp"
+
+namespace dynobs {
+namespace {
+
+namespace fs = std::filesystem;
+using Fields = std::vector<std::string>;
+
+Fields Split(const std::string& line, char separator) {
+    Fields fields;
+    std::string field;
+    std::istringstream in(line);
+    while (std::getline(in, field, separator)) {
+        const size_t first = field.find_first_not_of(" \t\r");
+        const size_t last = field.find_last_not_of(" \t\r");
+        fields.push_back(first == std::string::npos ? "" : field.substr(first, last - first + 1));
+    }
+    if (!line.empty() && line.back() == separator) fields.emplace_back();
+    return fields;
+}
+
+double ParseNumber(const std::string& token, const std::string& where, const std::string& field) {
+    errno = 0;
+    char* end = nullptr;
+    const double value = std::strtod(token.c_str(), &end);
+    if (token.empty() || end != token.c_str() + token.size() || errno == ERANGE ||
+        !std::isfinite(value))
+        throw InputError(where + ": field '" + field + "' is not a finite number: '" + token + "'");
+    return value;
+}
+
+int ParseInteger(const std::string& token, const std::string& where, const std::string& field) {
+    const double value = ParseNumber(token, where, field);
+    if (value != std::floor(value) || std::abs(value) > 2e9)
+        throw InputError(where + ": field '" + field + "' is not an integer: '" + token + "'");
+    return static_cast<int>(value);
+}
+
+/// Calls row(fields, "path:line") for each non-blank line after the header, which must equal
+/// `header`.
+template <typename Row>
+void ForEachCsvRow(const std::string& path, const std::string& header, Row row) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
+    std::string line;
+    bool header_seen = false;
+    for (int number = 1; std::getline(in, line); ++number) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line.find_first_not_of(" \t") == std::string::npos) continue;
+        const std::string where = path + ":" + std::to_string(number);
+        if (!header_seen) {
+            if (line != header)
+                throw InputError(where + ": expected the header '" + header + "', got '" + line +
+                                 "'");
+            header_seen = true;
+            continue;
+        }
+        const Fields f = Split(line, ',');
+        if (f.size() != Split(header, ',').size())
+            throw InputError(where + ": expected " + std::to_string(Split(header, ',').size()) +
+                             " fields, got " + std::to_string(f.size()));
+        row(f, where);
+    }
+    if (!header_seen)
+        throw InputError(path + ": empty file (expected the header '" + header + "')");
+}
+
+}  // namespace
+
+DisparityImage LoadPfmDisparity(const std::string& path) {
+    if (!fs::is_regular_file(path)) throw InputError(path + ": cannot open file (missing)");
+    const cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
+    if (image.empty() || image.type() != CV_32FC1)
+        throw InputError(path + ": not a one-channel float PFM image");
+    DisparityImage d;
+    d.width = image.cols;
+    d.height = image.rows;
+    d.values.reserve(static_cast<size_t>(image.total()));
+    for (int v = 0; v < image.rows; ++v)
+        for (int u = 0; u < image.cols; ++u) {
+            const float value = image.at<float>(v, u);
+            d.values.push_back(std::isfinite(value) && value > 0.f ? value : 0.f);
+        }
+    return d;
+}
+
+MiddleburyCalib LoadMiddleburyCalib(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
+    std::map<std::string, std::pair<std::string, std::string>> values;  // key -> value, where
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        const std::string where = path + ":" + std::to_string(number);
+        const size_t eq = line.find('=');
+        if (eq == std::string::npos) throw InputError(where + ": expected 'key=value'");
+        values[Split(line.substr(0, eq), '\n').at(0)] = {Split(line.substr(eq + 1), '\n').at(0),
+                                                         where};
+    }
+    for (const char* key : {"cam0", "baseline"})
+        if (!values.count(key)) throw InputError(path + ": missing key '" + key + "'");
+    MiddleburyCalib c;
+    const auto& [cam0, cam0_where] = values.at("cam0");
+    std::string numbers = cam0;
+    std::replace_if(
+        numbers.begin(), numbers.end(), [](char ch) { return ch == '[' || ch == ']' || ch == ';'; },
+        ' ');
+    std::istringstream k(numbers);
+    double m[9];
+    for (double& x : m)
+        if (!(k >> x) || !std::isfinite(x))
+            throw InputError(cam0_where +
+                             ": field 'cam0' must be 9 numbers [fx 0 cx; 0 fy cy; 0 0 1]");
+    c.fx = m[0], c.cx = m[2], c.fy = m[4], c.cy = m[5];
+    if (!(c.fx > 0.0 && c.fy > 0.0))
+        throw InputError(cam0_where + ": field 'cam0': focal lengths must be positive");
+    const auto& [baseline, baseline_where] = values.at("baseline");
+    c.baseline_m = 1e-3 * ParseNumber(baseline, baseline_where, "baseline");
+    if (!(c.baseline_m > 0.0))
+        throw InputError(baseline_where + ": field 'baseline' must be > 0 mm");
+    if (values.count("doffs"))
+        c.doffs_px = ParseNumber(values["doffs"].first, values["doffs"].second, "doffs");
+    for (auto [key, target] : {std::pair<const char*, int*>{"width", &c.width},
+                               {"height", &c.height},
+                               {"ndisp", &c.ndisp}})
+        if (values.count(key)) *target = ParseInteger(values[key].first, values[key].second, key);
+    return c;
+}
+
+std::vector<TrackRow> LoadTrackRows(const std::string& path) {
+    std::vector<TrackRow> rows;
+    ForEachCsvRow(path, TracksCsvWriter::kHeader, [&](const Fields& f, const std::string& where) {
+        TrackRow r;
+        r.frame = ParseInteger(f[0], where, "frame");
+        r.time_s = ParseNumber(f[1], where, "time");
+        r.track_id = ParseInteger(f[2], where, "track_id");
+        r.object_class = f[3];
+        r.position = {ParseNumber(f[4], where, "x"), ParseNumber(f[5], where, "y"),
+                      ParseNumber(f[6], where, "z")};
+        r.velocity = {ParseNumber(f[7], where, "vx"), ParseNumber(f[8], where, "vy")};
+        r.num_points = ParseInteger(f[9], where, "num_points");
+        rows.push_back(r);
+    });
+    return rows;
+}
+
+std::vector<GtAgentRow> LoadGtAgents(const std::string& path) {
+    std::vector<GtAgentRow> rows;
+    const char* header = "frame,time,id,class,x,y,z,vx,vy,visible_fraction,in_fov";
+    ForEachCsvRow(path, header, [&](const Fields& f, const std::string& where) {
+        GtAgentRow r;
+        r.frame = ParseInteger(f[0], where, "frame");
+        r.time_s = ParseNumber(f[1], where, "time");
+        r.id = ParseInteger(f[2], where, "id");
+        r.kind = f[3];
+        r.position = {ParseNumber(f[4], where, "x"), ParseNumber(f[5], where, "y"),
+                      ParseNumber(f[6], where, "z")};
+        r.velocity = {ParseNumber(f[7], where, "vx"), ParseNumber(f[8], where, "vy")};
+        r.visible_fraction = ParseNumber(f[9], where, "visible_fraction");
+        const int in_fov = ParseInteger(f[10], where, "in_fov");
+        if (in_fov != 0 && in_fov != 1)
+            throw InputError(where + ": field 'in_fov' must be 0 or 1, got '" + f[10] + "'");
+        r.in_fov = in_fov == 1;
+        rows.push_back(r);
+    });
+    return rows;
+}
+
+RunClouds LoadRunClouds(const std::string& run_dir) {
+    RunClouds clouds;
+    const fs::path dir = fs::path(run_dir) / "clouds";
+    if (!fs::is_directory(dir)) return clouds;
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind("cloud_", 0) == 0 && entry.path().extension() == ".ply")
+            files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    const auto static_colour = ClassColour(ObjectClass::kStatic);
+    for (const fs::path& file : files) {
+        const PlyCloud ply = ReadPly(file.string());
+        clouds.all.insert(clouds.all.end(), ply.points.begin(), ply.points.end());
+        for (size_t i = 0; i < ply.colours.size(); ++i)
+            if (ply.colours[i] == static_colour) clouds.static_points.push_back(ply.points[i]);
+        ++clouds.num_files;
+    }
+    return clouds;
+}
+
+}  // namespace dynobs

@@ -1,0 +1,45 @@
+#pragma once
+/// The outputs of `dynobs eval` and `dynobs eval-disparity` (docs/evaluation.md): readable
+/// tables, one JSON object each, and the nearest-neighbour histogram as CSV and PNG (Fig. 9).
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+
+#include "dynobs/eval/cloud_metrics.hpp"
+#include "dynobs/eval/disparity_metrics.hpp"
+#include "dynobs/eval/run_metrics.hpp"
+
+namespace dynobs {
+
+/// Everything `dynobs eval DATASET RUN_DIR` measures.
+struct RunEvaluation {
+    GtSelectionConfig selection_config;
+    GtSelection selection;  ///< counts (points are the CLEAR MOT ground truth)
+    ClearMotResult mot;
+    VelocityError velocity;
+    double inlier_distance_m{0.4};  ///< l_e
+    int num_cloud_files{0};
+    int num_static_points{0};
+    std::optional<DistanceSummary> static_precision;  ///< static points -> static map
+    std::optional<CloudComparison> camera_vs_map;     ///< all classified points <-> static map
+    std::string cloud_note;  ///< why the cloud metrics are missing, empty when present
+};
+
+std::string RunEvaluationTable(const RunEvaluation& e);
+/// One JSON object: {"mot": {MotResultJson keys}, "excluded": {...}, "velocity_rmse_mps",
+/// "static_precision", "accuracy", "completeness", ...}; undefined values are null.
+std::string RunEvaluationJson(const RunEvaluation& e);
+
+/// CSV `bin_min_m,bin_max_m,count,fraction`: one row per bin, then the overflow row
+/// (bin_max_m = inf); fractions of all values. InputError when it cannot write.
+void WriteHistogramCsv(const std::string& path, const Histogram& histogram);
+
+/// A bar plot of the normalised histogram (x = d [m], y = fraction) with a vertical line at
+/// marker_m (l_e), in the layout of the paper's Fig. 9 (BGR, 640 x 400).
+cv::Mat PlotHistogram(const Histogram& histogram, const std::string& title, double marker_m);
+
+std::string DisparityTable(const DisparityMetrics& m);
+/// {"num_gt_valid", "num_estimated", "bad1", "bad2", "bad3", "mae_px", "density"}.
+std::string DisparityJson(const DisparityMetrics& m);
+
+}  // namespace dynobs

@@ -58,7 +58,10 @@ dynobs_target_options(dynobs_eval)
 # Simulator: renders stereo sequences with ground truth (no file I/O).
 add_library(dynobs_sim STATIC
   src/dynobs/sim/scene.cpp
-  src/dynobs/sim/renderer.cpp)
+  src/dynobs/sim/renderer.cpp
+  src/dynobs/sim/simulator.cpp
+  src/dynobs/sim/body.cpp
+  src/dynobs/sim/world.cpp)
 target_link_libraries(dynobs_sim PUBLIC dynobs_core opencv_core)
 dynobs_target_options(dynobs_sim)
 
@@ -79,7 +82,8 @@ add_library(dynobs_io STATIC
   src/dynobs/io/ply_reader.cpp
   src/dynobs/io/eval_report.cpp
   src/dynobs/io/detections_csv.cpp
-  src/dynobs/io/detector_factory.cpp)
+  src/dynobs/io/detector_factory.cpp
+  src/dynobs/io/scenario_yaml.cpp)
 target_link_libraries(dynobs_io PUBLIC dynobs_pipeline dynobs_sim dynobs_eval yaml-cpp opencv_imgcodecs
                                        opencv_videoio)
 dynobs_target_options(dynobs_io)
@@ -89,7 +93,8 @@ add_executable(dynobs
   apps/commands.cpp
   apps/eval_commands.cpp
   apps/eval_run_commands.cpp
-  apps/detect_command.cpp)
+  apps/detect_command.cpp
+  apps/sim_command.cpp)
 target_link_libraries(dynobs PRIVATE dynobs_io)
 dynobs_target_options(dynobs)
 set_target_properties(dynobs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

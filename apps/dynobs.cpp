@@ -8,6 +8,7 @@
 #include "detect_command.hpp"
 #include "eval_commands.hpp"
 #include "eval_run_commands.hpp"
+#include "sim_command.hpp"
 #include "dynobs/io/errors.hpp"
 
 namespace {
@@ -20,6 +21,9 @@ commands:
       run the pipeline on a dataset folder (docs/dataset-format.md)
   demo [--out DIR] [--config FILE] [--video]
       render the built-in synthetic scene and run the pipeline on it (default out/demo)
+  sim SCENARIO.yaml --out DIR [--seed N] [--threads N] [--no-gt-images]
+              [--preview PNG [--preview-frame I]]
+      render a scenario (docs/scenario-format.md) into a dataset folder, ground truth in DIR/gt/
   config --dump | --reference | --check FILE
       print every key with its default and unit, the Markdown reference, or check a file
   eval-mot --gt GT.csv --hyp HYP.csv [--threshold T] [--boxes] [--json]
@@ -55,6 +59,7 @@ int main(int argc, char** argv) {
         if (!std::strcmp(command, "eval")) return EvalRunCommand(argc, argv);
         if (!std::strcmp(command, "eval-disparity")) return EvalDisparityCommand(argc, argv);
         if (!std::strcmp(command, "detect")) return DetectCommand(argc, argv);
+        if (!std::strcmp(command, "sim")) return SimCommand(argc, argv);
         std::fprintf(stderr, "dynobs: unknown command '%s'\n\n%s", command, kUsage);
         return 2;
     } catch (const UsageError& e) {

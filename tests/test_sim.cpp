@@ -11,6 +11,7 @@
 #include "dynobs/sim/ray_hits.hpp"
 #include "dynobs/sim/renderer.hpp"
 #include "dynobs/sim/scene.hpp"
+#include "dynobs/sim/world.hpp"
 
 namespace dynobs::sim {
 namespace {
@@ -305,7 +306,7 @@ TEST(Sim, StereoPairAgreesWithDepthUnderSgbm) {
         std::printf("frame %d: %d textured, %.3f valid, %.3f of them within 1 px\n", frame,
                     textured, double(valid) / textured, double(good) / valid);
         EXPECT_GT(valid, 0.8 * textured) << "frame " << frame;
-        EXPECT_GE(good, 0.9 * valid) << "frame " << frame;
+        EXPECT_GE(good, 0.95 * valid) << "frame " << frame;  // issue 3: >= 95 % within 1 px
     }
 }
 
@@ -509,6 +510,181 @@ TEST(Sim, TextureHasCentimetreContrastAndFadesWithDistance) {
     for (std::uint32_t k = 0; k < 100000; ++k) g += Gaussian(k), g2 += Gaussian(k) * Gaussian(k);
     EXPECT_NEAR(g / 1e5, 0.0, 0.01);
     EXPECT_NEAR(std::sqrt(g2 / 1e5), 1.0, 0.01);
+}
+
+TEST(SimWorld, WallDoorwayLeavesAGapWithALintel) {
+    WallSpec wall;
+    wall.from = {0.0, 2.0};
+    wall.to = {6.0, 2.0};
+    wall.doorways = {Doorway{3.0, 1.0, 2.0}};
+    EXPECT_EQ(Validate(wall), "");
+    const std::vector<StaticBox> boxes = WallBoxes(wall);
+    ASSERT_EQ(boxes.size(), 3u);
+    for (const StaticBox& b : boxes) {
+        EXPECT_EQ(Validate(b), "");
+        EXPECT_DOUBLE_EQ(b.min.y(), 1.9);
+        EXPECT_DOUBLE_EQ(b.max.y(), 2.1);
+        const bool in_gap = b.max.x() > 2.5 + 1e-9 && b.min.x() < 3.5 - 1e-9;
+        if (in_gap) {
+            EXPECT_DOUBLE_EQ(b.min.z(), 2.0);  // only the lintel spans the gap
+        }
+    }
+    wall.doorways[0].at_m = 5.8;  // sticks out of the wall
+    EXPECT_NE(Validate(wall).find("doorways"), std::string::npos);
+    wall.to = {6.0, 3.0};
+    EXPECT_NE(Validate(wall).find("parallel"), std::string::npos);
+}
+
+TEST(SimWorld, TableIsATopOnFourLegsAndRoomHasFourWallsAndACeiling) {
+    const TableSpec table;
+    EXPECT_EQ(Validate(table), "");
+    const std::vector<StaticBox> t = TableBoxes(table);
+    ASSERT_EQ(t.size(), 5u);
+    EXPECT_DOUBLE_EQ(t[0].max.z(), 0.75);
+    for (size_t i = 1; i < t.size(); ++i) EXPECT_DOUBLE_EQ(t[i].max.z(), t[0].min.z());
+    const RoomSpec room;
+    EXPECT_EQ(Validate(room), "");
+    const std::vector<StaticBox> r = RoomBoxes(room);
+    ASSERT_EQ(r.size(), 5u);
+    for (const StaticBox& b : r) EXPECT_EQ(Validate(b), "");
+    EXPECT_DOUBLE_EQ(r.back().min.z(), 2.8);
+    EXPECT_EQ(Validate(PillarBox(PillarSpec{})), "");
+}
+
+TEST(SimWorld, GroupMembersWalkSideBySide) {
+    Agent leader;
+    leader.path = Path{{{0.0, 0.0}, {4.0, 0.0}, {4.0, 4.0}}, 1.0, 0.0};
+    const std::vector<Agent> group = GroupMembers(leader, GroupSpec{3, 0.7});
+    ASSERT_EQ(group.size(), 3u);
+    EXPECT_TRUE(group[1].path.waypoints[0].isApprox(Eigen::Vector2d(0.0, 0.0)));
+    EXPECT_TRUE(group[0].path.waypoints[0].isApprox(Eigen::Vector2d(0.0, -0.7)));
+    EXPECT_TRUE(group[2].path.waypoints[0].isApprox(Eigen::Vector2d(0.0, 0.7)));
+    EXPECT_NE(group[0].texture.seed, group[2].texture.seed);
+    for (const double t : {0.5, 2.0}) {  // on the first leg: side by side, same speed
+        const PathSample a = SamplePath(group[0].path, t), c = SamplePath(group[2].path, t);
+        EXPECT_NEAR((a.position - c.position).norm(), 1.4, 1e-9);
+        EXPECT_TRUE(a.velocity.isApprox(c.velocity));
+    }
+}
+
+TEST(SimWorld, StaticMapCoversBoxFacesAndTheFloorAtTheSpacing) {
+    Scene scene;
+    scene.boxes.push_back({{1.0, 1.0, 0.0}, {2.0, 2.0, 1.0}, Texture{}});
+    scene.boxes.push_back({{0.0, 0.0, 0.0}, {3.0, 0.1, 1.0}, Texture{}});
+    const std::vector<Eigen::Vector3f> points = SampleStaticMap(scene, 0.02);
+    // Box 1: 5 faces of 1 m^2; box 2 roughly 6.8 m^2; floor 3 x 2 m minus 1.3 m^2 footprints.
+    EXPECT_NEAR(points.size() * 0.02 * 0.02, 5.0 + 6.8 + 6.0 - 1.3, 2.0);
+    for (const Eigen::Vector3f& p : points) {
+        EXPECT_GE(p.z(), 0.f);
+        if (p.z() == 0.f) {
+            EXPECT_FALSE(p.x() > 1.f && p.x() < 2.f && p.y() > 1.f && p.y() < 2.f);
+        }
+    }
+}
+
+TEST(Sim, SegmentSpeedsSetTheSpeedOfEachSegment) {
+    Path path{{{0.0, 0.0}, {2.0, 0.0}, {2.0, 1.0}}, 9.0, 1.0};
+    path.segment_speeds_mps = {1.0, 0.5};  // replaces speed_mps
+    EXPECT_EQ(Validate(path), "");
+    EXPECT_TRUE(SamplePath(path, 2.0).position.isApprox(Eigen::Vector2d(1.0, 0.0)));
+    EXPECT_TRUE(SamplePath(path, 2.0).velocity.isApprox(Eigen::Vector2d(1.0, 0.0)));
+    EXPECT_TRUE(SamplePath(path, 4.0).position.isApprox(Eigen::Vector2d(2.0, 0.5)));
+    EXPECT_TRUE(SamplePath(path, 4.0).velocity.isApprox(Eigen::Vector2d(0.0, 0.5)));
+    EXPECT_TRUE(SamplePath(path, 9.0).position.isApprox(Eigen::Vector2d(2.0, 1.0)));
+    path.segment_speeds_mps = {1.0};
+    EXPECT_NE(Validate(path).find("segment_speeds_mps"), std::string::npos);
+}
+
+TEST(Sim, YawRateTurnsTheRobotInPlace) {
+    CameraTrajectory c;
+    c.path.start_delay_s = 1.0;
+    c.yaw_rate_dps = 90.0;
+    const Eigen::Vector3d before = CameraPose(c, 0.5).linear().col(2);
+    const Eigen::Vector3d after = CameraPose(c, 2.0).linear().col(2);  // turned 90 deg left
+    EXPECT_GT(before.x(), 0.99);
+    EXPECT_GT(after.y(), 0.99);
+    EXPECT_TRUE(CameraPose(c, 2.0).translation().isApprox(CameraPose(c, 0.0).translation()));
+}
+
+TEST(Sim, RollingBallIsASphereWhoseCentreIsTheGroundTruth) {
+    Scene scene = CrossingScene(AgentKind::kObject);
+    scene.agents[0].object_shape = ObjectShape::kSphere;
+    scene.agents[0].height_m = 0.4;
+    const Simulator sim(scene, 2);
+    const RenderedFrame f = sim.Render(20);
+    const AgentState& a = f.agents[0];
+    EXPECT_NEAR(a.position.z(), 0.2, 1e-12);
+    const auto uv = sim.camera().Project((f.T_world_camera.inverse() * a.position).cast<float>());
+    ASSERT_TRUE(uv && a.in_fov);
+    EXPECT_EQ(f.instance.at<std::uint16_t>(int(std::lround(uv->y())), int(std::lround(uv->x()))),
+              1);
+    // Diameter 0.4 m at 3 m: about fx * 0.4 / 3 = 25 px across, a disc of ~490 px.
+    EXPECT_NEAR(cv::countNonZero(MaskOf(f, 0)), kPi * 12.5 * 12.5, 120.0);
+}
+
+TEST(Sim, ExposureStepsScaleTheImageAndAWindowGlows) {
+    Scene scene = SmallScene();
+    scene.boxes.push_back({{4.0, -1.0, 0.5}, {4.1, 1.0, 2.0}, Texture{0.9, 0.02, 0.02, 3, 5}});
+    scene.boxes.back().texture.emission = 1.0;
+    scene.exposure = {ExposureStep{1.0, 0.5}};
+    RenderConfig clean;
+    clean.noise_sigma = 0.0;
+    const Simulator sim(scene, 1, clean);
+    const RenderedFrame early = sim.Render(0), late = sim.Render(30);
+    cv::Mat window = (early.depth > 3.9f) & (early.depth < 4.2f);
+    window.rowRange(window.rows / 2, window.rows).setTo(0);  // the floor there is as far
+    ASSERT_GT(cv::countNonZero(window), 100);
+    EXPECT_GT(cv::mean(early.left, window)[0], 250.0);  // saturated, like a bright window
+    const cv::Mat floor = (early.depth > 0.f) & ~window & (early.left < 250);
+    const double before = cv::mean(early.left, floor)[0], after = cv::mean(late.left, floor)[0];
+    EXPECT_NEAR(after, 0.5 * before, 1.0) << before;
+}
+
+TEST(Sim, ShinyLowTextureFloorHasAViewDependentHighlight) {
+    Scene scene = SmallScene();
+    scene.floor_texture.contrast = 0.0;
+    scene.floor_texture.specular = 1.0;
+    scene.lights = {Eigen::Vector3d(8.0, 0.0, 2.8)};  // mirrored 1.4 m ahead
+    RenderConfig clean;
+    clean.noise_sigma = 0.0;
+    const RenderedFrame f = Simulator(scene, 1, clean).Render(0);
+    double lo = 0.0, hi = 0.0;
+    cv::minMaxLoc(f.left, &lo, &hi, nullptr, nullptr, f.depth > 0.f);
+    EXPECT_GT(hi - lo, 100.0);  // a bright highlight on an otherwise uniform floor
+    // The highlight sits at other surface points for the right camera: rows match, but the
+    // right image shifted by the floor's disparity does not reproduce it.
+    const PinholeCamera cam = scene.rig.LeftCamera();
+    cv::Point peak;
+    cv::minMaxLoc(f.left, nullptr, nullptr, nullptr, &peak, f.depth > 0.f);
+    const float d = float(cam.fx * cam.baseline_m / f.depth.at<float>(peak));
+    const int u_right = int(std::lround(peak.x - d));
+    const int left_grey = f.left.at<std::uint8_t>(peak);
+    EXPECT_GT(std::abs(left_grey - int(f.right.at<std::uint8_t>(peak.y, u_right))), 3);
+    Scene matte = scene;
+    matte.floor_texture.specular = 0.0;
+    const RenderedFrame m = Simulator(matte, 1, clean).Render(0);
+    cv::minMaxLoc(m.left, &lo, &hi, nullptr, nullptr, m.depth > 0.f);
+    EXPECT_LT(hi - lo, 3.0);  // contrast 0: stereo has nothing to match
+}
+
+TEST(Sim, MotionBlurSmearsMovingEdgesOnlyAndKeepsExactGroundTruth) {
+    const Scene scene = CrossingScene(AgentKind::kObject);
+    RenderConfig blur, sharp;
+    blur.motion_blur_samples = 3;
+    blur.shutter_s = 0.05;
+    blur.noise_sigma = sharp.noise_sigma = 0.0;
+    const RenderedFrame b = Simulator(scene, 1, blur).Render(20);
+    const RenderedFrame s = Simulator(scene, 1, sharp).Render(20);
+    EXPECT_EQ(cv::norm(b.depth, s.depth, cv::NORM_INF), 0.0);
+    EXPECT_EQ(cv::norm(b.instance, s.instance, cv::NORM_INF), 0.0);
+    cv::Mat moving;
+    cv::dilate(MaskOf(s, 0), moving, cv::Mat::ones(9, 21, CV_8U));
+    cv::Mat diff;
+    cv::absdiff(b.left, s.left, diff);
+    EXPECT_GT(cv::countNonZero((diff > 10) & moving), 50);
+    EXPECT_EQ(cv::countNonZero((diff > 1) & ~moving), 0);  // the static world stays sharp
+    blur.motion_blur_samples = 2;
+    EXPECT_NE(Validate(blur), "");
 }
 
 }  // namespace

@@ -1,6 +1,10 @@
 #pragma once
 /// Renders a simulated sequence into a dataset folder (docs/dataset-format.md) with its ground
-/// truth in DIR/gt/: objects.csv (agent states per frame) and poses_gt.txt (true camera poses).
+/// truth in DIR/gt/ (docs/scenario-format.md): objects.csv (agent states per frame),
+/// poses_gt.txt (true camera poses), static_map.ply (the static world sampled on its surfaces)
+/// and per frame depth/NNNNNN.png (uint16, millimetres along the left camera z, 0 = none) and
+/// instance/NNNNNN.png (uint16, 0 = static world, 1 + agent index).
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -11,8 +15,36 @@ namespace dynobs {
 /// Called after each rendered frame with (frames done, total).
 using ProgressCallback = std::function<void(int, int)>;
 
+/// What WriteSimulation writes besides the images.
+struct SimWriterOptions {
+    /// Per-frame white noise on the *written* poses.txt (gt/poses_gt.txt stays exact): standard
+    /// deviation of each translation axis [m] and of each rotation-vector axis [deg].
+    double pose_noise_m{0.0};
+    double pose_noise_deg{0.0};
+    std::uint64_t noise_seed{1};        ///< seed of the pose noise
+    double static_map_spacing_m{0.02};  ///< sample spacing of gt/static_map.ply; 0 = no map
+    bool write_gt_images{true};         ///< gt/depth and gt/instance PNGs
+};
+/// Empty string if valid, else a message naming the bad field.
+std::string Validate(const SimWriterOptions& options);
+
+/// Depth PNG scale: a stored value v is v / kDepthPngScale metres (1 mm steps, up to 65.5 m).
+inline constexpr double kDepthPngScale = 1000.0;
+
 /// Writes every frame of `sim` to `dir`; returns the rendering rate [stereo frames / s].
 double WriteSimulation(const sim::Simulator& sim, const std::string& dir,
+                       const SimWriterOptions& options, const ProgressCallback& progress = {});
+/// The same with default options.
+double WriteSimulation(const sim::Simulator& sim, const std::string& dir,
                        const ProgressCallback& progress = {});
+
+/// A documentation picture of frame `frame_index`, half the image size: the left image with the
+/// agents' instance masks tinted (person red, object blue) beside a bird's-eye view of the
+/// ground truth (static boxes grey, agent paths thin, agents dots, the camera and its field of
+/// view green), north = world +x up.
+cv::Mat ScenarioPreview(const sim::Simulator& sim, int frame_index);
+
+/// Writes points as a binary little-endian PLY (float x y z); InputError if it cannot write.
+void WritePointsPly(const std::string& path, const std::vector<Eigen::Vector3f>& points);
 
 }  // namespace dynobs

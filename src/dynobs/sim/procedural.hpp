@@ -40,6 +40,7 @@ struct TextureParams {
     float albedo, contrast, cell_m, norm;
     int octaves;
     std::uint32_t seed;
+    float specular, specular_exponent, emission;
 };
 inline TextureParams PrepareTexture(const Texture& t, std::uint32_t sim_seed) {
     // 0.429: standard deviation of 2 ValueNoise - 1 (uniform corners, smoothstep weights).
@@ -49,7 +50,10 @@ inline TextureParams PrepareTexture(const Texture& t, std::uint32_t sim_seed) {
             static_cast<float>(t.cell_m),
             norm,
             t.octaves,
-            Mix(t.seed ^ Mix(sim_seed))};
+            Mix(t.seed ^ Mix(sim_seed)),
+            static_cast<float>(t.specular),
+            static_cast<float>(t.specular_exponent),
+            static_cast<float>(t.emission)};
 }
 
 /// Reflectance in [0.02, 1] at surface coordinates (s, t) [m] of face `face`. Octaves whose

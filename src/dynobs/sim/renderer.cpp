@@ -1,12 +1,12 @@
 #include "dynobs/sim/renderer.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <thread>
 
 #include "dynobs/sim/procedural.hpp"
 #include "dynobs/sim/ray_hits.hpp"
+#include "dynobs/sim/shading.hpp"
 
 namespace dynobs::sim {
 namespace {
@@ -108,14 +108,20 @@ struct Counts {
 
 /// Frame-wide constants shared by all rows.
 struct Context {
-    Context(const PinholeCamera& cam, const RenderConfig& c, const TextureParams& floor_texture)
-        : config(c), light(c.light_dir_world.normalized().cast<float>()), floor(floor_texture) {
+    Context(const PinholeCamera& cam, const RenderConfig& c, const Scene& scene, double time_s,
+            std::uint32_t sim_seed)
+        : config(c), floor(PrepareTexture(scene.floor_texture, sim_seed)) {
         for (int u = 0; u < cam.width; ++u) ray_x.push_back(float((u - cam.cx) / cam.fx));
         for (int v = 0; v < cam.height; ++v) ray_y.push_back(float((v - cam.cy) / cam.fy));
         inv_fx = float(1.0 / cam.fx);
+        lighting = {float(c.gain * ExposureAt(scene, time_s)),
+                    float(c.ambient),
+                    c.light_dir_world.normalized().cast<float>(),
+                    {}};
+        for (const auto& p : scene.lights) lighting.points.push_back(p.cast<float>());
     }
     RenderConfig config;
-    Vec3 light;
+    Lighting lighting;
     TextureParams floor;
     std::vector<float> ray_x, ray_y;  // precomputed ray directions (u - cx) / fx, (v - cy) / fy
     float inv_fx;
@@ -124,26 +130,14 @@ struct Context {
 /// Grey level of a hit at depth t along camera ray d (prim < 0: the floor).
 float Radiance(const Context& ctx, const View& view, int prim, float t, const Vec3& d) {
     const Vec3 dir = Mul(view.R_world_camera, d);
-    SurfacePoint f;
-    const TextureParams* tex = &ctx.floor;
-    if (prim < 0) {
-        const Vec3 x = Axpy(view.origin, t, dir);
-        f = {Vec3::UnitZ(), x.x(), x.y(), 0u};
-    } else {
-        const Prepared& p = view.prims[static_cast<size_t>(prim)];
-        f = SurfaceAt(p, Axpy(p.o, t, Mul(p.M, d)));
-        f.normal = Mul(p.R_world_shape, f.normal);
-        if (p.shape != Shape::kBox) f.normal /= std::sqrt(f.normal.squaredNorm());
-        tex = &p.tex;
-    }
-    const float cos_view = std::abs(f.normal.dot(dir)) / std::sqrt(dir.squaredNorm());
-    if (f.normal.dot(dir) > 0.f) f.normal = -f.normal;  // the side facing the camera
-    // Pixel footprint on the surface, widened by the view angle (geometric mean of both axes).
-    const float footprint = t * ctx.inv_fx / std::sqrt(std::max(cos_view, 0.05f));
-    const float lambert = std::max(0.f, f.normal.dot(ctx.light));
-    const float ambient = float(ctx.config.ambient);
-    return float(ctx.config.gain) * Reflectance(*tex, f.s, f.t, f.face, footprint) *
-           (ambient + (1.f - ambient) * lambert);
+    const Vec3 x = Axpy(view.origin, t, dir);
+    if (prim < 0)
+        return Shade(ctx.lighting, ctx.floor, {Vec3::UnitZ(), x.x(), x.y(), 0u}, x, dir, t,
+                     ctx.inv_fx);
+    const Prepared& p = view.prims[static_cast<size_t>(prim)];
+    SurfacePoint f = SurfaceAt(p, Axpy(p.o, t, Mul(p.M, d)));
+    f.normal = Mul(p.R_world_shape, f.normal);
+    return Shade(ctx.lighting, p.tex, f, x, dir, t, ctx.inv_fx);
 }
 
 /// A primitive whose rectangle covers the current row, with the row's part of its local ray.
@@ -259,22 +253,16 @@ std::string Validate(const RenderConfig& c) {
     if (!(c.sky_grey >= 0.0 && c.sky_grey <= 255.0)) return "sky_grey must be in [0, 255]";
     if (!(c.light_dir_world.allFinite() && c.light_dir_world.norm() > 1e-9))
         return "light_dir_world must be a finite non-zero vector";
+    if (c.motion_blur_samples < 1 || c.motion_blur_samples > 15 || c.motion_blur_samples % 2 == 0)
+        return "motion_blur_samples must be odd, in [1, 15]";
+    if (!(c.shutter_s >= 0.0 && c.shutter_s <= 1.0)) return "shutter_s must be in [0, 1] seconds";
     return {};
 }
 
-Simulator::Simulator(Scene scene, std::uint64_t seed, RenderConfig config)
-    : scene_(std::move(scene)), seed_(seed), config_(std::move(config)) {
-    assert(Validate(scene_).empty() && Validate(config_).empty());
-}
-
-int Simulator::num_frames() const { return scene_.num_frames(); }
-double Simulator::frame_rate_hz() const { return scene_.rig.frame_rate_hz; }
-PinholeCamera Simulator::camera() const { return scene_.rig.LeftCamera(); }
-
-RenderedFrame Simulator::Render(int frame_index) const {
+RenderedFrame Simulator::RenderAt(double time_s, int frame_index) const {
     const PinholeCamera cam = camera();
     RenderedFrame out;
-    out.time_s = frame_index / frame_rate_hz();
+    out.time_s = time_s;
     SceneState state = EvaluateScene(scene_, out.time_s);
     out.T_world_camera = state.T_world_camera;
     const std::uint32_t sim_seed =
@@ -284,7 +272,7 @@ RenderedFrame Simulator::Render(int frame_index) const {
     const View right =
         PrepareView(state, out.T_world_camera * Eigen::Translation3d(cam.baseline_m, 0.0, 0.0), cam,
                     sim_seed, Mix(frame_key ^ 2u));
-    const Context ctx(cam, config_, PrepareTexture(scene_.floor_texture, sim_seed));
+    const Context ctx(cam, config_, scene_, time_s, sim_seed);
     out.left.create(cam.height, cam.width, CV_8UC1);
     out.right.create(cam.height, cam.width, CV_8UC1);
     out.depth.create(cam.height, cam.width, CV_32FC1);

@@ -16,8 +16,9 @@
 
 namespace dynobs::sim {
 
-/// Sensor and shading model. Grey = gain * reflectance * (ambient + (1 - ambient) * max(0, n.l))
-/// + N(0, noise_sigma^2); the same radiance reaches both cameras (Lambertian surfaces).
+/// Sensor and shading model. Grey = g * reflectance * (ambient + (1 - ambient) * max(0, n.l))
+/// + g * (specular highlight + emission) + N(0, noise_sigma^2), g = gain * ExposureAt(t); apart
+/// from the highlights the same radiance reaches both cameras (Lambertian surfaces).
 struct RenderConfig {
     int num_threads{2};       ///< worker threads per frame, interleaved rows (1 = inline)
     double noise_sigma{2.0};  ///< per-pixel Gaussian sensor noise [grey levels]
@@ -26,6 +27,10 @@ struct RenderConfig {
     double sky_grey{190.0};   ///< grey level where no surface is hit [0..255]
     /// Direction towards the (infinitely far) light, world frame; normalised when rendering.
     Eigen::Vector3d light_dir_world{-0.5, -0.3, 1.0};
+    /// Motion blur: 1 = off, else the images are the mean of this many (odd) renders spread
+    /// evenly over shutter_s around the frame time; depth, instance and agents stay exact.
+    int motion_blur_samples{1};
+    double shutter_s{0.02};  ///< exposure time of the blurred images [s]
 };
 /// Empty string if valid, else a message naming the bad field.
 std::string Validate(const RenderConfig& config);
@@ -55,6 +60,8 @@ public:
     RenderedFrame Render(int frame_index) const;
 
 private:
+    /// One unblurred render of the scene at time_s with frame_index's sensor noise.
+    RenderedFrame RenderAt(double time_s, int frame_index) const;
     Scene scene_;
     std::uint64_t seed_;
     RenderConfig config_;

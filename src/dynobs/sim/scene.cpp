@@ -3,100 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dynobs/sim/body.hpp"
+
 namespace dynobs::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
-constexpr double kNominalHeightM = 1.75;  // the body proportions below are for this stature
 
 /// Prefixes a non-empty sub-message with the field it came from.
 std::string Nested(const std::string& field, const std::string& message) {
     return message.empty() ? message : field + "." + message;
-}
-
-/// Unit vector hanging straight down, swung forward (towards local +x) by angle_rad.
-Eigen::Vector3d Swing(double angle_rad) { return {std::sin(angle_rad), 0.0, -std::cos(angle_rad)}; }
-
-/// Same pattern family, one distinct pattern per body part.
-Texture Part(Texture texture, std::uint32_t part) {
-    texture.seed = texture.seed * 0x9E3779B1u + part;
-    return texture;
-}
-
-/// A primitive at `centre` with the world axes (instance 0 until PlaceParts).
-Primitive Centred(Shape shape, const Eigen::Vector3d& centre, const Eigen::Vector3d& size,
-                  const Texture& texture) {
-    Primitive p;
-    p.shape = shape;
-    p.T_world_shape.translation() = centre;
-    p.size = size;
-    p.texture = texture;
-    return p;
-}
-
-/// A capsule from a to b. Its x axis is fixed by body y, so the texture seam stays at the back.
-Primitive Capsule(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius,
-                  const Texture& texture) {
-    Primitive p =
-        Centred(Shape::kCapsule, 0.5 * (a + b), {radius, radius, 0.5 * (b - a).norm()}, texture);
-    const Eigen::Vector3d z = (b - a).normalized();
-    const Eigen::Vector3d helper =
-        std::abs(z.y()) < 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
-    const Eigen::Vector3d x = helper.cross(z).normalized();
-    p.T_world_shape.linear() << x, z.cross(x), z;
-    return p;
-}
-
-/// Joint angles of one side of the body at gait phase `phase` (amp = 0 stands still).
-struct SideAngles {
-    double thigh, shin, upper_arm, forearm;
-};
-SideAngles GaitAngles(double phase, double amp) {
-    SideAngles a{};
-    a.thigh = amp * 0.45 * std::sin(phase);  // hip swing +-26 deg
-    // The knee flexes during the forward swing (cos > 0) and is straight in stance.
-    a.shin = a.thigh - amp * 1.0 * std::pow(std::max(0.0, std::cos(phase)), 2.0);
-    a.upper_arm = -amp * 0.35 * std::sin(phase);  // arms swing against the same-side leg
-    a.forearm = a.upper_arm + 0.3 + 0.5 * std::max(0.0, a.upper_arm);
-    return a;
-}
-
-/// The 11 parts of a walking person in its body frame (x forward, y left, z up, feet at z = 0).
-/// Returns the parts; `torso` receives the torso centre.
-std::vector<Primitive> PersonParts(const Agent& agent, double phase, double amp,
-                                   Eigen::Vector3d* torso) {
-    const double k = agent.height_m / kNominalHeightM;
-    const double thigh = 0.42 * k, shin = 0.42 * k, foot_r = 0.05 * k;
-    const SideAngles side[2] = {GaitAngles(phase, amp), GaitAngles(phase + kPi, amp)};
-    // The lowest foot touches the floor: this gives the body its natural bob.
-    double hip_z = 0.0;
-    for (const SideAngles& s : side)
-        hip_z = std::max(hip_z, thigh * std::cos(s.thigh) + shin * std::cos(s.shin) + foot_r);
-    const Texture &shirt = agent.texture, &skin = agent.skin_texture, &legs = agent.legs_texture;
-    *torso = {0.0, 0.0, hip_z + 0.30 * k};
-    std::vector<Primitive> parts;
-    parts.push_back(
-        Centred(Shape::kEllipsoid, *torso, k * Eigen::Vector3d(0.12, 0.20, 0.34), Part(shirt, 0)));
-    parts.push_back(Centred(Shape::kEllipsoid, {0.0, 0.0, hip_z + 0.74 * k},
-                            k * Eigen::Vector3d(0.10, 0.085, 0.12), Part(skin, 1)));
-    parts.push_back(Centred(Shape::kCylinder, {0.0, 0.0, hip_z + 0.64 * k},
-                            k * Eigen::Vector3d(0.05, 0.05, 0.06), Part(skin, 2)));
-    for (int i = 0; i < 2; ++i) {
-        const double y = i == 0 ? 1.0 : -1.0;
-        const SideAngles& s = side[i];
-        const std::uint32_t n = static_cast<std::uint32_t>(i);
-        const Eigen::Vector3d shoulder(0.0, 0.20 * k * y, hip_z + 0.52 * k);
-        const Eigen::Vector3d elbow = shoulder + 0.30 * k * Swing(s.upper_arm);
-        parts.push_back(Capsule(shoulder, elbow, 0.045 * k, Part(shirt, 3 + n)));
-        parts.push_back(
-            Capsule(elbow, elbow + 0.28 * k * Swing(s.forearm), 0.04 * k, Part(skin, 5 + n)));
-        const Eigen::Vector3d hip(0.0, 0.10 * k * y, hip_z);
-        const Eigen::Vector3d knee = hip + thigh * Swing(s.thigh);
-        parts.push_back(Capsule(hip, knee, 0.07 * k, Part(legs, 7 + n)));
-        parts.push_back(Capsule(knee, knee + shin * Swing(s.shin), foot_r, Part(legs, 9 + n)));
-    }
-    return parts;
 }
 
 StaticBox Box(const Eigen::Vector3d& min, const Eigen::Vector3d& max, double albedo,
@@ -111,6 +28,10 @@ std::string Validate(const Texture& t) {
     if (!(t.contrast >= 0.0 && t.contrast <= 1.0)) return "contrast must be in [0, 1]";
     if (!(std::isfinite(t.cell_m) && t.cell_m > 0.0)) return "cell_m must be positive metres";
     if (t.octaves < 1 || t.octaves > 8) return "octaves must be in [1, 8]";
+    if (!(t.specular >= 0.0 && t.specular <= 4.0)) return "specular must be in [0, 4]";
+    if (!(t.specular_exponent >= 1.0 && t.specular_exponent <= 10000.0))
+        return "specular_exponent must be in [1, 10000]";
+    if (!(t.emission >= 0.0 && t.emission <= 4.0)) return "emission must be in [0, 4]";
     return {};
 }
 
@@ -122,6 +43,11 @@ std::string Validate(const Path& path) {
         return "speed_mps must be positive (one waypoint stands still)";
     if (!(std::isfinite(path.start_delay_s) && path.start_delay_s >= 0.0))
         return "start_delay_s must be >= 0 seconds";
+    if (!path.segment_speeds_mps.empty() &&
+        path.segment_speeds_mps.size() + 1 != path.waypoints.size())
+        return "segment_speeds_mps must be empty or hold one speed per segment";
+    for (const double v : path.segment_speeds_mps)
+        if (!(std::isfinite(v) && v > 0.0)) return "segment_speeds_mps must be positive";
     return {};
 }
 
@@ -147,6 +73,7 @@ std::string Validate(const CameraTrajectory& c) {
     if (!(std::isfinite(c.height_m) && c.height_m > 0.0)) return "height_m must be positive";
     if (!(c.tilt_deg > -90.0 && c.tilt_deg < 90.0)) return "tilt_deg must be in (-90, 90)";
     if (!std::isfinite(c.yaw_deg)) return "yaw_deg must be finite";
+    if (!std::isfinite(c.yaw_rate_dps)) return "yaw_rate_dps must be finite";
     return {};
 }
 
@@ -171,7 +98,23 @@ std::string Validate(const Scene& s) {
     for (size_t i = 0; i < s.agents.size(); ++i)
         if (auto m = Validate(s.agents[i]); !m.empty())
             return Nested("agents[" + std::to_string(i) + "]", m);
+    for (const auto& light : s.lights)
+        if (!light.allFinite()) return "lights must be finite points";
+    for (size_t i = 0; i < s.exposure.size(); ++i) {
+        const ExposureStep& e = s.exposure[i];
+        const std::string field = "exposure[" + std::to_string(i) + "].";
+        if (!(std::isfinite(e.factor) && e.factor > 0.0)) return field + "factor must be positive";
+        if (!std::isfinite(e.time_s) || (i > 0 && !(e.time_s > s.exposure[i - 1].time_s)))
+            return field + "time_s must be finite and increase";
+    }
     return {};
+}
+
+double ExposureAt(const Scene& scene, double time_s) {
+    double factor = 1.0;
+    for (const ExposureStep& e : scene.exposure)
+        if (e.time_s <= time_s) factor = e.factor;
+    return factor;
 }
 
 PathSample SamplePath(const Path& path, double time_s) {
@@ -179,20 +122,23 @@ PathSample SamplePath(const Path& path, double time_s) {
     PathSample s;
     s.position = w.front();
     const bool started = time_s >= path.start_delay_s;
-    double remaining = path.speed_mps * std::max(0.0, time_s - path.start_delay_s);
+    double remaining_s = std::max(0.0, time_s - path.start_delay_s);
     for (size_t i = 0; i + 1 < w.size(); ++i) {
         const Eigen::Vector2d segment = w[i + 1] - w[i];
         const double length = segment.norm();
         if (length <= 0.0) continue;
         const Eigen::Vector2d dir = segment / length;
+        const double speed =
+            path.segment_speeds_mps.empty() ? path.speed_mps : path.segment_speeds_mps[i];
         s.yaw_rad = std::atan2(dir.y(), dir.x());
-        if (remaining < length) {
-            s.position = w[i] + remaining * dir;
-            s.distance_m += remaining;
-            if (started) s.velocity = path.speed_mps * dir;
+        const double travelled = speed * remaining_s;
+        if (travelled < length) {
+            s.position = w[i] + travelled * dir;
+            s.distance_m += travelled;
+            if (started) s.velocity = speed * dir;
             return s;
         }
-        remaining -= length;
+        remaining_s -= length / speed;
         s.distance_m += length;
     }
     s.position = w.back();
@@ -203,7 +149,9 @@ const char* ToString(AgentKind kind) { return kind == AgentKind::kPerson ? "pers
 
 Eigen::Isometry3d CameraPose(const CameraTrajectory& c, double time_s) {
     const PathSample s = SamplePath(c.path, time_s);
-    const double yaw = c.yaw_follows_path ? s.yaw_rad : c.yaw_deg * kDegToRad;
+    const double turned = c.yaw_rate_dps * std::max(0.0, time_s - c.path.start_delay_s);
+    const double yaw =
+        (c.yaw_follows_path ? s.yaw_rad : c.yaw_deg * kDegToRad) + turned * kDegToRad;
     const double tilt = c.tilt_deg * kDegToRad;
     const Eigen::Vector3d forward(std::cos(tilt) * std::cos(yaw), std::cos(tilt) * std::sin(yaw),
                                   -std::sin(tilt));
@@ -240,16 +188,8 @@ SceneState EvaluateScene(const Scene& scene, double time_s) {
         gt.id = static_cast<int>(i);
         gt.kind = ToString(a.kind);
         gt.velocity = s.velocity;
-        Eigen::Vector3d centre(0.0, 0.0, 0.5 * a.height_m);
-        std::vector<Primitive> parts;
-        if (a.kind == AgentKind::kPerson) {
-            const double amp = s.velocity.squaredNorm() > 0.0 ? 1.0 : 0.0;
-            parts = PersonParts(a, 2.0 * kPi * s.distance_m / a.stride_m, amp, &centre);
-        } else {
-            const Eigen::Vector3d half(0.5 * a.footprint_m.x(), 0.5 * a.footprint_m.y(),
-                                       0.5 * a.height_m);
-            parts.push_back(Centred(Shape::kBox, centre, half, a.texture));
-        }
+        Eigen::Vector3d centre;
+        std::vector<Primitive> parts = AgentParts(a, s, &centre);
         gt.position = T_world_body * centre;
         for (Primitive& p : parts) {  // body frame -> world, tagged with the instance id
             p.T_world_shape = T_world_body * p.T_world_shape;

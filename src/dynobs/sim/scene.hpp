@@ -22,6 +22,11 @@ struct Texture {
     double cell_m{0.02};    ///< lattice spacing of the finest octave [m]
     int octaves{3};         ///< octaves, each twice as coarse as the one before
     std::uint32_t seed{0};  ///< pattern id, mixed with the simulator seed
+    /// Strength of a view-dependent Phong highlight of Scene::lights [share of white]; with
+    /// contrast near 0 this is the 'shiny floor' on which stereo matching fails (paper Fig. 3).
+    double specular{0.0};
+    double specular_exponent{60.0};  ///< Phong exponent: larger = smaller, sharper highlights
+    double emission{0.0};  ///< self-lit radiance added [share of white], e.g. 1 for a window
 };
 /// Empty string if valid, else a message naming the bad field (same for every Validate below).
 std::string Validate(const Texture& texture);
@@ -32,6 +37,9 @@ struct Path {
     std::vector<Eigen::Vector2d> waypoints;  ///< world x-y [m]
     double speed_mps{1.2};      ///< speed along the path [m/s] (walking; the paper robot's nominal)
     double start_delay_s{0.0};  ///< time spent at the first waypoint first [s]
+    /// Optional speed per segment (waypoint i to i + 1) [m/s]: empty = speed_mps on all of them,
+    /// else one per segment (e.g. a robot slowing down for a turn).
+    std::vector<double> segment_speeds_mps{};
 };
 std::string Validate(const Path& path);
 
@@ -46,6 +54,8 @@ struct PathSample {
 PathSample SamplePath(const Path& path, double time_s);
 
 enum class AgentKind : std::uint8_t { kPerson, kObject };
+/// Shape of an object agent: a box, or a sphere of diameter height_m rolling along its path.
+enum class ObjectShape : std::uint8_t { kBox, kSphere };
 /// "person" or "object".
 const char* ToString(AgentKind kind);
 
@@ -55,10 +65,11 @@ const char* ToString(AgentKind kind);
 struct Agent {
     AgentKind kind{AgentKind::kPerson};
     Path path;
-    double height_m{1.75};                     ///< person stature or object box height [m]
-    double stride_m{1.4};                      ///< person: distance per gait cycle (two steps) [m]
-    Eigen::Vector2d footprint_m{0.5, 0.5};     ///< object: box length along heading, width [m]
-    Texture texture{0.45, 0.5, 0.02, 3, 101};  ///< object surface or the person's shirt
+    double height_m{1.75};                  ///< person stature or object box height [m]
+    double stride_m{1.4};                   ///< person: distance per gait cycle (two steps) [m]
+    Eigen::Vector2d footprint_m{0.5, 0.5};  ///< object: box length along heading, width [m]
+    ObjectShape object_shape{ObjectShape::kBox};     ///< object: box or rolling sphere
+    Texture texture{0.45, 0.5, 0.02, 3, 101};        ///< object surface or the person's shirt
     Texture legs_texture{0.3, 0.45, 0.02, 3, 102};   ///< person: trousers
     Texture skin_texture{0.65, 0.3, 0.015, 3, 103};  ///< person: head, neck, forearms
 };
@@ -81,6 +92,9 @@ struct CameraTrajectory {
     /// Face the current segment (world +x when standing on one waypoint), else use yaw_deg.
     bool yaw_follows_path{true};
     double yaw_deg{0.0};  ///< fixed heading from world +x towards +y [deg]
+    /// Added to the heading: yaw_rate_dps * (t - path.start_delay_s) once started [deg/s];
+    /// with one waypoint this turns the robot in place.
+    double yaw_rate_dps{0.0};
 };
 std::string Validate(const CameraTrajectory& camera);
 /// T_world_camera of the left camera at time_s (OpenCV axes: x right, y down, z forward).
@@ -99,6 +113,12 @@ struct StereoRig {
 };
 std::string Validate(const StereoRig& rig);
 
+/// From time_s on, the sensor gain is multiplied by factor (auto-exposure steps, lights).
+struct ExposureStep {
+    double time_s{0.0};  ///< when the step happens [s]
+    double factor{1.0};  ///< gain multiplier from then on, > 0
+};
+
 /// Everything the simulator renders. The floor (z = 0) is implicit; above everything is sky.
 struct Scene {
     StereoRig rig;
@@ -107,11 +127,16 @@ struct Scene {
     Texture floor_texture{0.5, 0.5, 0.02, 3, 1};  ///< the floor z = 0, in world x-y
     std::vector<StaticBox> boxes;                 ///< walls, pillars, furniture
     std::vector<Agent> agents;  ///< instance id and AgentState::id follow this order
+    /// Point lights [world m] that only cause the specular highlights (Texture::specular).
+    std::vector<Eigen::Vector3d> lights;
+    std::vector<ExposureStep> exposure;  ///< sorted by time; none = gain factor 1 throughout
     /// Frames at t = i / frame_rate_hz, i = 0 .. num_frames() - 1.
     int num_frames() const;
 };
 /// Empty string if valid, else "field.sub_field ..." naming the first bad field.
 std::string Validate(const Scene& scene);
+/// The gain factor of the last exposure step at or before time_s (1 before the first).
+double ExposureAt(const Scene& scene, double time_s);
 
 enum class Shape : std::uint8_t { kBox, kEllipsoid, kCapsule, kCylinder };
 

@@ -1,0 +1,52 @@
+#include "sim_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
+#include "args.hpp"
+#include "dynobs/io/errors.hpp"
+#include "dynobs/io/scenario_yaml.hpp"
+#include "dynobs/io/sim_writer.hpp"
+
+namespace dynobs::cli {
+
+int SimCommand(int argc, char** argv) {
+    const Args args = Parse(argc, argv, 2, {"out", "seed", "threads", "preview", "preview-frame"},
+                            {"no-gt-images"});
+    if (args.positional.size() != 1) throw UsageError("expects one SCENARIO.yaml file");
+    if (!args.options.count("out") && !args.options.count("preview"))
+        throw UsageError("needs --out DIR (or --preview PNG)");
+    Scenario scenario = LoadScenario(args.positional[0]);
+    if (args.options.count("seed"))
+        scenario.seed = static_cast<std::uint64_t>(args.GetInt("seed", 1, 0));
+    scenario.render.num_threads = args.GetInt("threads", scenario.render.num_threads, 1);
+    if (args.Has("no-gt-images")) scenario.writer.write_gt_images = false;
+    const sim::Simulator sim(scenario.scene, scenario.seed, scenario.render);
+    if (args.options.count("preview")) {
+        const int frame = args.GetInt("preview-frame", sim.num_frames() / 2, 0);
+        const std::string png = args.options.at("preview");
+        if (!cv::imwrite(png, ScenarioPreview(sim, frame), {cv::IMWRITE_PNG_COMPRESSION, 9}))
+            throw InputError(png + ": cannot write the preview picture");
+        std::printf("%s: frame %d previewed in %s\n", scenario.name.c_str(), frame, png.c_str());
+        if (!args.options.count("out")) return 0;
+    }
+    const std::string out = args.options.at("out");
+    const auto start = std::chrono::steady_clock::now();
+    int last_decile = -1;
+    const double render_hz = WriteSimulation(sim, out, scenario.writer, [&](int done, int total) {
+        if (10 * done / total == last_decile) return;
+        last_decile = 10 * done / total;
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::fprintf(stderr, "sim %s: %d/%d frames, %.1f frames/s written\n", scenario.name.c_str(),
+                     done, total, done / std::max(s, 1e-9));
+    });
+    std::printf("%s: %d stereo frames of %dx%d rendered at %.1f frames/s into %s\n",
+                scenario.name.c_str(), sim.num_frames(), scenario.scene.rig.width,
+                scenario.scene.rig.height, render_hz, out.c_str());
+    return 0;
+}
+
+}  // namespace dynobs::cli

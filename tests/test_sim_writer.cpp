@@ -1,0 +1,133 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <string>
+
+#include "dynobs/io/dataset.hpp"
+#include "dynobs/io/poses.hpp"
+#include "dynobs/io/sim_writer.hpp"
+#include "temp_dir.hpp"
+
+namespace dynobs {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// 0.5 s at 188x120: a standing camera, a back wall, one walking person.
+sim::Scene TinyScene() {
+    sim::Scene s;
+    s.rig.width = 188;
+    s.rig.height = 120;
+    s.duration_s = 0.5;
+    s.boxes.push_back({{5.0, -3.0, 0.0}, {5.2, 3.0, 2.5}, sim::Texture{}});
+    sim::Agent a;
+    a.path = sim::Path{{{2.5, -1.0}, {2.5, 1.0}}, 1.2, 0.0};
+    s.agents.push_back(a);
+    return s;
+}
+
+std::vector<std::string> Lines(const fs::path& path) {
+    std::ifstream in(path);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+}
+
+std::string Bytes(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+TEST(SimWriter, OptionDefaultsAreValid) {
+    const SimWriterOptions o;
+    EXPECT_DOUBLE_EQ(o.pose_noise_m, 0.0);
+    EXPECT_DOUBLE_EQ(o.pose_noise_deg, 0.0);
+    EXPECT_DOUBLE_EQ(o.static_map_spacing_m, 0.02);
+    EXPECT_TRUE(o.write_gt_images);
+    EXPECT_EQ(Validate(o), "");
+    SimWriterOptions bad;
+    bad.pose_noise_m = -1.0;
+    EXPECT_NE(Validate(bad).find("pose_noise_m"), std::string::npos);
+}
+
+TEST(SimWriter, WritesTheDatasetAndEveryGroundTruthFile) {
+    const test::TempDir tmp("sim_writer");
+    const sim::Simulator sim(TinyScene(), 3);
+    WriteSimulation(sim, tmp.dir());
+    const fs::path gt = tmp.path / "gt";
+    const auto rows = Lines(gt / "objects.csv");
+    ASSERT_EQ(rows.size(), 1u + 10u);  // header + 10 frames x 1 agent
+    EXPECT_EQ(rows[0], "frame,time,id,class,x,y,z,vx,vy,visible_fraction,in_fov");
+    EXPECT_EQ(rows[1].rfind("0,0.000000,0,person,2.5000,-1.0000,", 0), 0u) << rows[1];
+    const PoseTrack truth = LoadPoses((gt / "poses_gt.txt").string());
+    const PoseTrack written = LoadPoses((tmp.path / "poses.txt").string());
+    ASSERT_EQ(truth.poses.size(), 10u);
+    EXPECT_TRUE(truth.poses[4].pose.isApprox(written.poses[4].pose, 1e-9));  // no noise by default
+    const StereoDataset dataset = StereoDataset::Open(tmp.dir());
+    EXPECT_EQ(dataset.size(), 10u);
+    // Depth in millimetres and instance ids, the same as the render.
+    const sim::RenderedFrame f = sim.Render(7);
+    const cv::Mat depth = cv::imread((gt / "depth" / "000007.png").string(), cv::IMREAD_UNCHANGED);
+    const cv::Mat instance =
+        cv::imread((gt / "instance" / "000007.png").string(), cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(depth.type(), CV_16UC1);
+    ASSERT_EQ(instance.type(), CV_16UC1);
+    EXPECT_EQ(cv::norm(instance, f.instance, cv::NORM_INF), 0.0);
+    cv::Mat metres;
+    depth.convertTo(metres, CV_32F, 1.0 / kDepthPngScale);
+    const cv::Mat in_range = f.depth < 65.0;  // beyond 65.535 m the PNG saturates
+    EXPECT_LE(cv::norm(metres, f.depth, cv::NORM_INF, in_range), 0.0005 + 1e-6);
+    EXPECT_EQ(cv::countNonZero((f.depth > 66.0) & (depth != 65535)), 0);
+    EXPECT_GT(cv::countNonZero(instance == 1), 50);
+}
+
+TEST(SimWriter, StaticMapPlySamplesTheWallAndTheFloor) {
+    const test::TempDir tmp("sim_writer_ply");
+    WriteSimulation(sim::Simulator(TinyScene(), 3), tmp.dir());
+    const std::string ply = Bytes(tmp.path / "gt" / "static_map.ply");
+    const size_t header_end = ply.find("end_header\n") + 11;
+    const size_t n = std::stoul(ply.substr(ply.find("element vertex ") + 15));
+    ASSERT_EQ(ply.size(), header_end + 12 * n);
+    // Wall faces: 2 x (6 x 2.5) + 2 x (0.2 x 2.5) + 6 x 0.2 m^2 at 2 cm spacing; floor 0.2 x 6 m.
+    EXPECT_GT(n, 60000u);
+    int floor = 0, wall = 0;
+    for (size_t i = 0; i < n; ++i) {
+        float p[3];
+        std::memcpy(p, ply.data() + header_end + 12 * i, sizeof p);
+        floor += p[2] == 0.f, wall += p[0] >= 4.999f && p[0] <= 5.201f && p[2] > 0.f;
+    }
+    EXPECT_EQ(floor + wall, int(n));
+}
+
+TEST(SimWriter, OutputIsDeterministicForASeedAndPoseNoiseStaysOutOfTheTruth) {
+    const test::TempDir a("sim_writer_a"), b("sim_writer_b");
+    SimWriterOptions noisy;
+    noisy.pose_noise_m = 0.05;
+    noisy.pose_noise_deg = 1.0;
+    noisy.static_map_spacing_m = 0.0;
+    WriteSimulation(sim::Simulator(TinyScene(), 9), a.dir(), noisy);
+    WriteSimulation(sim::Simulator(TinyScene(), 9), b.dir(), noisy);
+    for (const char* file : {"left/000005.png", "right/000005.png", "poses.txt", "gt/objects.csv",
+                             "gt/depth/000005.png"})
+        EXPECT_EQ(Bytes(a.path / file), Bytes(b.path / file)) << file;
+    EXPECT_FALSE(fs::exists(a.path / "gt" / "static_map.ply"));
+    const PoseTrack truth = LoadPoses((a.path / "gt" / "poses_gt.txt").string());
+    const PoseTrack written = LoadPoses((a.path / "poses.txt").string());
+    double sum_sq = 0.0;
+    for (size_t i = 0; i < truth.poses.size(); ++i)
+        sum_sq +=
+            (truth.poses[i].pose.translation() - written.poses[i].pose.translation()).squaredNorm();
+    const double rms_per_axis = std::sqrt(sum_sq / (3.0 * truth.poses.size()));
+    EXPECT_GT(rms_per_axis, 0.02);
+    EXPECT_LT(rms_per_axis, 0.1);
+    EXPECT_TRUE(truth.poses[0].pose.translation().isApprox(Eigen::Vector3d(0.0, 0.0, 0.6)));
+}
+
+}  // namespace
+}  // namespace dynobs

@@ -88,6 +88,12 @@ target_link_libraries(dynobs_io PUBLIC dynobs_pipeline dynobs_sim dynobs_eval ya
                                        opencv_videoio)
 dynobs_target_options(dynobs_io)
 
+# `dynobs demo` runs one scenario of the suite, embedded in the program.
+set(DYNOBS_DEMO_SCENARIO scenarios/02_corridor_approach_overtake.yaml)
+file(READ ${PROJECT_SOURCE_DIR}/${DYNOBS_DEMO_SCENARIO} DYNOBS_DEMO_SCENARIO_YAML)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DYNOBS_DEMO_SCENARIO})
+configure_file(cmake/demo_scenario.hpp.in ${CMAKE_BINARY_DIR}/generated/demo_scenario.hpp @ONLY)
+
 add_executable(dynobs
   apps/dynobs.cpp
   apps/commands.cpp
@@ -96,6 +102,7 @@ add_executable(dynobs
   apps/detect_command.cpp
   apps/sim_command.cpp)
 target_link_libraries(dynobs PRIVATE dynobs_io)
+target_include_directories(dynobs PRIVATE ${CMAKE_BINARY_DIR}/generated)
 dynobs_target_options(dynobs)
 set_target_properties(dynobs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

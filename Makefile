@@ -2,7 +2,7 @@
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: deps build demo test clean
+.PHONY: deps build demo test suite clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -16,6 +16,9 @@ demo: build
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+suite: build
+	@./scripts/render-suite.sh out/suite $(BUILD_DIR)/dynobs
 
 clean:
 	rm -rf $(BUILD_DIR) out

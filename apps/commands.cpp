@@ -9,7 +9,9 @@
 #include "args.hpp"
 #include "dynobs/io/config_yaml.hpp"
 #include "dynobs/io/dataset.hpp"
+#include "demo_scenario.hpp"
 #include "dynobs/io/run_recorder.hpp"
+#include "dynobs/io/scenario_yaml.hpp"
 #include "dynobs/io/sim_writer.hpp"
 #include "dynobs/pipeline/pipelined_runner.hpp"
 
@@ -107,15 +109,18 @@ int DemoCommand(int argc, char** argv) {
     const RecorderOptions options = RecorderFrom(args, "out/demo");
     const std::string dataset_dir = (std::filesystem::path(options.out_dir) / "dataset").string();
     std::filesystem::remove_all(dataset_dir);
-    const sim::Simulator sim(sim::DemoScene(), static_cast<std::uint64_t>(args.GetInt("seed", 1, 0)));
+    Scenario scenario = ParseScenario(kDemoScenarioYaml, kDemoScenarioSource);
+    if (args.options.count("seed"))
+        scenario.seed = static_cast<std::uint64_t>(args.GetInt("seed", 1, 0));
+    const sim::Simulator sim(scenario.scene, scenario.seed, scenario.render);
     ProgressBar bar("render", sim.num_frames());
     const auto start = std::chrono::steady_clock::now();
-    const double render_hz = WriteSimulation(sim, dataset_dir, [&](int done, int) {
+    const double render_hz = WriteSimulation(sim, dataset_dir, scenario.writer, [&](int done, int) {
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         bar.Update(done, done / std::max(s, 1e-9));
     });
-    std::printf("rendered the built-in scene: %d stereo frames at %.1f frames/s into %s\n",
-                sim.num_frames(), render_hz, dataset_dir.c_str());
+    std::printf("rendered the built-in scenario %s: %d stereo frames at %.1f frames/s into %s\n",
+                scenario.name.c_str(), sim.num_frames(), render_hz, dataset_dir.c_str());
     return RunDataset(dataset_dir, config, options, DatasetOptions{}, 1 << 30);
 }
 

@@ -171,10 +171,11 @@ struct SceneState {
 /// 2 pi walked distance / stride_m, the lowest foot on the floor) and the agents' ground truth.
 SceneState EvaluateScene(const Scene& scene, double time_s);
 
-/// The demo: a 10 m x 8 m textured room, a 0.6 x 0.6 x 0.8 m box 3 m ahead, two pillars, one
-/// person crossing at 1.2 m/s 2.5-4 m ahead; the camera drives forward at 0.3 m/s for 8 s.
+/// The first built-in scene (the benchmarks' fixture; `dynobs demo` runs a suite scenario): a
+/// 10 m x 8 m textured room, a 0.6 x 0.6 x 0.8 m box 3 m ahead, two pillars, one person crossing
+/// at 1.2 m/s 2.5-4 m ahead; the camera drives forward at 0.3 m/s for 8 s.
 Scene DemoScene();
-/// End-to-end test scene, 4 s at 376x240 (the paper's 752x480 after its factor-2 downsampling):
+/// End-to-end test scene, 4 s on the default 752x480 rig:
 /// camera forward at 0.25 m/s, one 0.5 x 0.5 x 1.7 m box moving at exactly (0, 1.0) m/s 2-4 m
 /// from the camera, one static 0.6 x 0.6 x 0.8 m box (boxes.front()) and a back wall 7-8 m away.
 Scene EndToEndScene();

@@ -1,6 +1,9 @@
 #pragma once
 /// A small command-line parser: positional arguments, `--key value` options and `--switch`es.
 /// Unknown options are errors, so a typo never runs with defaults silently.
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -38,6 +41,17 @@ struct Args {
             throw UsageError("--" + name + " expects an integer >= " + std::to_string(minimum) +
                              ", got '" + it->second + "'");
         return v;
+    }
+    /// The option as a finite number, or fallback when absent.
+    double GetDouble(const std::string& name, double fallback) const {
+        const auto it = options.find(name);
+        if (it == options.end()) return fallback;
+        errno = 0;
+        char* end = nullptr;
+        const double value = std::strtod(it->second.c_str(), &end);
+        if (it->second.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
+            throw UsageError("--" + name + " expects a number, got '" + it->second + "'");
+        return value;
     }
 };
 

@@ -12,21 +12,6 @@
 #include "dynobs/io/mot_csv.hpp"
 
 namespace dynobs::cli {
-namespace {
-
-/// The option as a finite number, or fallback when absent.
-double GetDouble(const Args& args, const std::string& name, double fallback) {
-    const auto it = args.options.find(name);
-    if (it == args.options.end()) return fallback;
-    errno = 0;
-    char* end = nullptr;
-    const double value = std::strtod(it->second.c_str(), &end);
-    if (it->second.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
-        throw UsageError("--" + name + " expects a number, got '" + it->second + "'");
-    return value;
-}
-
-}  // namespace
 
 int EvalMotCommand(int argc, char** argv) {
     const Args args = Parse(argc, argv, 2, {"gt", "hyp", "threshold"}, {"boxes", "json"});
@@ -36,7 +21,7 @@ int EvalMotCommand(int argc, char** argv) {
     const bool boxes = args.Has("boxes");
     ClearMotConfig config;
     double& threshold = boxes ? config.min_iou : config.max_distance_m;
-    threshold = GetDouble(args, "threshold", threshold);
+    threshold = args.GetDouble("threshold", threshold);
     if (const std::string error = Validate(config); !error.empty())
         throw UsageError("--threshold: " + error);
     const std::string& gt = args.options.at("gt");

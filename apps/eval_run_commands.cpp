@@ -19,16 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double GetNumber(const Args& args, const std::string& name, double fallback) {
-    const auto it = args.options.find(name);
-    if (it == args.options.end()) return fallback;
-    errno = 0;
-    char* end = nullptr;
-    const double value = std::strtod(it->second.c_str(), &end);
-    if (it->second.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
-        throw UsageError("--" + name + " expects a number, got '" + it->second + "'");
-    return value;
-}
 
 /// The true camera pose of every ground-truth frame: poses_gt.txt at the frame time, else its
 /// line `frame` (one pose per frame, as the simulator writes it).
@@ -89,9 +79,9 @@ int EvalRunCommand(int argc, char** argv) {
     if (args.positional.size() != 2) throw UsageError("expects DATASET RUN_DIR");
     const fs::path dataset = args.positional[0], run = args.positional[1];
     RunEvaluation e;
-    e.selection_config.max_depth_m = GetNumber(args, "max-depth", e.selection_config.max_depth_m);
+    e.selection_config.max_depth_m = args.GetDouble("max-depth", e.selection_config.max_depth_m);
     e.selection_config.min_visible_fraction =
-        GetNumber(args, "min-visible", e.selection_config.min_visible_fraction);
+        args.GetDouble("min-visible", e.selection_config.min_visible_fraction);
     if (const std::string error = Validate(e.selection_config); !error.empty())
         throw UsageError(error);
     const std::vector<GtAgentRow> agents = LoadGtAgents((dataset / "gt" / "objects.csv").string());

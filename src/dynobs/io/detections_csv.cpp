@@ -8,6 +8,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "dynobs/io/csv.hpp"
 #include "dynobs/io/errors.hpp"
 
 namespace dynobs {
@@ -15,21 +16,6 @@ namespace {
 
 constexpr const char* kHeader = "image,x,y,w,h,score";
 
-/// The comma-separated fields of a line, each without surrounding blanks (and '\r').
-std::vector<std::string> SplitCsv(const std::string& line) {
-    std::vector<std::string> fields;
-    size_t start = 0;
-    for (;;) {
-        const size_t comma = line.find(',', start);
-        const std::string raw =
-            line.substr(start, comma == std::string::npos ? comma : comma - start);
-        const size_t first = raw.find_first_not_of(" \t\r");
-        const size_t last = raw.find_last_not_of(" \t\r");
-        fields.push_back(first == std::string::npos ? "" : raw.substr(first, last - first + 1));
-        if (comma == std::string::npos) return fields;
-        start = comma + 1;
-    }
-}
 
 float ParseFinite(const std::string& token, const std::string& where, const char* field) {
     errno = 0;
@@ -70,9 +56,9 @@ std::vector<ImageBox> ReadDetections(std::istream& in, const std::string& name) 
         if (number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
         if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
         const std::string where = name + ":" + std::to_string(number);
-        const std::vector<std::string> fields = SplitCsv(line);
+        const std::vector<std::string> fields = SplitFields(line);
         if (!header) {
-            if (fields != SplitCsv(kHeader))
+            if (fields != SplitFields(kHeader))
                 throw InputError(where + ": expected the header '" + kHeader + "', got '" + line +
                                  "'");
             header = true;

@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "dynobs/io/csv.hpp"
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/writers.hpp"
 
@@ -20,18 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using Fields = std::vector<std::string>;
 
-Fields Split(const std::string& line, char separator) {
-    Fields fields;
-    std::string field;
-    std::istringstream in(line);
-    while (std::getline(in, field, separator)) {
-        const size_t first = field.find_first_not_of(" \t\r");
-        const size_t last = field.find_last_not_of(" \t\r");
-        fields.push_back(first == std::string::npos ? "" : field.substr(first, last - first + 1));
-    }
-    if (!line.empty() && line.back() == separator) fields.emplace_back();
-    return fields;
-}
 
 double ParseNumber(const std::string& token, const std::string& where, const std::string& field) {
     errno = 0;
@@ -69,9 +58,9 @@ void ForEachCsvRow(const std::string& path, const std::string& header, Row row) 
             header_seen = true;
             continue;
         }
-        const Fields f = Split(line, ',');
-        if (f.size() != Split(header, ',').size())
-            throw InputError(where + ": expected " + std::to_string(Split(header, ',').size()) +
+        const Fields f = SplitFields(line, ',');
+        if (f.size() != SplitFields(header, ',').size())
+            throw InputError(where + ": expected " + std::to_string(SplitFields(header, ',').size()) +
                              " fields, got " + std::to_string(f.size()));
         row(f, where);
     }
@@ -108,7 +97,7 @@ MiddleburyCalib LoadMiddleburyCalib(const std::string& path) {
         const std::string where = path + ":" + std::to_string(number);
         const size_t eq = line.find('=');
         if (eq == std::string::npos) throw InputError(where + ": expected 'key=value'");
-        values[Split(line.substr(0, eq), '\n').at(0)] = {Split(line.substr(eq + 1), '\n').at(0),
+        values[SplitFields(line.substr(0, eq), '\n').at(0)] = {SplitFields(line.substr(eq + 1), '\n').at(0),
                                                          where};
     }
     for (const char* key : {"cam0", "baseline"})

@@ -10,6 +10,7 @@
 #include <optional>
 #include <utility>
 
+#include "dynobs/io/csv.hpp"
 #include "dynobs/io/errors.hpp"
 
 namespace dynobs {
@@ -17,21 +18,6 @@ namespace {
 
 using Fields = std::vector<std::string>;
 
-/// The comma-separated fields of a line, each without surrounding blanks (and '\r').
-Fields SplitCsv(const std::string& line) {
-    Fields fields;
-    size_t start = 0;
-    for (;;) {
-        const size_t comma = line.find(',', start);
-        const std::string raw =
-            line.substr(start, comma == std::string::npos ? comma : comma - start);
-        const size_t first = raw.find_first_not_of(" \t\r");
-        const size_t last = raw.find_last_not_of(" \t\r");
-        fields.push_back(first == std::string::npos ? "" : raw.substr(first, last - first + 1));
-        if (comma == std::string::npos) return fields;
-        start = comma + 1;
-    }
-}
 
 std::string Join(const Fields& fields) {
     std::string line;
@@ -65,7 +51,7 @@ void ForEachRow(std::istream& in, const std::string& name, Row row) {
     for (int number = 1; std::getline(in, line); ++number) {
         if (number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
         if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-        row(SplitCsv(line), name + ":" + std::to_string(number));
+        row(SplitFields(line), name + ":" + std::to_string(number));
     }
     if (in.bad()) throw InputError(name + ": read error");
 }

@@ -33,7 +33,9 @@ add_library(dynobs_core STATIC
   src/dynobs/core/motion_classifier.cpp
   src/dynobs/core/cost_grid.cpp
   src/dynobs/core/people_detector.cpp
-  src/dynobs/core/dnn_detectors.cpp)
+  src/dynobs/core/dnn_detectors.cpp
+  src/dynobs/core/box_tracker.cpp
+  src/dynobs/core/people_fusion.cpp)
 target_link_libraries(dynobs_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d
                                          opencv_ximgproc opencv_dnn opencv_objdetect)
 dynobs_target_options(dynobs_core)
@@ -61,7 +63,8 @@ add_library(dynobs_sim STATIC
   src/dynobs/sim/renderer.cpp
   src/dynobs/sim/simulator.cpp
   src/dynobs/sim/body.cpp
-  src/dynobs/sim/world.cpp)
+  src/dynobs/sim/world.cpp
+  src/dynobs/sim/simulated_detector.cpp)
 target_link_libraries(dynobs_sim PUBLIC dynobs_core opencv_core)
 dynobs_target_options(dynobs_sim)
 

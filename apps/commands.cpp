@@ -9,6 +9,7 @@
 #include "args.hpp"
 #include "dynobs/io/config_yaml.hpp"
 #include "dynobs/io/dataset.hpp"
+#include "dynobs/io/detector_factory.hpp"
 #include "demo_scenario.hpp"
 #include "dynobs/io/run_recorder.hpp"
 #include "dynobs/io/scenario_yaml.hpp"
@@ -55,7 +56,8 @@ int RunDataset(const std::string& dataset_dir, const PipelineConfig& config,
                int max_frames) {
     const StereoDataset dataset = StereoDataset::Open(dataset_dir, dataset_options);
     for (const std::string& m : dataset.messages()) std::fprintf(stderr, "dynobs: %s\n", m.c_str());
-    Pipeline pipeline(config);
+    Pipeline pipeline(config, nullptr,
+                      config.detect_people ? MakePeopleDetector(config.people_detector) : nullptr);
     RunRecorder recorder(options);
     const int total = std::min(static_cast<int>(dataset.size()), max_frames);
     ProgressBar bar("run", total);

@@ -8,7 +8,8 @@ set(DYNOBS_TESTS
   test_pipeline test_sim test_calibration test_poses test_dataset test_config_yaml test_writers test_visualization
   test_cli test_end_to_end test_clear_mot test_mot_csv test_pipelined_runner
   test_people_detector test_detections_csv test_cloud_metrics test_disparity_metrics test_eval_io
-  test_run_metrics test_scenario_yaml test_sim_writer)
+  test_run_metrics test_scenario_yaml test_sim_writer test_simulated_detector test_box_tracker
+  test_people_fusion)
 foreach(name ${DYNOBS_TESTS})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE dynobs_io GTest::gtest GTest::gtest_main)

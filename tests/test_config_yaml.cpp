@@ -91,7 +91,8 @@ TEST(ConfigYaml, TableMapsEachFieldOfEachSectionExactlyOnce) {
         {"clustering", Span(c, c.clustering)}, {"boxes", Span(c, c.boxes)},
         {"tracking", Span(c, c.tracking)},     {"classification", Span(c, c.classification)},
         {"motion", Span(c, c.motion)},         {"motion.kalman", Span(c, c.motion.kalman)},
-        {"cost_grid", Span(c, c.cost_grid)}};
+        {"cost_grid", Span(c, c.cost_grid)},   {"people_detector", Span(c, c.people_detector)},
+        {"box_tracking", Span(c, c.box_tracking)}, {"fusion", Span(c, c.fusion)}};
     std::set<std::string> paths;
     std::set<size_t> offsets;
     std::map<std::string, size_t> keys_per_section;
@@ -116,12 +117,16 @@ TEST(ConfigYaml, TableMapsEachFieldOfEachSectionExactlyOnce) {
     EXPECT_EQ(keys_per_section["motion"] + 1, CountFields<MotionConfig>());
     EXPECT_EQ(keys_per_section["motion.kalman"], CountFields<KalmanConfig>());
     EXPECT_EQ(keys_per_section["cost_grid"], CountFields<CostGridConfig>());
-    EXPECT_EQ(keys_per_section[""] + 8, CountFields<PipelineConfig>());
+    EXPECT_EQ(keys_per_section["people_detector"], CountFields<DetectorConfig>());
+    EXPECT_EQ(keys_per_section["box_tracking"], CountFields<BoxTrackerConfig>());
+    EXPECT_EQ(keys_per_section["fusion"], CountFields<FusionConfig>());
+    EXPECT_EQ(keys_per_section[""] + 11, CountFields<PipelineConfig>());
 }
 
 TEST(ConfigYaml, KeysHaveTypeUnitAndDescription) {
     for (const ConfigKey& key : ConfigKeys()) {
-        EXPECT_TRUE(std::string("int double bool").find(key.TypeName()) != std::string::npos);
+        EXPECT_TRUE(std::string("int double bool string").find(key.TypeName()) !=
+                    std::string::npos);
         EXPECT_NE(std::string(key.unit), "") << key.Path();
         EXPECT_GT(std::string(key.description).size(), 5u) << key.Path();
     }
@@ -162,6 +167,18 @@ PipelineConfig ModifiedConfig() {
                    50,
                    30,
                    std::numeric_limits<double>::infinity()};
+    c.people_detector.backend = "hog";
+    c.people_detector.model = "models/a \"quoted\" name.cfg";
+    c.people_detector.weights = "C:\\weights";
+    c.people_detector.confidence_threshold = 0.55;
+    c.people_detector.nms_iou = 0.35;
+    c.people_detector.input_width = 416;
+    c.people_detector.input_height = 256;
+    c.people_detector.image_scale = 1.5;
+    c.people_detector.person_class = 3;
+    c.box_tracking = {0.45, 0.75};
+    c.fusion = {2.5, 1.5};
+    c.detect_people = true;
     c.num_threads = 4;
     c.clearing_stride = 8;
     return c;
@@ -176,6 +193,7 @@ TEST(ConfigYaml, DumpOfAModifiedConfigRoundTripsExactly) {
     EXPECT_EQ(DumpConfig(loaded), dump);
     EXPECT_CONTAINS(dump, "wls_sigma: 0.30000000000000004");
     EXPECT_CONTAINS(dump, "max_raytrace_range_m: .inf");
+    EXPECT_CONTAINS(dump, "model: \"models/a \\\"quoted\\\" name.cfg\"");
 }
 
 TEST(ConfigYaml, DumpHasEveryKeyOnceWithItsUnitAndDescription) {
@@ -313,6 +331,17 @@ TEST(ConfigYaml, BoolsAreOnlyTrueOrFalse) {
         const std::string m = LoadError(std::string("stereo:\n  three_way: ") + value + "\n");
         EXPECT_CONTAINS(m, "test.yaml:2: stereo.three_way: expects true or false (bool)");
     }
+}
+
+TEST(ConfigYaml, StringsTakeAnyScalarButNotAListOrMap) {
+    EXPECT_EQ(LoadConfigFromString("people_detector:\n  backend: hog\n", "s.yaml").people_detector.backend,
+              "hog");
+    EXPECT_EQ(LoadConfigFromString("people_detector:\n  model: \"a b.cfg\"\n", "s.yaml")
+                  .people_detector.model,
+              "a b.cfg");
+    EXPECT_CONTAINS(LoadError("people_detector:\n  model: [a, b]\n"),
+                    "people_detector.model: expects a string");
+    EXPECT_CONTAINS(LoadError("people_detector:\n  backend: yolo\n"), "people_detector.");
 }
 
 TEST(ConfigYaml, SectionsMustBeMapsAndTheFileAMap) {

@@ -117,6 +117,29 @@ TEST(ScenarioYaml, ErrorsNameFileLineAndKey) {
     EXPECT_THROW(LoadScenario("/nonexistent/x.yaml"), InputError);
 }
 
+TEST(ScenarioYaml, DetectorSectionOverridesTheSimulatedDetector) {
+    const Scenario s = ParseScenario(
+        "writer: {write_detections: false}\n"
+        "detector: {miss_rate: 0.2, false_positive_rate: 0.5, box_noise_px: 1.5,\n"
+        "           min_height_px: 60, min_visible_fraction: 0.5}\n",
+        "s.yaml");
+    EXPECT_FALSE(s.writer.write_detections);
+    EXPECT_DOUBLE_EQ(s.writer.detector.miss_rate, 0.2);
+    EXPECT_DOUBLE_EQ(s.writer.detector.false_positive_rate, 0.5);
+    EXPECT_DOUBLE_EQ(s.writer.detector.box_noise_px, 1.5);
+    EXPECT_EQ(s.writer.detector.min_height_px, 60);
+    EXPECT_DOUBLE_EQ(s.writer.detector.min_visible_fraction, 0.5);
+    EXPECT_TRUE(ParseScenario("duration_s: 4\n", "s.yaml").writer.write_detections);
+    const std::string unknown = ErrorOf("duration_s: 4\ndetector: {mis_rate: 0.2}\n");
+    EXPECT_EQ(unknown.rfind("s.yaml:2: key 'detector.mis_rate': unknown key", 0), 0u) << unknown;
+    const std::string bad = ErrorOf("detector:\n  miss_rate: 1.5\n");
+    EXPECT_NE(bad.find("s.yaml:2: key 'detector': miss_rate must be in [0, 1]"),
+              std::string::npos)
+        << bad;
+    EXPECT_NE(ErrorOf("detector: {min_height_px: tall}\n").find("must be an integer"),
+              std::string::npos);
+}
+
 TEST(ScenarioYaml, EverySuiteScenarioLoadsAndLastsTenToFortySeconds) {
     int count = 0;
     for (const auto& entry : fs::directory_iterator(ScenarioDir())) {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dynobs/io/dataset.hpp"
+#include "dynobs/io/detections_csv.hpp"
 #include "dynobs/io/poses.hpp"
 #include "dynobs/io/sim_writer.hpp"
 #include "temp_dir.hpp"
@@ -50,7 +51,11 @@ TEST(SimWriter, OptionDefaultsAreValid) {
     EXPECT_DOUBLE_EQ(o.pose_noise_deg, 0.0);
     EXPECT_DOUBLE_EQ(o.static_map_spacing_m, 0.02);
     EXPECT_TRUE(o.write_gt_images);
+    EXPECT_TRUE(o.write_detections);
     EXPECT_EQ(Validate(o), "");
+    SimWriterOptions bad_detector;
+    bad_detector.detector.miss_rate = 2.0;
+    EXPECT_NE(Validate(bad_detector).find("detector.miss_rate"), std::string::npos);
     SimWriterOptions bad;
     bad.pose_noise_m = -1.0;
     EXPECT_NE(Validate(bad).find("pose_noise_m"), std::string::npos);
@@ -87,6 +92,38 @@ TEST(SimWriter, WritesTheDatasetAndEveryGroundTruthFile) {
     EXPECT_GT(cv::countNonZero(instance == 1), 50);
 }
 
+TEST(SimWriter, DetectionsCsvHoldsTheSimulatedBoxesOfEveryFrame) {
+    const test::TempDir tmp("sim_writer_dets");
+    const sim::Simulator sim(TinyScene(), 3);
+    SimWriterOptions o;
+    o.static_map_spacing_m = 0.0;
+    o.write_gt_images = false;
+    o.detector.miss_rate = 0.0, o.detector.false_positive_rate = 0.0;
+    o.detector.min_height_px = 10;
+    WriteSimulation(sim, tmp.dir(), o);
+    const std::vector<ImageBox> rows = LoadDetections((tmp.path / "detections.csv").string());
+    std::vector<ImageBox> expected;
+    for (int i = 0; i < sim.num_frames(); ++i) {
+        char name[16];
+        std::snprintf(name, sizeof name, "%06d.png", i);
+        EXPECT_TRUE(fs::exists(tmp.path / "left" / name)) << name;
+        for (const Box2D& b : sim::SimulateDetections(sim.Render(i), o.detector, o.noise_seed, i))
+            expected.push_back({name, b});
+    }
+    EXPECT_GE(expected.size(), 8u);  // the person is visible in most of the 10 frames
+    ASSERT_EQ(rows.size(), expected.size());
+    for (size_t k = 0; k < rows.size(); ++k) {
+        EXPECT_EQ(rows[k].image, expected[k].image);
+        EXPECT_FLOAT_EQ(rows[k].box.x, expected[k].box.x);
+        EXPECT_FLOAT_EQ(rows[k].box.h, expected[k].box.h);
+        EXPECT_FLOAT_EQ(rows[k].box.score, expected[k].box.score);
+    }
+    const test::TempDir off("sim_writer_no_dets");
+    o.write_detections = false;
+    WriteSimulation(sim, off.dir(), o);
+    EXPECT_FALSE(fs::exists(off.path / "detections.csv"));
+}
+
 TEST(SimWriter, StaticMapPlySamplesTheWallAndTheFloor) {
     const test::TempDir tmp("sim_writer_ply");
     WriteSimulation(sim::Simulator(TinyScene(), 3), tmp.dir());
@@ -114,7 +151,7 @@ TEST(SimWriter, OutputIsDeterministicForASeedAndPoseNoiseStaysOutOfTheTruth) {
     WriteSimulation(sim::Simulator(TinyScene(), 9), a.dir(), noisy);
     WriteSimulation(sim::Simulator(TinyScene(), 9), b.dir(), noisy);
     for (const char* file : {"left/000005.png", "right/000005.png", "poses.txt", "gt/objects.csv",
-                             "gt/depth/000005.png"})
+                             "gt/depth/000005.png", "detections.csv"})
         EXPECT_EQ(Bytes(a.path / file), Bytes(b.path / file)) << file;
     EXPECT_FALSE(fs::exists(a.path / "gt" / "static_map.ply"));
     const PoseTrack truth = LoadPoses((a.path / "gt" / "poses_gt.txt").string());

@@ -16,8 +16,9 @@ ConfigKey MakeKey(const char* section, const char* name, Accessor accessor, cons
     using Ref = decltype(accessor(std::declval<PipelineConfig&>()));
     static_assert(std::is_lvalue_reference_v<Ref>, "the accessor must return a reference");
     using T = std::remove_reference_t<Ref>;
-    static_assert(std::is_same_v<T, int> || std::is_same_v<T, double> || std::is_same_v<T, bool>,
-                  "config fields must be int, double or bool");
+    static_assert(std::is_same_v<T, int> || std::is_same_v<T, double> ||
+                      std::is_same_v<T, bool> || std::is_same_v<T, std::string>,
+                  "config fields must be int, double, bool or std::string");
     T& (*fn)(PipelineConfig&) = accessor;
     return ConfigKey{section, name, ConfigKey::Field(fn), unit, description};
 }
@@ -127,7 +128,28 @@ std::vector<ConfigKey> BuildKeys() {
                    "cost removed from a static cell a ray passes through"),
         DYNOBS_KEY(cost_grid, max_raytrace_range_m, "m",
                    "static cells are cleared along rays up to this range"),
+        // Sections III-E/F: people detector, box tracking, fusion.
+        DYNOBS_KEY(people_detector, backend, "-", "darknet, caffe, onnx, hog or file"),
+        DYNOBS_KEY(people_detector, model, "path",
+                   "Darknet .cfg, Caffe .prototxt, ONNX .onnx or the detections CSV"),
+        DYNOBS_KEY(people_detector, weights, "path", "Darknet .weights or Caffe .caffemodel"),
+        DYNOBS_KEY(people_detector, confidence_threshold, "0..1",
+                   "boxes scoring below this are dropped"),
+        DYNOBS_KEY(people_detector, nms_iou, "0..1",
+                   "a box overlapping a better one by more IoU is suppressed"),
+        DYNOBS_KEY(people_detector, input_width, "px", "network input width (0: the backend's)"),
+        DYNOBS_KEY(people_detector, input_height, "px", "network input height (0: the backend's)"),
+        DYNOBS_KEY(people_detector, image_scale, "-",
+                   "the image is resized by this before detection"),
+        DYNOBS_KEY(people_detector, person_class, "-",
+                   "class index of person (-1: the backend's)"),
+        DYNOBS_KEY(box_tracking, min_iou, "0..1", "a box continues a box track at this IoU"),
+        DYNOBS_KEY(box_tracking, max_age_s, "s", "box tracks unseen for longer are dropped"),
+        DYNOBS_KEY(fusion, min_association_frequency_hz, "1/s",
+                   "gamma: above this association frequency a cluster track is a person"),
+        DYNOBS_KEY(fusion, window_s, "s", "the association frequency is counted over this window"),
         // Pipeline.
+        DYNOBS_TOP_KEY(detect_people, "-", "run the people detector on the left image"),
         DYNOBS_TOP_KEY(num_threads, "threads", "worker threads for OpenCV and the pipeline stages"),
         DYNOBS_TOP_KEY(clearing_stride, "-",
                        "stride over the depth-cropped points used as clearing rays"),
@@ -149,7 +171,7 @@ std::string ConfigKey::Path() const {
 }
 
 const char* ConfigKey::TypeName() const {
-    static constexpr const char* kNames[] = {"int", "double", "bool"};
+    static constexpr const char* kNames[] = {"int", "double", "bool", "string"};
     return kNames[field.index()];
 }
 

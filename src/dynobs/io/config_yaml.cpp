@@ -20,6 +20,16 @@
 namespace dynobs {
 namespace {
 
+/// A string as a double-quoted YAML scalar (backslash and quote escaped).
+std::string QuoteYaml(const std::string& text) {
+    std::string out = "\"";
+    for (const char ch : text) {
+        if (ch == '"' || ch == '\\') out += '\\';
+        out += ch;
+    }
+    return out + "\"";
+}
+
 /// Shortest text that parses back to exactly `v` (std::to_chars), with ".0" so it reads as a
 /// double; infinities in YAML's spelling (.inf, -.inf), which ParseDouble reads back.
 std::string FormatDouble(double v) {
@@ -173,6 +183,10 @@ private:
                         Fail(name, key.Path(),
                              "expects a number (double; .inf for infinity), got " + got);
                     accessor(config_) = *v;
+                } else if constexpr (std::is_same_v<T, std::string>) {
+                    if (!value.IsScalar())
+                        Fail(name, key.Path(), "expects a string, got " + got);
+                    accessor(config_) = value.Scalar();
                 } else {
                     if (!plain || (text != "true" && text != "false"))
                         Fail(name, key.Path(), "expects true or false (bool), got " + got);
@@ -198,6 +212,8 @@ std::string FormatValue(const ConfigKey& key, const PipelineConfig& config) {
                 return accessor(copy) ? "true" : "false";
             } else if constexpr (std::is_same_v<T, int>) {
                 return std::to_string(accessor(copy));
+            } else if constexpr (std::is_same_v<T, std::string>) {
+                return QuoteYaml(accessor(copy));
             } else {
                 return FormatDouble(accessor(copy));
             }

@@ -11,10 +11,10 @@
 namespace dynobs {
 
 /// One configuration key: a field of PipelineConfig, reached through an accessor whose return
-/// type (int&, double& or bool&) is the key's type.
+/// type (int&, double&, bool& or std::string&) is the key's type.
 struct ConfigKey {
     using Field = std::variant<int& (*)(PipelineConfig&), double& (*)(PipelineConfig&),
-                               bool& (*)(PipelineConfig&)>;
+                               bool& (*)(PipelineConfig&), std::string& (*)(PipelineConfig&)>;
     const char* section;      ///< PipelineConfig member path ("motion.kalman"), "" for top level
     const char* name;         ///< the field name, which is also the YAML key
     Field field;              ///< accessor of the field
@@ -22,7 +22,7 @@ struct ConfigKey {
     const char* description;  ///< one line: what the field does
     /// "section.name", or "name" at the top level: the key as error messages name it.
     std::string Path() const;
-    /// "int", "double" or "bool".
+    /// "int", "double", "bool" or "string".
     const char* TypeName() const;
 };
 

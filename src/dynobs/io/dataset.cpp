@@ -198,6 +198,7 @@ StereoFrame StereoDataset::Frame(size_t i) const {
     frame.time_s = e.time_s;
     frame.camera = camera_;
     frame.T_world_camera = e.T_world_camera;
+    frame.image_name = fs::path(e.left).filename().string();
     if (maps_) {
         cv::remap(left, frame.left, maps_->left1, maps_->left2, cv::INTER_LINEAR);
         cv::remap(right, frame.right, maps_->right1, maps_->right2, cv::INTER_LINEAR);

@@ -100,7 +100,7 @@ void RunRecorder::Add(int index, const StereoFrame& frame, const FrameResult& re
     const bool pictures = every(s.options.pictures_every);
     if (!pictures && !s.options.video) return;
     const cv::Mat overlay = DrawImageOverlay(frame.left, result, frame.camera, frame.T_world_camera,
-                                             frame.people);
+                                             result.people);
     const cv::Mat birds_eye = DrawBirdsEye(result, grid.Aggregate(result.time_s),
                                            frame.T_world_camera, s.trails, frame.camera);
     if (pictures) {

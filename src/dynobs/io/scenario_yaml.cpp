@@ -192,13 +192,25 @@ void ReadRender(MapReader& parent, sim::RenderConfig* c) {
     r.Check(sim::Validate(*c));
 }
 
+/// `detector`: the simulated people detector of detections.csv (in the writer options).
+void ReadDetector(MapReader& parent, sim::SimulatedDetectorConfig* c) {
+    const YAML::Node n = parent.Take("detector");
+    if (!n) return;
+    MapReader r(n, "detector", parent.file());
+    r.Get("miss_rate", &c->miss_rate), r.Get("false_positive_rate", &c->false_positive_rate);
+    r.Get("box_noise_px", &c->box_noise_px), r.Get("min_height_px", &c->min_height_px);
+    r.Get("min_visible_fraction", &c->min_visible_fraction);
+    r.Finish();
+    r.Check(sim::Validate(*c));
+}
+
 void ReadWriter(MapReader& parent, SimWriterOptions* o) {
     const YAML::Node n = parent.Take("writer");
     if (!n) return;
     MapReader r(n, "writer", parent.file());
     r.Get("pose_noise_m", &o->pose_noise_m), r.Get("pose_noise_deg", &o->pose_noise_deg);
     r.Get("noise_seed", &o->noise_seed), r.Get("static_map_spacing_m", &o->static_map_spacing_m);
-    r.Get("write_gt_images", &o->write_gt_images);
+    r.Get("write_gt_images", &o->write_gt_images), r.Get("write_detections", &o->write_detections);
     r.Finish();
     r.Check(Validate(*o));
 }
@@ -291,6 +303,7 @@ void ReadTop(MapReader& r, Scenario* s) {
     ReadCamera(r, &s->scene.camera);
     ReadRender(r, &s->render);
     ReadWriter(r, &s->writer);
+    ReadDetector(r, &s->writer.detector);
     ReadTexture(r, "floor_texture", 0, &s->scene.floor_texture);
     r.Get("lights", &s->scene.lights);
     ForEach(r, "exposure", [&](const YAML::Node& n, const std::string& path) {

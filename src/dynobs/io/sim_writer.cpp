@@ -10,6 +10,7 @@
 #include <random>
 
 #include "dynobs/io/dataset.hpp"
+#include "dynobs/io/detections_csv.hpp"
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/poses.hpp"
 #include "dynobs/sim/world.hpp"
@@ -44,6 +45,15 @@ void WriteAgentRows(int frame, const sim::RenderedFrame& f, std::ofstream* out) 
                       a.in_fov ? 1 : 0);
         *out << row;
     }
+}
+
+/// The simulated detector's rows of frame `frame`, named as DatasetWriter names its left image.
+void AddDetectionRows(int frame, const sim::RenderedFrame& f, const SimWriterOptions& o,
+                      std::vector<ImageBox>* rows) {
+    char name[16];
+    std::snprintf(name, sizeof name, "%06d.png", frame);
+    for (const Box2D& b : sim::SimulateDetections(f, o.detector, o.noise_seed, frame))
+        rows->push_back({name, b});
 }
 
 void WriteGtImages(int frame, const sim::RenderedFrame& f, const fs::path& gt_dir) {
@@ -132,6 +142,8 @@ std::string Validate(const SimWriterOptions& o) {
         return "pose_noise_deg must be in [0, 90)";
     if (!(o.static_map_spacing_m == 0.0 || o.static_map_spacing_m >= 0.005))
         return "static_map_spacing_m must be 0 (no map) or >= 0.005 m";
+    const std::string detector = sim::Validate(o.detector);
+    if (!detector.empty()) return "detector." + detector;
     return {};
 }
 
@@ -165,6 +177,7 @@ double WriteSimulation(const sim::Simulator& sim, const std::string& dir,
     PoseTrack gt_poses;
     std::mt19937_64 rng(options.noise_seed);
     double render_s = 0.0;
+    std::vector<ImageBox> detections;
     for (int i = 0; i < sim.num_frames(); ++i) {
         const auto start = std::chrono::steady_clock::now();
         const sim::RenderedFrame f = sim.Render(i);
@@ -173,10 +186,17 @@ double WriteSimulation(const sim::Simulator& sim, const std::string& dir,
         gt_poses.poses.push_back({f.time_s, f.T_world_camera});
         WriteAgentRows(i, f, &objects);
         if (options.write_gt_images) WriteGtImages(i, f, gt_dir);
+        if (options.write_detections) AddDetectionRows(i, f, options, &detections);
         if (progress) progress(i + 1, sim.num_frames());
     }
     writer.Finish();
     WritePoses((gt_dir / "poses_gt.txt").string(), gt_poses);
+    if (options.write_detections) {
+        const std::string path = (fs::path(dir) / "detections.csv").string();
+        std::ofstream out(path);
+        WriteDetections(out, detections);
+        if (!out.flush()) throw InputError(path + ": cannot write the simulated detections");
+    }
     if (options.static_map_spacing_m > 0.0)
         WritePointsPly((gt_dir / "static_map.ply").string(),
                        sim::SampleStaticMap(sim.scene(), options.static_map_spacing_m));

@@ -3,12 +3,14 @@
 /// truth in DIR/gt/ (docs/scenario-format.md): objects.csv (agent states per frame),
 /// poses_gt.txt (true camera poses), static_map.ply (the static world sampled on its surfaces)
 /// and per frame depth/NNNNNN.png (uint16, millimetres along the left camera z, 0 = none) and
-/// instance/NNNNNN.png (uint16, 0 = static world, 1 + agent index).
+/// instance/NNNNNN.png (uint16, 0 = static world, 1 + agent index); and DIR/detections.csv,
+/// the simulated people detector's boxes in the detections-file format (io/detections_csv.hpp).
 #include <cstdint>
 #include <functional>
 #include <string>
 
 #include "dynobs/sim/renderer.hpp"
+#include "dynobs/sim/simulated_detector.hpp"
 
 namespace dynobs {
 
@@ -21,11 +23,13 @@ struct SimWriterOptions {
     /// deviation of each translation axis [m] and of each rotation-vector axis [deg].
     double pose_noise_m{0.0};
     double pose_noise_deg{0.0};
-    std::uint64_t noise_seed{1};        ///< seed of the pose noise
-    double static_map_spacing_m{0.02};  ///< sample spacing of gt/static_map.ply; 0 = no map
-    bool write_gt_images{true};         ///< gt/depth and gt/instance PNGs
+    std::uint64_t noise_seed{1};            ///< seed of the pose noise and of the detector
+    double static_map_spacing_m{0.02};      ///< sample spacing of gt/static_map.ply; 0 = no map
+    bool write_gt_images{true};             ///< gt/depth and gt/instance PNGs
+    bool write_detections{true};            ///< DIR/detections.csv (image = left image file name)
+    sim::SimulatedDetectorConfig detector;  ///< error model of those boxes
 };
-/// Empty string if valid, else a message naming the bad field.
+/// Empty string if valid, else a message naming the bad field (detector fields as "detector.x").
 std::string Validate(const SimWriterOptions& options);
 
 /// Depth PNG scale: a stored value v is v / kDepthPngScale metres (1 mm steps, up to 65.5 m).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <future>
 #include <map>
 
 #include <opencv2/core/utility.hpp>
@@ -55,7 +56,10 @@ std::string Validate(const PipelineConfig& c) {
                                  Prefixed("tracking", Validate(c.tracking)),
                                  Prefixed("classification", Validate(c.classification)),
                                  Prefixed("motion", Validate(c.motion)),
-                                 Prefixed("cost_grid", Validate(c.cost_grid))}) {
+                                 Prefixed("cost_grid", Validate(c.cost_grid)),
+                                 Prefixed("people_detector", Validate(c.people_detector)),
+                                 Prefixed("box_tracking", Validate(c.box_tracking)),
+                                 Prefixed("fusion", Validate(c.fusion))}) {
         if (!e.empty()) return e;
     }
     if (c.num_threads < 1 || c.num_threads > 64) return "num_threads must be in [1, 64]";
@@ -66,23 +70,35 @@ std::string Validate(const PipelineConfig& c) {
 struct Pipeline::State {
     PipelineConfig config;
     std::unique_ptr<DisparitySource> disparity;
+    std::unique_ptr<PeopleDetector> detector;  ///< may be null
     ClusterTracker tracker;
     ClassHistory class_history;
     MotionEstimator motion;
+    BoxTracker box_tracker;
+    PeopleFusion fusion;
     CostGrid cost_grid;
     std::deque<ClassifierFrame> history;  ///< frames kept for voting, oldest first
     std::map<int, ObjectClass> last_class;  ///< last class output per track id
 
-    explicit State(const PipelineConfig& c, std::unique_ptr<DisparitySource> source)
+    State(const PipelineConfig& c, std::unique_ptr<DisparitySource> source,
+          std::unique_ptr<PeopleDetector> people_detector)
         : config(c),
           disparity(source ? std::move(source) : std::make_unique<SgbmDisparity>(c.stereo)),
+          detector(std::move(people_detector)),
           tracker(c.tracking),
           class_history(c.classification.tau_s, c.classification.min_consistent_decisions),
           motion(c.motion),
+          box_tracker(c.box_tracking),
+          fusion(c.fusion),
           cost_grid(c.cost_grid) {}
 
     const ClassifierFrame* VotingFrame(double time_s) const;
     void Remember(ClassifierFrame frame);
+    /// Section III-E/F: each box to the cluster with most points inside it, fed to the fusion.
+    void UpdateFusion(double time_s, const std::vector<Box2D>& people,
+                      const std::vector<Cluster>& clusters,
+                      const std::vector<std::optional<Eigen::Vector2f>>& pixels,
+                      const std::vector<int>& track_ids);
     /// Moves the previous centroids of moving tracks to their constant-velocity prediction.
     void PredictMovingTracks(double time_s);
     /// Keeps last_class bounded: only tracks of this frame and live motion filters.
@@ -104,6 +120,21 @@ const ClassifierFrame* Pipeline::State::VotingFrame(double time_s) const {
         }
     }
     return best;
+}
+
+void Pipeline::State::UpdateFusion(double time_s, const std::vector<Box2D>& people,
+                                   const std::vector<Cluster>& clusters,
+                                   const std::vector<std::optional<Eigen::Vector2f>>& pixels,
+                                   const std::vector<int>& track_ids) {
+    std::vector<std::pair<int, int>> associations;
+    if (!people.empty()) {
+        const std::vector<int> cluster_of_box = AssociateBoxes(people, clusters, pixels, config.boxes);
+        for (size_t b = 0; b < people.size(); ++b)
+            if (cluster_of_box[b] >= 0 && people[b].track_id >= 0)
+                associations.emplace_back(people[b].track_id,
+                                          track_ids[static_cast<size_t>(cluster_of_box[b])]);
+    }
+    fusion.Update(time_s, associations);
 }
 
 void Pipeline::State::PredictMovingTracks(double time_s) {
@@ -157,8 +188,9 @@ void Pipeline::State::UpdateCostGrid(const FrameResult& r, const Eigen::Vector3f
     cost_grid.UpdateUncertain(r.time_s, uncertain_points);
 }
 
-Pipeline::Pipeline(const PipelineConfig& config, std::unique_ptr<DisparitySource> disparity)
-    : state_(std::make_unique<State>(config, std::move(disparity))) {
+Pipeline::Pipeline(const PipelineConfig& config, std::unique_ptr<DisparitySource> disparity,
+                   std::unique_ptr<PeopleDetector> detector)
+    : state_(std::make_unique<State>(config, std::move(disparity), std::move(detector))) {
     assert(Validate(config).empty());
     // OpenCV's thread pool is process-wide; the pipeline sets it from its explicit config.
     cv::setNumThreads(config.num_threads);
@@ -174,10 +206,21 @@ FrameResult Pipeline::Process(const StereoFrame& frame) {
 
 CameraCloud Pipeline::GenerateCloud(const StereoFrame& frame) {
     DisparitySource& source = *state_->disparity;
+    PeopleDetector* detector = state_->detector.get();
     CameraCloud out;
-    ScopedTimer t(out.times, Module::kPointCloudGeneration);
-    out.camera = source.CameraAt(frame.camera);
-    out.points = DisparityToCloud(source.Compute(frame.left, frame.right), out.camera);
+    // The detector on its own thread, beside the matching; its boxes belong to this frame.
+    std::future<std::vector<Box2D>> people;
+    if (detector != nullptr && frame.people.empty())
+        people = std::async(std::launch::async, [&] {
+            ScopedTimer t(out.times, Module::kPeopleDetector);
+            return detector->DetectNamed(frame.left, frame.image_name);
+        });
+    {
+        ScopedTimer t(out.times, Module::kPointCloudGeneration);
+        out.camera = source.CameraAt(frame.camera);
+        out.points = DisparityToCloud(source.Compute(frame.left, frame.right), out.camera);
+    }
+    if (people.valid()) out.people = people.get();
     return out;
 }
 
@@ -201,6 +244,7 @@ FrameResult Pipeline::ProcessCloud(const StereoFrame& frame, CameraCloud cloud) 
     }
     // Section III-C: DBSCAN, refinement by people boxes, closest-centroid tracking.
     std::vector<Cluster> clusters;
+    std::vector<std::optional<Eigen::Vector2f>> pixels;  ///< of h^s, when there are boxes
     TrackAssignment tracks;
     {
         ScopedTimer t(r.times, Module::kClustering);
@@ -209,9 +253,11 @@ FrameResult Pipeline::ProcessCloud(const StereoFrame& frame, CameraCloud cloud) 
         clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
                                       [&](const Cluster& c) { return c.indices.size() < min_size; }),
                        clusters.end());
-        if (!frame.people.empty()) {
-            const auto pixels = ProjectToImage(r.filtered, frame.camera, T_wc);
-            clusters = RefineClustersWithBoxes(r.filtered, clusters, frame.people, pixels, cfg.boxes);
+        r.people = s.box_tracker.Update(frame.time_s,
+                                        frame.people.empty() ? cloud.people : frame.people);
+        if (!r.people.empty()) {
+            pixels = ProjectToImage(r.filtered, frame.camera, T_wc);
+            clusters = RefineClustersWithBoxes(r.filtered, clusters, r.people, pixels, cfg.boxes);
         }
         s.PredictMovingTracks(frame.time_s);
         tracks = s.tracker.Update(Centroids(clusters));
@@ -241,17 +287,22 @@ FrameResult Pipeline::ProcessCloud(const StereoFrame& frame, CameraCloud cloud) 
         for (const auto& [new_id, old_id] : s.motion.Update(frame.time_s, measurements)) {
             s.tracker.Relabel(new_id, old_id);
             s.class_history.Relabel(new_id, old_id);
+            s.fusion.Relabel(new_id, old_id);
             std::replace(tracks.track_ids.begin(), tracks.track_ids.end(), new_id, old_id);
         }
     }
     {
         ScopedTimer t(r.times, Module::kClassification);
+        s.UpdateFusion(frame.time_s, r.people, clusters, pixels, tracks.track_ids);
         r.point_labels.assign(r.filtered.size(), -1);
         for (size_t k = 0; k < clusters.size(); ++k) {
             TrackedObject o;
             o.track_id = tracks.track_ids[k];
             o.votes = votes[k];
             o.object_class = s.class_history.Update(o.track_id, frame.time_s, votes[k].frame_class);
+            // Section III-F: a track associated with people boxes often enough is a person,
+            // hence dynamic, whatever its motion votes say.
+            if (s.fusion.IsPerson(o.track_id)) o.object_class = ObjectClass::kPerson;
             for (const int i : clusters[k].indices) {
                 r.point_labels[static_cast<size_t>(i)] = static_cast<int>(k);
                 current.point_track_ids[static_cast<size_t>(i)] = o.track_id;

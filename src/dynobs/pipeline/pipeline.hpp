@@ -10,11 +10,14 @@
 #include <opencv2/core.hpp>
 
 #include "dynobs/core/box_association.hpp"
+#include "dynobs/core/box_tracker.hpp"
 #include "dynobs/core/cost_grid.hpp"
 #include "dynobs/core/dbscan.hpp"
 #include "dynobs/core/filters.hpp"
 #include "dynobs/core/motion.hpp"
 #include "dynobs/core/motion_classifier.hpp"
+#include "dynobs/core/people_detector.hpp"
+#include "dynobs/core/people_fusion.hpp"
 #include "dynobs/core/stereo.hpp"
 #include "dynobs/core/tracker.hpp"
 #include "dynobs/pipeline/timing.hpp"
@@ -30,6 +33,14 @@ struct PipelineConfig {
     ClassifierConfig classification;
     MotionConfig motion;
     CostGridConfig cost_grid;
+    /// Sections III-E/F: the people detector the front end runs on the left image (when
+    /// detect_people), the IoU tracking of its boxes, and their fusion with the cluster tracks.
+    DetectorConfig people_detector;
+    BoxTrackerConfig box_tracking;
+    FusionConfig fusion;
+    /// Run the people detector (off: the paper's 13.5 Hz mode; boxes given in StereoFrame::people
+    /// are used either way).
+    bool detect_people{false};
     /// Worker threads for OpenCV and the pipeline stages (explicit, never a hidden global).
     int num_threads{2};
     /// Stride over the depth-cropped points used as clearing rays of the static layer.
@@ -45,8 +56,11 @@ struct StereoFrame {
     cv::Mat left, right;  ///< rectified, same size, CV_8UC1 or CV_8UC3
     PinholeCamera camera;  ///< full-resolution left camera
     Eigen::Isometry3d T_world_camera{Eigen::Isometry3d::Identity()};
-    /// People boxes for this frame (rectified left image pixels), empty without a detector.
+    /// People boxes for this frame (rectified left image pixels) given by the caller; when empty
+    /// and the pipeline has a detector, it detects them.
     std::vector<Box2D> people;
+    /// File name of the left image, for detectors that look boxes up by image (the file backend).
+    std::string image_name;
 };
 
 /// A cluster of this frame with its track and class.
@@ -66,6 +80,7 @@ struct FrameResult {
     std::vector<int> point_labels;  ///< index into `objects` per point of `filtered`, -1 none
     std::vector<TrackedObject> objects;
     std::vector<MovingObject> lost;  ///< moving tracks predicted through an occlusion
+    std::vector<Box2D> people;       ///< the frame's people boxes with their box-track ids
     ModuleTimes times;
 };
 
@@ -73,19 +88,23 @@ struct FrameResult {
 struct CameraCloud {
     Cloud points;          ///< camera frame [m]
     PinholeCamera camera;  ///< the camera at the disparity resolution
-    ModuleTimes times;     ///< point-cloud generation time so far
+    std::vector<Box2D> people;  ///< boxes of the pipeline's detector (none without one)
+    ModuleTimes times;     ///< point-cloud generation and detector times
 };
 
 class Pipeline {
 public:
     /// The config must be valid (see Validate); the disparity source defaults to SGBM + WLS.
+    /// With a detector, GenerateCloud runs it on its own thread beside the stereo matching.
     explicit Pipeline(const PipelineConfig& config,
-                      std::unique_ptr<DisparitySource> disparity = nullptr);
+                      std::unique_ptr<DisparitySource> disparity = nullptr,
+                      std::unique_ptr<PeopleDetector> detector = nullptr);
     ~Pipeline();
     /// GenerateCloud then ProcessCloud.
     FrameResult Process(const StereoFrame& frame);
-    /// Section III-A: disparity and reprojection. Touches only the disparity source, so it may
-    /// run for frame t+1 on another thread while ProcessCloud runs for frame t.
+    /// Section III-A: disparity and reprojection, and the people detector (III-E) in parallel.
+    /// Touches only the disparity source and the detector, so it may run for frame t+1 on
+    /// another thread while ProcessCloud runs for frame t.
     CameraCloud GenerateCloud(const StereoFrame& frame);
     /// Everything after Section III-A; frames must come in time order.
     FrameResult ProcessCloud(const StereoFrame& frame, CameraCloud cloud);

@@ -1,7 +1,13 @@
 #pragma once
-/// The one line splitter of the io readers (CSV, key: value files).
+/// The one line splitter and field parsers of the io readers (CSV, key: value files).
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
+
+#include "dynobs/io/errors.hpp"
 
 namespace dynobs {
 
@@ -19,6 +25,29 @@ inline std::vector<std::string> SplitFields(const std::string& line, char separa
         if (end == std::string::npos) return fields;
         start = end + 1;
     }
+}
+
+/// A finite number; InputError "WHERE: field 'FIELD' is not a number / not finite: 'TOKEN'".
+inline double ParseNumberField(const std::string& token, const std::string& where,
+                               const std::string& field) {
+    errno = 0;
+    char* end = nullptr;
+    const double value = std::strtod(token.c_str(), &end);
+    if (token.empty() || end != token.c_str() + token.size() || errno == ERANGE)
+        throw InputError(where + ": field '" + field + "' is not a number: '" + token + "'");
+    if (!std::isfinite(value))
+        throw InputError(where + ": field '" + field + "' is not finite: '" + token + "'");
+    return value;
+}
+
+/// An integer written as one ("1.0" is not); InputError naming where, the field and the token.
+inline int ParseIntField(const std::string& token, const std::string& where,
+                         const std::string& field) {
+    int value = 0;
+    const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (token.empty() || ec != std::errc() || end != token.data() + token.size())
+        throw InputError(where + ": field '" + field + "' is not an integer: '" + token + "'");
+    return value;
 }
 
 }  // namespace dynobs

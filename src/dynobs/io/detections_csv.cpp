@@ -17,16 +17,6 @@ namespace {
 constexpr const char* kHeader = "image,x,y,w,h,score";
 
 
-float ParseFinite(const std::string& token, const std::string& where, const char* field) {
-    errno = 0;
-    char* end = nullptr;
-    const double value = std::strtod(token.c_str(), &end);
-    if (token.empty() || end != token.c_str() + token.size() || errno == ERANGE)
-        throw InputError(where + ": field '" + field + "' is not a number: '" + token + "'");
-    if (!std::isfinite(value))
-        throw InputError(where + ": field '" + field + "' is not finite: '" + token + "'");
-    return static_cast<float>(value);
-}
 
 ImageBox ParseRow(const std::vector<std::string>& f, const std::string& where) {
     if (f.size() != 6)
@@ -34,11 +24,11 @@ ImageBox ParseRow(const std::vector<std::string>& f, const std::string& where) {
                          std::to_string(f.size()));
     if (f[0].empty()) throw InputError(where + ": field 'image' is empty");
     ImageBox row{f[0], {}};
-    row.box.x = ParseFinite(f[1], where, "x");
-    row.box.y = ParseFinite(f[2], where, "y");
-    row.box.w = ParseFinite(f[3], where, "w");
-    row.box.h = ParseFinite(f[4], where, "h");
-    row.box.score = ParseFinite(f[5], where, "score");
+    row.box.x = static_cast<float>(ParseNumberField(f[1], where, "x"));
+    row.box.y = static_cast<float>(ParseNumberField(f[2], where, "y"));
+    row.box.w = static_cast<float>(ParseNumberField(f[3], where, "w"));
+    row.box.h = static_cast<float>(ParseNumberField(f[4], where, "h"));
+    row.box.score = static_cast<float>(ParseNumberField(f[5], where, "score"));
     if (row.box.w <= 0.f || row.box.h <= 0.f)
         throw InputError(where + ": w and h must be > 0, got " + f[3] + " x " + f[4]);
     if (row.box.score < 0.f || row.box.score > 1.f)

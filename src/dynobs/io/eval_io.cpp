@@ -22,22 +22,7 @@ namespace fs = std::filesystem;
 using Fields = std::vector<std::string>;
 
 
-double ParseNumber(const std::string& token, const std::string& where, const std::string& field) {
-    errno = 0;
-    char* end = nullptr;
-    const double value = std::strtod(token.c_str(), &end);
-    if (token.empty() || end != token.c_str() + token.size() || errno == ERANGE ||
-        !std::isfinite(value))
-        throw InputError(where + ": field '" + field + "' is not a finite number: '" + token + "'");
-    return value;
-}
 
-int ParseInteger(const std::string& token, const std::string& where, const std::string& field) {
-    const double value = ParseNumber(token, where, field);
-    if (value != std::floor(value) || std::abs(value) > 2e9)
-        throw InputError(where + ": field '" + field + "' is not an integer: '" + token + "'");
-    return static_cast<int>(value);
-}
 
 /// Calls row(fields, "path:line") for each non-blank line after the header, which must equal
 /// `header`.
@@ -118,15 +103,15 @@ MiddleburyCalib LoadMiddleburyCalib(const std::string& path) {
     if (!(c.fx > 0.0 && c.fy > 0.0))
         throw InputError(cam0_where + ": field 'cam0': focal lengths must be positive");
     const auto& [baseline, baseline_where] = values.at("baseline");
-    c.baseline_m = 1e-3 * ParseNumber(baseline, baseline_where, "baseline");
+    c.baseline_m = 1e-3 * ParseNumberField(baseline, baseline_where, "baseline");
     if (!(c.baseline_m > 0.0))
         throw InputError(baseline_where + ": field 'baseline' must be > 0 mm");
     if (values.count("doffs"))
-        c.doffs_px = ParseNumber(values["doffs"].first, values["doffs"].second, "doffs");
+        c.doffs_px = ParseNumberField(values["doffs"].first, values["doffs"].second, "doffs");
     for (auto [key, target] : {std::pair<const char*, int*>{"width", &c.width},
                                {"height", &c.height},
                                {"ndisp", &c.ndisp}})
-        if (values.count(key)) *target = ParseInteger(values[key].first, values[key].second, key);
+        if (values.count(key)) *target = ParseIntField(values[key].first, values[key].second, key);
     return c;
 }
 
@@ -134,14 +119,14 @@ std::vector<TrackRow> LoadTrackRows(const std::string& path) {
     std::vector<TrackRow> rows;
     ForEachCsvRow(path, TracksCsvWriter::kHeader, [&](const Fields& f, const std::string& where) {
         TrackRow r;
-        r.frame = ParseInteger(f[0], where, "frame");
-        r.time_s = ParseNumber(f[1], where, "time");
-        r.track_id = ParseInteger(f[2], where, "track_id");
+        r.frame = ParseIntField(f[0], where, "frame");
+        r.time_s = ParseNumberField(f[1], where, "time");
+        r.track_id = ParseIntField(f[2], where, "track_id");
         r.object_class = f[3];
-        r.position = {ParseNumber(f[4], where, "x"), ParseNumber(f[5], where, "y"),
-                      ParseNumber(f[6], where, "z")};
-        r.velocity = {ParseNumber(f[7], where, "vx"), ParseNumber(f[8], where, "vy")};
-        r.num_points = ParseInteger(f[9], where, "num_points");
+        r.position = {ParseNumberField(f[4], where, "x"), ParseNumberField(f[5], where, "y"),
+                      ParseNumberField(f[6], where, "z")};
+        r.velocity = {ParseNumberField(f[7], where, "vx"), ParseNumberField(f[8], where, "vy")};
+        r.num_points = ParseIntField(f[9], where, "num_points");
         rows.push_back(r);
     });
     return rows;
@@ -152,15 +137,15 @@ std::vector<GtAgentRow> LoadGtAgents(const std::string& path) {
     const char* header = "frame,time,id,class,x,y,z,vx,vy,visible_fraction,in_fov";
     ForEachCsvRow(path, header, [&](const Fields& f, const std::string& where) {
         GtAgentRow r;
-        r.frame = ParseInteger(f[0], where, "frame");
-        r.time_s = ParseNumber(f[1], where, "time");
-        r.id = ParseInteger(f[2], where, "id");
+        r.frame = ParseIntField(f[0], where, "frame");
+        r.time_s = ParseNumberField(f[1], where, "time");
+        r.id = ParseIntField(f[2], where, "id");
         r.kind = f[3];
-        r.position = {ParseNumber(f[4], where, "x"), ParseNumber(f[5], where, "y"),
-                      ParseNumber(f[6], where, "z")};
-        r.velocity = {ParseNumber(f[7], where, "vx"), ParseNumber(f[8], where, "vy")};
-        r.visible_fraction = ParseNumber(f[9], where, "visible_fraction");
-        const int in_fov = ParseInteger(f[10], where, "in_fov");
+        r.position = {ParseNumberField(f[4], where, "x"), ParseNumberField(f[5], where, "y"),
+                      ParseNumberField(f[6], where, "z")};
+        r.velocity = {ParseNumberField(f[7], where, "vx"), ParseNumberField(f[8], where, "vy")};
+        r.visible_fraction = ParseNumberField(f[9], where, "visible_fraction");
+        const int in_fov = ParseIntField(f[10], where, "in_fov");
         if (in_fov != 0 && in_fov != 1)
             throw InputError(where + ": field 'in_fov' must be 0 or 1, got '" + f[10] + "'");
         r.in_fov = in_fov == 1;

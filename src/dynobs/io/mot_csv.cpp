@@ -25,24 +25,7 @@ std::string Join(const Fields& fields) {
     return line;
 }
 
-int ParseInt(const std::string& token, const std::string& where, const char* field) {
-    int value = 0;
-    const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-    if (token.empty() || ec != std::errc() || end != token.data() + token.size())
-        throw InputError(where + ": field '" + field + "' is not an integer: '" + token + "'");
-    return value;
-}
 
-double ParseFinite(const std::string& token, const std::string& where, const char* field) {
-    errno = 0;
-    char* end = nullptr;
-    const double value = std::strtod(token.c_str(), &end);
-    if (token.empty() || end != token.c_str() + token.size() || errno == ERANGE)
-        throw InputError(where + ": field '" + field + "' is not a number: '" + token + "'");
-    if (!std::isfinite(value))
-        throw InputError(where + ": field '" + field + "' is not finite: '" + token + "'");
-    return value;
-}
 
 /// Calls row(fields, "name:line") for each non-blank line, with a UTF-8 BOM removed.
 template <typename Row>
@@ -129,8 +112,8 @@ std::vector<MotPoint> ReadMotPoints(std::istream& in, const std::string& name) {
         if (f.size() != 4)
             throw InputError(where + ": expected 4 fields (frame,id,x,y), got " +
                              std::to_string(f.size()));
-        const MotPoint p{ParseInt(f[0], where, "frame"), ParseInt(f[1], where, "id"),
-                         ParseFinite(f[2], where, "x"), ParseFinite(f[3], where, "y")};
+        const MotPoint p{ParseIntField(f[0], where, "frame"), ParseIntField(f[1], where, "id"),
+                         ParseNumberField(f[2], where, "x"), ParseNumberField(f[3], where, "y")};
         ids.Check(p.frame, p.id, where);
         points.push_back(p);
     });
@@ -149,9 +132,9 @@ std::vector<MotBox> ReadMotBoxes(std::istream& in, const std::string& name) {
         if (f.size() < 6)
             throw InputError(where + ": expected at least 6 fields (frame,id,x,y,w,h,...), got " +
                              std::to_string(f.size()));
-        const MotBox b{ParseInt(f[0], where, "frame"), ParseInt(f[1], where, "id"),
-                       ParseFinite(f[2], where, "x"),  ParseFinite(f[3], where, "y"),
-                       ParseFinite(f[4], where, "w"),  ParseFinite(f[5], where, "h")};
+        const MotBox b{ParseIntField(f[0], where, "frame"), ParseIntField(f[1], where, "id"),
+                       ParseNumberField(f[2], where, "x"),  ParseNumberField(f[3], where, "y"),
+                       ParseNumberField(f[4], where, "w"),  ParseNumberField(f[5], where, "h")};
         if (!(b.w > 0.0 && b.h > 0.0))
             throw InputError(where + ": box width and height must be positive, got " + f[4] +
                              " x " + f[5]);

@@ -15,7 +15,7 @@ Sequence RenderSequence(const sim::Scene& scene, int first, int count, bool with
     seq.camera = sim.camera();
     for (int i = first; i < first + count; ++i) {
         const sim::RenderedFrame f = sim.Render(i);
-        Frame frame{StereoFrame{f.time_s, f.left, f.right, seq.camera, f.T_world_camera, {}}, {}};
+        Frame frame{StereoFrame{f.time_s, f.left, f.right, seq.camera, f.T_world_camera, {}, ""}, {}};
         if (with_disparity) frame.disparity = sgbm.Compute(f.left, f.right);
         seq.frames.push_back(std::move(frame));
     }
@@ -53,28 +53,14 @@ std::vector<int> PointTrackIds(const FrameResult& r) {
     return ids;
 }
 
-/// The cost-grid inputs of Pipeline::State::UpdateCostGrid, split by class.
+/// The cost-grid inputs of the pipeline for frame result `r`.
 void CostGridInputs(const FrameResult& r, ModuleInputs& in) {
-    for (size_t i = 0; i < r.filtered.size(); ++i) {
-        const int label = r.point_labels[i];
-        const ObjectClass c = label < 0 ? ObjectClass::kUncertain
-                                        : r.objects[static_cast<size_t>(label)].object_class;
-        if (c == ObjectClass::kStatic) in.static_points.push_back(r.filtered[i]);
-        if (c == ObjectClass::kUncertain) in.uncertain_points.push_back(r.filtered[i]);
-    }
-    for (const TrackedObject& o : r.objects) {
-        if (!IsMoving(o.object_class)) continue;
-        const Eigen::Vector3f extent = o.cluster.max - o.cluster.min;
-        in.dynamic.push_back({o.filtered_position, o.velocity,
-                              0.5 * static_cast<double>(std::max(extent.x(), extent.y()))});
-    }
-    for (const MovingObject& o : r.lost) in.dynamic.push_back({o.position, o.velocity, 0.0});
-    const auto stride = static_cast<size_t>(in.config.clearing_stride);
-    for (size_t i = 0; i < in.points_camera.size(); i += stride) {
-        const Eigen::Vector3f& p = in.points_camera[i];
-        if (p.z() > 0.f && p.z() <= in.config.filter.max_depth_m)
-            in.clearing.push_back(in.T_world_camera * p);
-    }
+    CostGridInput grid = MakeCostGridInput(r);
+    in.static_points = std::move(grid.static_points);
+    in.uncertain_points = std::move(grid.uncertain_points);
+    in.dynamic = std::move(grid.dynamic);
+    in.clearing = ClearingPoints(in.points_camera, in.T_world_camera,
+                                 in.config.filter.max_depth_m, in.config.clearing_stride);
 }
 
 ModuleInputs MakeDemoInputs() {
@@ -103,11 +89,14 @@ ModuleInputs MakeDemoInputs() {
         in.track_ids.push_back(o.track_id);
     }
     const double max_depth = fc.max_depth_m;
-    in.current = {now.time_s, now.dense, now.filtered, std::vector<int>(now.filtered.size(), -1),
+    in.current = {now.time_s, in.dense, now.filtered, std::vector<int>(now.filtered.size(), -1),
                   in.camera_d, in.T_world_camera, max_depth};
     const Frame& fb = DemoSequence().frames[kPreviousFrame - kDemoFirstFrame];
-    in.previous = {before.time_s, before.dense, before.filtered, PointTrackIds(before),
-                   in.camera_d, fb.stereo.T_world_camera.cast<float>(), max_depth};
+    const Eigen::Isometry3f T_wc_before = fb.stereo.T_world_camera.cast<float>();
+    Cloud dense_before =
+        FilterCloud(DisparityToCloud(fb.disparity, in.camera_d), T_wc_before, fc).dense;
+    in.previous = {before.time_s, std::move(dense_before), before.filtered, PointTrackIds(before),
+                   in.camera_d, T_wc_before, max_depth};
     in.sensor_world = in.T_world_camera.translation();
     CostGridInputs(now, in);
     return in;

@@ -34,17 +34,6 @@ std::vector<Eigen::Vector3f> Centroids(const std::vector<Cluster>& clusters) {
 /// The x-y measurement of a cluster for the motion model: its centroid (Section III-G).
 Eigen::Vector2d GroundPosition(const Cluster& c) { return c.centroid.head<2>().cast<double>(); }
 
-/// Every stride-th depth-cropped camera point, in the world frame: the clearing rays.
-Cloud ClearingPoints(const Cloud& points_camera, const Eigen::Isometry3f& T_world_camera,
-                     double max_depth_m, int stride) {
-    Cloud out;
-    out.reserve(points_camera.size() / static_cast<size_t>(stride) + 1);
-    for (size_t i = 0; i < points_camera.size(); i += static_cast<size_t>(stride)) {
-        const Eigen::Vector3f& p = points_camera[i];
-        if (p.z() > 0.f && p.z() <= max_depth_m) out.push_back(T_world_camera * p);
-    }
-    return out;
-}
 
 }  // namespace
 
@@ -65,6 +54,36 @@ std::string Validate(const PipelineConfig& c) {
     if (c.num_threads < 1 || c.num_threads > 64) return "num_threads must be in [1, 64]";
     if (c.clearing_stride < 1) return "clearing_stride must be >= 1";
     return {};
+}
+
+Cloud ClearingPoints(const Cloud& points_camera, const Eigen::Isometry3f& T_world_camera,
+                     double max_depth_m, int stride) {
+    Cloud out;
+    out.reserve(points_camera.size() / static_cast<size_t>(stride) + 1);
+    for (size_t i = 0; i < points_camera.size(); i += static_cast<size_t>(stride)) {
+        const Eigen::Vector3f& p = points_camera[i];
+        if (p.z() > 0.f && p.z() <= max_depth_m) out.push_back(T_world_camera * p);
+    }
+    return out;
+}
+
+CostGridInput MakeCostGridInput(const FrameResult& r) {
+    CostGridInput in;
+    for (size_t i = 0; i < r.filtered.size(); ++i) {
+        const int label = r.point_labels[i];
+        const ObjectClass c = label < 0 ? ObjectClass::kUncertain
+                                        : r.objects[static_cast<size_t>(label)].object_class;
+        if (c == ObjectClass::kStatic) in.static_points.push_back(r.filtered[i]);
+        if (c == ObjectClass::kUncertain) in.uncertain_points.push_back(r.filtered[i]);
+    }
+    for (const TrackedObject& o : r.objects) {
+        if (!IsMoving(o.object_class)) continue;
+        const Eigen::Vector3f extent = o.cluster.max - o.cluster.min;
+        in.dynamic.push_back({o.filtered_position, o.velocity,
+                              0.5 * static_cast<double>(std::max(extent.x(), extent.y()))});
+    }
+    for (const MovingObject& o : r.lost) in.dynamic.push_back({o.position, o.velocity, 0.0});
+    return in;
 }
 
 struct Pipeline::State {
@@ -167,25 +186,10 @@ void Pipeline::State::ForgetStaleClasses(const FrameResult& r) {
 
 void Pipeline::State::UpdateCostGrid(const FrameResult& r, const Eigen::Vector3f& sensor,
                                      const Cloud& clearing) {
-    Cloud static_points, uncertain_points;
-    std::vector<DynamicObstacle> dynamic;
-    for (size_t i = 0; i < r.filtered.size(); ++i) {
-        const int label = r.point_labels[i];
-        const ObjectClass c = label < 0 ? ObjectClass::kUncertain
-                                        : r.objects[static_cast<size_t>(label)].object_class;
-        if (c == ObjectClass::kStatic) static_points.push_back(r.filtered[i]);
-        if (c == ObjectClass::kUncertain) uncertain_points.push_back(r.filtered[i]);
-    }
-    for (const TrackedObject& o : r.objects) {
-        if (!IsMoving(o.object_class)) continue;
-        const Eigen::Vector3f extent = o.cluster.max - o.cluster.min;
-        dynamic.push_back({o.filtered_position, o.velocity,
-                           0.5 * static_cast<double>(std::max(extent.x(), extent.y()))});
-    }
-    for (const MovingObject& o : r.lost) dynamic.push_back({o.position, o.velocity, 0.0});
-    cost_grid.UpdateStatic(sensor, static_points, clearing);
-    cost_grid.SetDynamic(dynamic);
-    cost_grid.UpdateUncertain(r.time_s, uncertain_points);
+    const CostGridInput in = MakeCostGridInput(r);
+    cost_grid.UpdateStatic(sensor, in.static_points, clearing);
+    cost_grid.SetDynamic(in.dynamic);
+    cost_grid.UpdateUncertain(r.time_s, in.uncertain_points);
 }
 
 Pipeline::Pipeline(const PipelineConfig& config, std::unique_ptr<DisparitySource> disparity,
@@ -233,12 +237,13 @@ FrameResult Pipeline::ProcessCloud(const StereoFrame& frame, CameraCloud cloud) 
     const Eigen::Isometry3f T_wc = frame.T_world_camera.cast<float>();
     const PinholeCamera& camera_d = cloud.camera;
     const Cloud& points_camera = cloud.points;
-    // Section III-B: h^d and h^s.
+    // Section III-B: h^d and h^s. h^d goes straight into the voting history of this frame.
+    ClassifierFrame current;
     Cloud clearing;
     {
         ScopedTimer t(r.times, Module::kFiltering);
         FilteredClouds clouds = FilterCloud(points_camera, T_wc, cfg.filter);
-        r.dense = std::move(clouds.dense);
+        current.dense = std::move(clouds.dense);
         r.filtered = std::move(clouds.filtered);
         clearing = ClearingPoints(points_camera, T_wc, cfg.filter.max_depth_m, cfg.clearing_stride);
     }
@@ -263,9 +268,12 @@ FrameResult Pipeline::ProcessCloud(const StereoFrame& frame, CameraCloud cloud) 
         tracks = s.tracker.Update(Centroids(clusters));
     }
     // Section III-D: voting against the dense cloud of about delta earlier.
-    ClassifierFrame current{frame.time_s, r.dense, r.filtered,
-                            std::vector<int>(r.filtered.size(), -1), camera_d, T_wc,
-                            cfg.filter.max_depth_m};
+    current.time_s = frame.time_s;
+    current.filtered = r.filtered;
+    current.point_track_ids.assign(r.filtered.size(), -1);
+    current.camera = camera_d;
+    current.T_world_camera = T_wc;
+    current.max_depth_m = cfg.filter.max_depth_m;
     std::vector<ClusterVotes> votes(clusters.size());
     {
         ScopedTimer t(r.times, Module::kClassification);

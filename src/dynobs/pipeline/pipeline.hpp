@@ -75,8 +75,8 @@ struct TrackedObject {
 
 struct FrameResult {
     double time_s{0.0};
-    Cloud dense;     ///< h^d
-    Cloud filtered;  ///< h^s
+    /// h^s. (h^d of the frame is kept inside the pipeline, for the voting delta later.)
+    Cloud filtered;
     std::vector<int> point_labels;  ///< index into `objects` per point of `filtered`, -1 none
     std::vector<TrackedObject> objects;
     std::vector<MovingObject> lost;  ///< moving tracks predicted through an occlusion
@@ -91,6 +91,19 @@ struct CameraCloud {
     std::vector<Box2D> people;  ///< boxes of the pipeline's detector (none without one)
     ModuleTimes times;     ///< point-cloud generation and detector times
 };
+
+/// What the cost grid takes from a frame (Section III-H): points of static objects, points of
+/// uncertain objects and of no object, and the moving objects with their Kalman state.
+struct CostGridInput {
+    Cloud static_points, uncertain_points;
+    std::vector<DynamicObstacle> dynamic;
+};
+CostGridInput MakeCostGridInput(const FrameResult& result);
+
+/// Every stride-th camera point with 0 < z <= max_depth_m, in the world frame: the clearing rays
+/// of the static layer (ground points included).
+Cloud ClearingPoints(const Cloud& points_camera, const Eigen::Isometry3f& T_world_camera,
+                     double max_depth_m, int stride);
 
 class Pipeline {
 public:

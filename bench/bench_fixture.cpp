@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "dynobs/core/point_cloud.hpp"
+#include "dynobs/pipeline/cost_grid_input.hpp"
 #include "dynobs/sim/renderer.hpp"
 
 namespace dynobs::bench {

@@ -13,6 +13,7 @@
 
 #include "dynobs/io/csv.hpp"
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/sim_writer.hpp"
 #include "dynobs/io/writers.hpp"
 
 namespace dynobs {
@@ -134,8 +135,7 @@ std::vector<TrackRow> LoadTrackRows(const std::string& path) {
 
 std::vector<GtAgentRow> LoadGtAgents(const std::string& path) {
     std::vector<GtAgentRow> rows;
-    const char* header = "frame,time,id,class,x,y,z,vx,vy,visible_fraction,in_fov";
-    ForEachCsvRow(path, header, [&](const Fields& f, const std::string& where) {
+    ForEachCsvRow(path, kObjectsCsvHeader, [&](const Fields& f, const std::string& where) {
         GtAgentRow r;
         r.frame = ParseIntField(f[0], where, "frame");
         r.time_s = ParseNumberField(f[1], where, "time");

@@ -173,7 +173,7 @@ double WriteSimulation(const sim::Simulator& sim, const std::string& dir,
     const std::string objects_path = (gt_dir / "objects.csv").string();
     std::ofstream objects(objects_path);
     if (!objects) throw InputError(objects_path + ": cannot create the ground-truth file");
-    objects << "frame,time,id,class,x,y,z,vx,vy,visible_fraction,in_fov\n";
+    objects << kObjectsCsvHeader << '\n';
     PoseTrack gt_poses;
     std::mt19937_64 rng(options.noise_seed);
     double render_s = 0.0;

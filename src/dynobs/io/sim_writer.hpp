@@ -32,6 +32,9 @@ struct SimWriterOptions {
 /// Empty string if valid, else a message naming the bad field (detector fields as "detector.x").
 std::string Validate(const SimWriterOptions& options);
 
+/// The columns of gt/objects.csv, in order (its first line).
+inline constexpr const char* kObjectsCsvHeader =
+    "frame,time,id,class,x,y,z,vx,vy,visible_fraction,in_fov";
 /// Depth PNG scale: a stored value v is v / kDepthPngScale metres (1 mm steps, up to 65.5 m).
 inline constexpr double kDepthPngScale = 1000.0;
 

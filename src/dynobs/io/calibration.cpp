@@ -3,7 +3,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +11,7 @@
 #include <set>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/number_text.hpp"
 
 namespace dynobs {
 namespace {
@@ -190,13 +190,6 @@ StereoRig ParseRig(const Reader& in) {
     return rig;
 }
 
-/// Shortest text that reads back as the same double.
-std::string Shortest(double value) {
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-    return std::string(buffer, result.ptr);
-}
-
 cv::Mat ToCv(const Eigen::MatrixXd& m) {
     cv::Mat out;
     cv::eigen2cv(m, out);
@@ -265,9 +258,9 @@ void WriteCalibration(const std::string& path, const PinholeCamera& camera) {
     std::ofstream out(path);
     if (!out) throw InputError(path + ": cannot open file for writing");
     out << "# Rectified pinhole stereo pair (dynobs dataset, see docs/dataset-format.md)\n"
-        << "fx: " << Shortest(camera.fx) << "  # [px]\nfy: " << Shortest(camera.fy)
-        << "  # [px]\ncx: " << Shortest(camera.cx) << "  # [px]\ncy: " << Shortest(camera.cy)
-        << "  # [px]\nbaseline_m: " << Shortest(camera.baseline_m)
+        << "fx: " << ShortestText(camera.fx) << "  # [px]\nfy: " << ShortestText(camera.fy)
+        << "  # [px]\ncx: " << ShortestText(camera.cx) << "  # [px]\ncy: " << ShortestText(camera.cy)
+        << "  # [px]\nbaseline_m: " << ShortestText(camera.baseline_m)
         << "  # [m]\nwidth: " << camera.width << "  # [px]\nheight: " << camera.height
         << "  # [px]\n";
     out.flush();

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/number_text.hpp"
 
 namespace dynobs {
 namespace {
@@ -35,9 +36,7 @@ std::string QuoteYaml(const std::string& text) {
 std::string FormatDouble(double v) {
     if (std::isinf(v)) return v > 0.0 ? ".inf" : "-.inf";
     if (std::isnan(v)) return ".nan";  // never loads: no parameter is meaningfully NaN
-    char buf[64];
-    const auto result = std::to_chars(buf, buf + sizeof(buf), v);
-    std::string text(buf, result.ptr);
+    std::string text = ShortestText(v);
     if (text.find_first_of(".e") == std::string::npos) text += ".0";
     return text;
 }

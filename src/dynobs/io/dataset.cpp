@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +10,7 @@
 #include <sstream>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/number_text.hpp"
 
 namespace dynobs {
 namespace fs = std::filesystem;
@@ -40,11 +40,7 @@ std::string SizeText(const cv::Size& s) {
 }
 
 /// "0.2 s": the shortest text that reads back as t.
-std::string Seconds(double t) {
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), t);
-    return std::string(buffer, result.ptr) + " s";
-}
+std::string Seconds(double t) { return ShortestText(t) + " s"; }
 
 /// 8-bit grey or BGR; InputError when missing, unreadable or truncated.
 cv::Mat ReadImage(const std::string& path) {

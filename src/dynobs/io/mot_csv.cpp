@@ -1,7 +1,6 @@
 #include "dynobs/io/mot_csv.hpp"
 
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +11,7 @@
 
 #include "dynobs/io/csv.hpp"
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/number_text.hpp"
 
 namespace dynobs {
 namespace {
@@ -58,13 +58,6 @@ auto LoadFile(const std::string& path, Reader read) {
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
     return read(in, path);
-}
-
-/// Shortest text that reads back as the same double.
-std::string Number(double value) {
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-    return std::string(buffer, result.ptr);
 }
 
 /// One output value: its JSON key, its table label, and its value (nullopt = undefined).
@@ -150,7 +143,7 @@ std::string MotResultJson(const ClearMotResult& result) {
     std::string json = "{";
     for (const Output& o : Outputs(result))
         json += std::string(json.size() > 1 ? ",\n  \"" : "\n  \"") + o.key +
-                "\": " + (o.value ? Number(*o.value) : "null");
+                "\": " + (o.value ? ShortestText(*o.value) : "null");
     return json + "\n}\n";
 }
 

@@ -2,25 +2,18 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/number_text.hpp"
 
 namespace dynobs {
 namespace {
 
 const char* const kTumFields[] = {"time", "tx", "ty", "tz", "qx", "qy", "qz", "qw"};
-
-/// Shortest text that reads back as the same double.
-std::string Shortest(double value) {
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-    return std::string(buffer, result.ptr);
-}
 
 /// The whitespace-separated tokens of a line, without a '#' comment.
 std::vector<std::string> Tokens(const std::string& line) {
@@ -57,8 +50,8 @@ void ForEachDataLine(const std::string& path, Fn fn) {
 
 void CheckIncreasing(double previous, double time, const std::string& where) {
     if (!(time > previous))
-        throw InputError(where + ": time " + Shortest(time) + " s does not strictly increase " +
-                         "(previous " + Shortest(previous) + " s)");
+        throw InputError(where + ": time " + ShortestText(time) + " s does not strictly increase " +
+                         "(previous " + ShortestText(previous) + " s)");
 }
 
 /// Parses "time tx ty tz qx qy qz qw" into a pose with a unit quaternion.
@@ -111,9 +104,9 @@ void WritePoses(const std::string& path, const PoseTrack& track) {
     for (const StampedPose& p : track.poses) {
         const Eigen::Quaterniond q(p.pose.rotation());
         const Eigen::Vector3d& t = p.pose.translation();
-        out << Shortest(p.time_s);
+        out << ShortestText(p.time_s);
         for (const double v : {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()})
-            out << ' ' << Shortest(v);
+            out << ' ' << ShortestText(v);
         out << '\n';
     }
     out.flush();
@@ -164,7 +157,7 @@ std::vector<double> LoadTimes(const std::string& path) {
 void WriteTimes(const std::string& path, const std::vector<double>& times) {
     std::ofstream out(path);
     if (!out) throw InputError(path + ": cannot open file for writing");
-    for (const double t : times) out << Shortest(t) << '\n';
+    for (const double t : times) out << ShortestText(t) << '\n';
     out.flush();
     if (!out) throw InputError(path + ": write error");
 }

@@ -1,7 +1,6 @@
 #include "dynobs/io/writers.hpp"
 
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -11,6 +10,7 @@
 #include <stdexcept>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/number_text.hpp"
 
 namespace dynobs {
 namespace {
@@ -76,9 +76,7 @@ double ReadDouble(const std::string& bytes, size_t offset) {
 
 /// Shortest text that parses back to exactly v.
 std::string FormatDouble(double v) {
-    char buf[64];
-    const auto result = std::to_chars(buf, buf + sizeof(buf), v);
-    std::string text(buf, result.ptr);
+    std::string text = ShortestText(v);
     if (std::isfinite(v) && text.find_first_of(".e") == std::string::npos) text += ".0";
     return text;
 }

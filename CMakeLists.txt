@@ -85,6 +85,7 @@ add_library(dynobs_io STATIC
   src/dynobs/io/eval_io.cpp
   src/dynobs/io/ply_reader.cpp
   src/dynobs/io/eval_report.cpp
+  src/dynobs/io/run_evaluator.cpp
   src/dynobs/io/detections_csv.cpp
   src/dynobs/io/detector_factory.cpp
   src/dynobs/io/scenario_yaml.cpp)

@@ -1,9 +1,6 @@
 #include "eval_run_commands.hpp"
 
-#include <cerrno>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
@@ -12,87 +9,21 @@
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/eval_io.hpp"
 #include "dynobs/io/eval_report.hpp"
-#include "dynobs/io/poses.hpp"
+#include "dynobs/io/run_evaluator.hpp"
 
 namespace dynobs::cli {
-namespace {
 
 namespace fs = std::filesystem;
-
-
-/// The true camera pose of every ground-truth frame: poses_gt.txt at the frame time, else its
-/// line `frame` (one pose per frame, as the simulator writes it).
-std::map<int, Eigen::Isometry3d> TruePoses(const std::vector<GtAgentRow>& rows,
-                                           const PoseTrack& track) {
-    std::map<int, Eigen::Isometry3d> poses;
-    for (const GtAgentRow& r : rows) {
-        if (poses.count(r.frame)) continue;
-        if (const auto T = PoseAt(track, r.time_s, 1e-3)) {
-            poses[r.frame] = *T;
-        } else if (r.frame >= 0 && static_cast<size_t>(r.frame) < track.poses.size()) {
-            poses[r.frame] = track.poses[static_cast<size_t>(r.frame)].pose;
-        }
-    }
-    return poses;
-}
-
-/// Static precision and accuracy/completeness against gt/static_map.ply, with the histograms
-/// written to RUN_DIR/eval/.
-void EvaluateClouds(const fs::path& dataset, const fs::path& run, RunEvaluation& e) {
-    const fs::path map_path = dataset / "gt" / "static_map.ply";
-    if (!fs::is_regular_file(map_path)) {
-        e.cloud_note = "skipped: no " + map_path.string();
-        return;
-    }
-    const RunClouds clouds = LoadRunClouds(run.string());
-    e.num_cloud_files = clouds.num_files;
-    e.num_static_points = static_cast<int>(clouds.static_points.size());
-    if (clouds.num_files == 0) {
-        e.cloud_note = "skipped: no " + (run / "clouds" / "cloud_*.ply").string() +
-                       " (run `dynobs run` with --ply-every N)";
-        return;
-    }
-    const Cloud map = ReadPly(map_path.string()).points;
-    CloudMetricsConfig config;
-    config.inlier_distance_m = e.inlier_distance_m;
-    e.static_precision = StaticPrecision(clouds.static_points, map, config);
-    e.camera_vs_map = CompareClouds(clouds.all, map, config);
-    const fs::path out = run / "eval";
-    fs::create_directories(out);
-    const std::pair<const char*, const DistanceSummary*> plots[] = {
-        {"static_precision", &*e.static_precision},
-        {"accuracy", &e.camera_vs_map->accuracy},
-        {"completeness", &e.camera_vs_map->completeness}};
-    for (const auto& [name, summary] : plots) {
-        WriteHistogramCsv((out / (std::string(name) + "_histogram.csv")).string(),
-                          summary->histogram);
-        const std::string png = (out / (std::string(name) + "_histogram.png")).string();
-        if (!cv::imwrite(png, PlotHistogram(summary->histogram, name, e.inlier_distance_m)))
-            throw InputError("cannot write '" + png + "'");
-    }
-}
-
-}  // namespace
 
 int EvalRunCommand(int argc, char** argv) {
     const Args args = Parse(argc, argv, 2, {"max-depth", "min-visible"}, {"json"});
     if (args.positional.size() != 2) throw UsageError("expects DATASET RUN_DIR");
-    const fs::path dataset = args.positional[0], run = args.positional[1];
-    RunEvaluation e;
-    e.selection_config.max_depth_m = args.GetDouble("max-depth", e.selection_config.max_depth_m);
-    e.selection_config.min_visible_fraction =
-        args.GetDouble("min-visible", e.selection_config.min_visible_fraction);
-    if (const std::string error = Validate(e.selection_config); !error.empty())
-        throw UsageError(error);
-    const std::vector<GtAgentRow> agents = LoadGtAgents((dataset / "gt" / "objects.csv").string());
-    const PoseTrack poses = LoadPoses((dataset / "gt" / "poses_gt.txt").string());
-    const std::vector<TrackRow> tracks = LoadTrackRows((run / "tracks.csv").string());
-    e.selection = SelectGroundTruth(agents, TruePoses(agents, poses), e.selection_config);
-    const std::vector<MotPoint> hyp = MovingTracks(tracks);
-    const ClearMotConfig mot;  // 0.4 m, the paper's matching distance
-    e.mot = EvaluateGroundPlane(e.selection.points, hyp, mot);
-    e.velocity = VelocityRmse(MatchPerFrame(e.selection.points, hyp, mot), agents, tracks);
-    EvaluateClouds(dataset, run, e);
+    GtSelectionConfig selection;
+    selection.max_depth_m = args.GetDouble("max-depth", selection.max_depth_m);
+    selection.min_visible_fraction =
+        args.GetDouble("min-visible", selection.min_visible_fraction);
+    if (const std::string error = Validate(selection); !error.empty()) throw UsageError(error);
+    const RunEvaluation e = EvaluateRunFolder(args.positional[0], args.positional[1], selection);
     std::fputs((args.Has("json") ? RunEvaluationJson(e) : RunEvaluationTable(e)).c_str(), stdout);
     return 0;
 }

@@ -79,6 +79,12 @@ TEST(ClearMot, CorrespondenceIsKeptAcrossAMissedFrame) {
     EXPECT_NEAR(*r.mota, 0.0, 1e-12);    // 1 - (1 + 2 + 0) / 3
     EXPECT_EQ(r.num_fragmentations, 1);  // matched, missed, matched
     EXPECT_EQ(r.partially_tracked, 1);   // 2 of 3 frames
+    // The pairs themselves: the kept one in frame 3, not the frame's closest.
+    ASSERT_EQ(r.matches.size(), 2u);
+    EXPECT_EQ(r.matches[0].frame, 1);
+    EXPECT_EQ(r.matches[1].frame, 3);
+    EXPECT_EQ(r.matches[1].gt_id, 1);
+    EXPECT_EQ(r.matches[1].hyp_id, 10);
 }
 
 TEST(ClearMot, NewHypothesisAfterAMissIsASwitch) {

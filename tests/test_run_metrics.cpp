@@ -60,6 +60,34 @@ TEST(RunMetrics, SelectionCountsEachExclusionUnderItsFirstReason) {
     EXPECT_EQ(s.no_pose, 1);
 }
 
+TEST(RunMetrics, ExcludedPositionsAreKeptForTheDontCareRule) {
+    const std::vector<GtAgentRow> rows{Agent(0, 1, 3.0, 1.0, true), Agent(0, 3, 3.0, 1.0, false)};
+    const GtSelection s = SelectGroundTruth(rows, {{0, ForwardCamera()}}, GtSelectionConfig{});
+    ASSERT_EQ(s.excluded.size(), 1u);
+    EXPECT_EQ(s.excluded[0].id, 3);
+}
+
+TEST(RunMetrics, HypothesisNearOnlyAnExcludedPositionIsIgnored) {
+    GtSelection s;
+    s.points = {{0, 1, 0.0, 0.0}};
+    s.excluded = {{0, 2, 3.0, 0.0}, {1, 2, 3.0, 0.0}};
+    const std::vector<MotPoint> hyp{
+        {0, 10, 0.1, 0.0},   // near the counted object: scored
+        {0, 11, 3.2, 0.0},   // near the excluded one only: ignored
+        {0, 12, 3.0, 0.4},   // exactly at the threshold of the excluded one: ignored
+        {0, 13, 6.0, 0.0},   // near nothing: scored (a false positive)
+        {1, 14, 0.1, 0.0},   // frame 1 has no counted object there: scored
+        {1, 15, 3.0, 0.41}};  // just beyond the threshold: scored
+    const ScoredHypotheses h = DropDontCare(hyp, s, 0.4);
+    EXPECT_EQ(h.num_ignored, 2);
+    std::vector<int> ids;
+    for (const MotPoint& p : h.scored) ids.push_back(p.id);
+    EXPECT_EQ(ids, (std::vector<int>{10, 13, 14, 15}));
+    // Near both a counted and an excluded position: scored (it may be the counted one's match).
+    s.excluded = {{0, 2, 0.3, 0.0}};
+    EXPECT_EQ(DropDontCare({{0, 10, 0.15, 0.0}}, s, 0.4).num_ignored, 0);
+}
+
 TEST(RunMetrics, OnlyMovingTracksAreHypotheses) {
     std::vector<TrackRow> tracks(4);
     const char* classes[] = {"static", "dynamic", "uncertain", "person"};
@@ -71,17 +99,6 @@ TEST(RunMetrics, OnlyMovingTracksAreHypotheses) {
     ASSERT_EQ(h.size(), 2u);
     EXPECT_EQ(h[0].id, 1);
     EXPECT_EQ(h[1].id, 3);
-}
-
-TEST(RunMetrics, MatchPerFrameIsExactNotGreedy) {
-    // Greedy would pair gt 1 with hyp 10 (0.1 m) and leave gt 2 unmatched; the exact assignment
-    // pairs 1-11 and 2-10 (two matches).
-    const std::vector<MotPoint> gt{{0, 1, 0.0, 0.0}, {0, 2, 0.45, 0.0}};
-    const std::vector<MotPoint> hyp{{0, 10, 0.1, 0.0}, {0, 11, -0.25, 0.0}, {1, 12, 0.0, 0.0}};
-    const std::vector<MotMatch> m = MatchPerFrame(gt, hyp, ClearMotConfig{});
-    ASSERT_EQ(m.size(), 2u);
-    EXPECT_EQ(m[0].hyp_id, 11);
-    EXPECT_EQ(m[1].hyp_id, 10);
 }
 
 TEST(RunMetrics, VelocityRmseOverMatches) {

@@ -71,6 +71,7 @@ std::vector<int> SolveWide(const Matrix& a) {
 
 /// One frame: the ids, and the cost of each (ground truth, hypothesis) pair or kBeyond.
 struct Frame {
+    int number{0};
     std::vector<int> gt_ids, hyp_ids;
     Matrix cost;
 };
@@ -85,6 +86,7 @@ std::vector<Frame> BuildFrames(const std::vector<Item>& gt, const std::vector<It
     std::vector<Frame> frames;
     for (const auto& [number, items] : by_frame) {
         Frame& f = frames.emplace_back();
+        f.number = number;
         for (const Item* o : items.first) f.gt_ids.push_back(o->id);
         for (const Item* h : items.second) f.hyp_ids.push_back(h->id);
         for (const Item* o : items.first) {
@@ -168,6 +170,7 @@ void CountFrame(const Frame& f, const std::vector<int>& match, Memory& memory, T
         memory.hyp_of_object[o] = h;
         memory.object_of_hyp[h] = o;
         ++r.num_matches;
+        r.matches.push_back({f.number, o, h});
         --r.num_false_positives;
         r.total_cost += f.cost[i][static_cast<size_t>(match[i])];
     }

@@ -20,6 +20,11 @@ struct MotBox {
     double x{0.0}, y{0.0}, w{0.0}, h{0.0};
 };
 
+/// A matched (ground truth, hypothesis) pair of one frame, switches included.
+struct MotMatch {
+    int frame{0}, gt_id{0}, hyp_id{0};
+};
+
 struct ClearMotConfig {
     /// Ground-plane mode: a pair matches when its Euclidean distance is <= this [m].
     double max_distance_m{0.4};
@@ -49,6 +54,7 @@ struct ClearMotResult {
     std::optional<double> fn_rate;  ///< num_misses / num_gt
     std::optional<double> fp_rate;  ///< num_false_positives / num_gt
     std::optional<double> mismatch_rate;  ///< num_switches / num_gt
+    std::vector<MotMatch> matches;  ///< every matched pair, in frame order (num_matches of them)
 };
 
 /// CLEAR MOT with centre distances. Ids must be unique within a frame (the CSV reader checks)

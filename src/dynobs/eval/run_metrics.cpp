@@ -8,36 +8,6 @@ namespace {
 
 using FrameId = std::pair<int, int>;
 
-/// The distance cost of a pair within the threshold (with the evaluator's slack), else nullopt.
-std::optional<double> PairCost(const MotPoint& a, const MotPoint& b, double threshold_m) {
-    const double d = std::hypot(a.x - b.x, a.y - b.y);
-    if (d > threshold_m * (1.0 + 1e-9)) return std::nullopt;
-    return d;
-}
-
-/// The step-2 assignment of one frame's points.
-void MatchFrame(const std::vector<const MotPoint*>& gt, const std::vector<const MotPoint*>& hyp,
-                double threshold_m, std::vector<MotMatch>& out) {
-    if (gt.empty() || hyp.empty()) return;
-    std::vector<std::vector<std::optional<double>>> pair(gt.size());
-    double within_sum = 0.0;
-    for (size_t i = 0; i < gt.size(); ++i)
-        for (const MotPoint* h : hyp) {
-            pair[i].push_back(PairCost(*gt[i], *h, threshold_m));
-            within_sum += pair[i].back().value_or(0.0);
-        }
-    // Pairs beyond the threshold cost more than all others together: max matches first.
-    std::vector<std::vector<double>> cost(gt.size());
-    for (size_t i = 0; i < gt.size(); ++i)
-        for (const auto& c : pair[i]) cost[i].push_back(c.value_or(1.0 + within_sum));
-    const std::vector<int> col_of_row = SolveAssignment(cost);
-    for (size_t i = 0; i < gt.size(); ++i) {
-        const int j = col_of_row[i];
-        if (j >= 0 && pair[i][static_cast<size_t>(j)])
-            out.push_back({gt[i]->frame, gt[i]->id, hyp[static_cast<size_t>(j)]->id});
-    }
-}
-
 }  // namespace
 
 std::string Validate(const GtSelectionConfig& config) {
@@ -59,20 +29,18 @@ GtSelection SelectGroundTruth(const std::vector<GtAgentRow>& rows,
             ++s.no_pose;
             continue;
         }
-        if (!r.in_fov) {
-            ++s.out_of_fov;
-            continue;
-        }
+        const MotPoint point{r.frame, r.id, r.position.x(), r.position.y()};
         const double depth = (pose->second.inverse() * r.position).z();
-        if (!(depth > 0.0 && depth <= config.max_depth_m)) {
-            ++s.too_far;
-            continue;
+        int* const reason = !r.in_fov                                         ? &s.out_of_fov
+                            : !(depth > 0.0 && depth <= config.max_depth_m)   ? &s.too_far
+                            : r.visible_fraction < config.min_visible_fraction ? &s.occluded
+                                                                               : nullptr;
+        if (reason) {
+            ++*reason;
+            s.excluded.push_back(point);
+        } else {
+            s.points.push_back(point);
         }
-        if (r.visible_fraction < config.min_visible_fraction) {
-            ++s.occluded;
-            continue;
-        }
-        s.points.push_back({r.frame, r.id, r.position.x(), r.position.y()});
     }
     return s;
 }
@@ -85,16 +53,29 @@ std::vector<MotPoint> MovingTracks(const std::vector<TrackRow>& tracks) {
     return points;
 }
 
-std::vector<MotMatch> MatchPerFrame(const std::vector<MotPoint>& gt,
-                                    const std::vector<MotPoint>& hyp,
-                                    const ClearMotConfig& config) {
-    std::map<int, std::pair<std::vector<const MotPoint*>, std::vector<const MotPoint*>>> frames;
-    for (const MotPoint& p : gt) frames[p.frame].first.push_back(&p);
-    for (const MotPoint& p : hyp) frames[p.frame].second.push_back(&p);
-    std::vector<MotMatch> matches;
-    for (const auto& [frame, points] : frames)
-        MatchFrame(points.first, points.second, config.max_distance_m, matches);
-    return matches;
+ScoredHypotheses DropDontCare(const std::vector<MotPoint>& hyp, const GtSelection& selection,
+                              double max_distance_m) {
+    std::map<int, std::vector<const MotPoint*>> counted, excluded;
+    for (const MotPoint& p : selection.points) counted[p.frame].push_back(&p);
+    for (const MotPoint& p : selection.excluded) excluded[p.frame].push_back(&p);
+    const auto near_any = [&](const std::map<int, std::vector<const MotPoint*>>& by_frame,
+                              const MotPoint& h) {
+        const auto it = by_frame.find(h.frame);
+        if (it == by_frame.end()) return false;
+        for (const MotPoint* g : it->second)
+            if (std::hypot(g->x - h.x, g->y - h.y) <= max_distance_m) return true;
+        return false;
+    };
+    max_distance_m *= 1.0 + 1e-9;  // the slack of EvaluateGroundPlane: at the threshold is within
+    ScoredHypotheses out;
+    for (const MotPoint& h : hyp) {
+        if (!near_any(counted, h) && near_any(excluded, h)) {
+            ++out.num_ignored;
+        } else {
+            out.scored.push_back(h);
+        }
+    }
+    return out;
 }
 
 VelocityError VelocityRmse(const std::vector<MotMatch>& matches, const std::vector<GtAgentRow>& gt,

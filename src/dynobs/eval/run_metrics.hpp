@@ -45,7 +45,8 @@ struct GtSelectionConfig {
 std::string Validate(const GtSelectionConfig& config);
 
 struct GtSelection {
-    std::vector<MotPoint> points;  ///< the counted positions (ground plane x, y)
+    std::vector<MotPoint> points;    ///< the counted positions (ground plane x, y)
+    std::vector<MotPoint> excluded;  ///< the excluded positions with a true pose
     int num_rows{0};
     int no_pose{0};     ///< no true camera pose for the frame
     int out_of_fov{0};  ///< in_fov == 0
@@ -61,24 +62,25 @@ GtSelection SelectGroundTruth(const std::vector<GtAgentRow>& rows,
 /// The tracks of class dynamic or person as hypotheses (ground plane x, y).
 std::vector<MotPoint> MovingTracks(const std::vector<TrackRow>& tracks);
 
-/// A matched (ground truth, hypothesis) pair of one frame.
-struct MotMatch {
-    int frame{0}, gt_id{0}, hyp_id{0};
+/// The hypotheses CLEAR MOT scores, and those it ignores: a hypothesis farther than
+/// max_distance_m from every counted position of its frame but within it of an excluded one
+/// (an agent out of view, beyond l_d or mostly occluded) tracks something real that the rules do
+/// not count, so it is neither a match nor a false positive (KITTI's "don't care").
+struct ScoredHypotheses {
+    std::vector<MotPoint> scored;
+    int num_ignored{0};
 };
 
-/// Per frame, the exact assignment of CLEAR MOT's step 2 (max matches, then min summed
-/// distance, distance <= config.max_distance_m), without the correspondences carried across
-/// frames; it differs from EvaluateGroundPlane's matches only where a kept correspondence is not
-/// the frame's optimum.
-std::vector<MotMatch> MatchPerFrame(const std::vector<MotPoint>& gt,
-                                    const std::vector<MotPoint>& hyp, const ClearMotConfig& config);
+ScoredHypotheses DropDontCare(const std::vector<MotPoint>& hyp, const GtSelection& selection,
+                              double max_distance_m);
 
 struct VelocityError {
     int num_matches{0};
     std::optional<double> rmse_mps;  ///< sqrt(mean |v_gt - v_track|^2), ground plane [m/s]
 };
 
-/// Velocity error over `matches`; velocities are looked up by (frame, id).
+/// Velocity error over `matches` (ClearMotResult::matches); velocities are looked up by
+/// (frame, id).
 VelocityError VelocityRmse(const std::vector<MotMatch>& matches, const std::vector<GtAgentRow>& gt,
                            const std::vector<TrackRow>& tracks);
 

@@ -1,23 +1,16 @@
 #include "dynobs/io/eval_report.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
 
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/mot_csv.hpp"
+#include "dynobs/io/number_text.hpp"
 
 namespace dynobs {
 namespace {
-
-std::string Number(std::optional<double> value) {
-    if (!value) return "null";
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), *value);
-    return std::string(buffer, result.ptr);
-}
 
 std::string Percent(std::optional<double> value) {
     if (!value) return "n/a";
@@ -42,8 +35,8 @@ std::string Row(const std::string& label, const std::string& value) {
 std::string SummaryJson(const std::optional<DistanceSummary>& s) {
     if (!s) return "null";
     return "{\"count\": " + std::to_string(s->count) +
-           ", \"fraction_within\": " + Number(s->fraction_within) +
-           ", \"mean_m\": " + Number(s->mean_m) + ", \"median_m\": " + Number(s->median_m) + "}";
+           ", \"fraction_within\": " + JsonNumber(s->fraction_within) +
+           ", \"mean_m\": " + JsonNumber(s->mean_m) + ", \"median_m\": " + JsonNumber(s->median_m) + "}";
 }
 
 std::string SummaryRows(const std::string& name, const std::optional<DistanceSummary>& s,
@@ -70,6 +63,7 @@ std::string RunEvaluationTable(const RunEvaluation& e) {
     t += Row("excluded: too far", std::to_string(s.too_far));
     t += Row("excluded: occluded", std::to_string(s.occluded));
     t += Row("excluded: no true pose", std::to_string(s.no_pose));
+    t += Row("hypotheses ignored (near excluded only)", std::to_string(e.ignored_hypotheses));
     t += MotResultTable(e.mot, "m");
     t += Row("velocity RMSE (" + std::to_string(e.velocity.num_matches) + " matches)",
              Metres(e.velocity.rmse_mps, "m/s"));
@@ -96,14 +90,15 @@ std::string RunEvaluationJson(const RunEvaluation& e) {
          ", \"too_far\": " + std::to_string(s.too_far) +
          ", \"occluded\": " + std::to_string(s.occluded) +
          ", \"no_pose\": " + std::to_string(s.no_pose) + "},\n";
-    j += "\"max_depth_m\": " + Number(e.selection_config.max_depth_m) +
-         ",\n\"min_visible_fraction\": " + Number(e.selection_config.min_visible_fraction) + ",\n";
-    j += "\"velocity_rmse_mps\": " + Number(e.velocity.rmse_mps) +
+    j += "\"ignored_hypotheses\": " + std::to_string(e.ignored_hypotheses) + ",\n";
+    j += "\"max_depth_m\": " + JsonNumber(e.selection_config.max_depth_m) +
+         ",\n\"min_visible_fraction\": " + JsonNumber(e.selection_config.min_visible_fraction) + ",\n";
+    j += "\"velocity_rmse_mps\": " + JsonNumber(e.velocity.rmse_mps) +
          ",\n\"velocity_matches\": " + std::to_string(e.velocity.num_matches) + ",\n";
-    j += "\"inlier_distance_m\": " + Number(e.inlier_distance_m) +
+    j += "\"inlier_distance_m\": " + JsonNumber(e.inlier_distance_m) +
          ",\n\"cloud_files\": " + std::to_string(e.num_cloud_files) + ",\n";
     j += "\"static_precision\": " +
-         (e.static_precision ? Number(e.static_precision->fraction_within) : "null") + ",\n";
+         (e.static_precision ? JsonNumber(e.static_precision->fraction_within) : "null") + ",\n";
     j += "\"static\": " + SummaryJson(e.static_precision) + ",\n";
     const auto acc = e.camera_vs_map ? std::optional(e.camera_vs_map->accuracy) : std::nullopt;
     const auto com = e.camera_vs_map ? std::optional(e.camera_vs_map->completeness) : std::nullopt;
@@ -117,13 +112,13 @@ void WriteHistogramCsv(const std::string& path, const Histogram& h) {
     long long total = h.underflow + h.overflow;
     for (const int c : h.counts) total += c;
     const auto fraction = [&](int c) {
-        return Number(total > 0 ? std::optional(double(c) / total) : std::nullopt);
+        return JsonNumber(total > 0 ? std::optional(double(c) / total) : std::nullopt);
     };
     out << "bin_min_m,bin_max_m,count,fraction\n";
     for (size_t i = 0; i < h.counts.size(); ++i)
-        out << Number(h.edges_m[i]) << ',' << Number(h.edges_m[i + 1]) << ',' << h.counts[i] << ','
+        out << ShortestText(h.edges_m[i]) << ',' << ShortestText(h.edges_m[i + 1]) << ',' << h.counts[i] << ','
             << fraction(h.counts[i]) << '\n';
-    out << Number(h.edges_m.back()) << ",inf," << h.overflow << ',' << fraction(h.overflow) << '\n';
+    out << ShortestText(h.edges_m.back()) << ",inf," << h.overflow << ',' << fraction(h.overflow) << '\n';
     if (!out) throw InputError("cannot write '" + path + "'");
 }
 
@@ -181,9 +176,9 @@ std::string DisparityTable(const DisparityMetrics& m) {
 std::string DisparityJson(const DisparityMetrics& m) {
     return "{\"num_gt_valid\": " + std::to_string(m.num_gt_valid) +
            ", \"num_estimated\": " + std::to_string(m.num_estimated) +
-           ", \"bad1\": " + Number(m.bad1) + ", \"bad2\": " + Number(m.bad2) +
-           ", \"bad3\": " + Number(m.bad3) + ", \"mae_px\": " + Number(m.mae_px) +
-           ", \"density\": " + Number(m.density) + "}\n";
+           ", \"bad1\": " + JsonNumber(m.bad1) + ", \"bad2\": " + JsonNumber(m.bad2) +
+           ", \"bad3\": " + JsonNumber(m.bad3) + ", \"mae_px\": " + JsonNumber(m.mae_px) +
+           ", \"density\": " + JsonNumber(m.density) + "}\n";
 }
 
 }  // namespace dynobs

@@ -15,6 +15,7 @@ namespace dynobs {
 struct RunEvaluation {
     GtSelectionConfig selection_config;
     GtSelection selection;  ///< counts (points are the CLEAR MOT ground truth)
+    int ignored_hypotheses{0};  ///< near an excluded position only (DropDontCare)
     ClearMotResult mot;
     VelocityError velocity;
     double inlier_distance_m{0.4};  ///< l_e

@@ -86,6 +86,8 @@ add_library(dynobs_io STATIC
   src/dynobs/io/ply_reader.cpp
   src/dynobs/io/eval_report.cpp
   src/dynobs/io/run_evaluator.cpp
+  src/dynobs/io/suite_report.cpp
+  src/dynobs/io/track_plot.cpp
   src/dynobs/io/detections_csv.cpp
   src/dynobs/io/detector_factory.cpp
   src/dynobs/io/scenario_yaml.cpp)
@@ -105,11 +107,52 @@ add_executable(dynobs
   apps/eval_commands.cpp
   apps/eval_run_commands.cpp
   apps/detect_command.cpp
-  apps/sim_command.cpp)
+  apps/sim_command.cpp
+  apps/run_dataset.cpp
+  apps/bench_command.cpp
+  apps/bench_timing.cpp
+  apps/core_comparison.cpp)
 target_link_libraries(dynobs PRIVATE dynobs_io)
 target_include_directories(dynobs PRIVATE ${CMAKE_BINARY_DIR}/generated)
 dynobs_target_options(dynobs)
 set_target_properties(dynobs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# PCL baseline (issue 6): the core's filters, DBSCAN and voting search on PCL, for a
+# side-by-side comparison (src/dynobs/baseline/). Optional: built only where PCL is installed
+# (Debian: libpcl-dev); DYNOBS_HAVE_PCL tells tests/ and bench/.
+find_package(PCL 1.13 QUIET COMPONENTS common kdtree search filters)
+if(PCL_FOUND)
+  set(DYNOBS_HAVE_PCL ON)
+  add_library(dynobs_pcl_baseline STATIC src/dynobs/baseline/pcl_core.cpp)
+  target_link_libraries(dynobs_pcl_baseline PUBLIC dynobs_core
+                                            PRIVATE pcl_common pcl_kdtree pcl_search pcl_filters)
+  dynobs_target_options(dynobs_pcl_baseline)
+  # Debian's PCL is built for baseline x86-64. With AVX flags (-march=native, x86-64-v3...)
+  # Eigen would align to 32 bytes with its own aligned malloc, and PCL's libraries free() such
+  # memory: the test segfaults. The fix goes on dynobs_core PUBLIC so that every target shares
+  # one Eigen ABI (layouts of structs with Eigen members must agree across libraries).
+  include(CheckCXXSourceCompiles)
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" _dynobs_build_type)
+  set(CMAKE_REQUIRED_FLAGS "${CMAKE_CXX_FLAGS_${_dynobs_build_type}}")
+  set(CMAKE_REQUIRED_QUIET ON)
+  unset(DYNOBS_CXX_HAS_AVX CACHE)  # checked at every configure: the flags may have changed
+  check_cxx_source_compiles("#ifndef __AVX__\n#error no AVX\n#endif\nint main() { return 0; }"
+                            DYNOBS_CXX_HAS_AVX)
+  unset(CMAKE_REQUIRED_FLAGS)
+  unset(CMAKE_REQUIRED_QUIET)
+  if(DYNOBS_CXX_HAS_AVX)
+    target_compile_definitions(dynobs_core PUBLIC EIGEN_MAX_ALIGN_BYTES=16
+                                                  EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  endif()
+else()
+  set(DYNOBS_HAVE_PCL OFF)
+  message(STATUS "PCL 1.13 not found: the PCL baseline (dynobs_pcl_baseline) is not built")
+endif()
+if(DYNOBS_HAVE_PCL)
+  target_link_libraries(dynobs PRIVATE dynobs_pcl_baseline)
+  target_compile_definitions(dynobs PRIVATE DYNOBS_HAVE_PCL=1)
+endif()
+# End of PCL baseline (issue 6).
 
 if(DYNOBS_BUILD_TESTS)
   enable_testing()

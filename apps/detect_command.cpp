@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "args.hpp"
+#include "dynobs/io/config_yaml.hpp"
 #include "dynobs/io/detections_csv.hpp"
 #include "dynobs/io/detector_factory.hpp"
 #include "dynobs/io/errors.hpp"
@@ -37,11 +38,12 @@ std::vector<std::filesystem::path> ImagesIn(const std::string& dir) {
     return images;
 }
 
-/// The defaults of DetectorConfig with the flags applied.
+/// The people_detector section of --config (the defaults of DetectorConfig without it), with
+/// the flags applied on top.
 DetectorConfig ConfigFrom(const Args& args) {
-    if (args.options.count("config"))
-        throw UsageError("--config: the detector: section is not read yet; use the flags");
-    DetectorConfig config;
+    DetectorConfig config = args.options.count("config")
+                                ? LoadConfig(args.options.at("config")).people_detector
+                                : DetectorConfig{};
     config.backend = args.Get("backend", config.backend);
     config.model = args.Get("model", config.model);
     config.weights = args.Get("weights", config.weights);

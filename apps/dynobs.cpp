@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "args.hpp"
+#include "bench_command.hpp"
 #include "commands.hpp"
 #include "detect_command.hpp"
 #include "eval_commands.hpp"
@@ -34,10 +35,19 @@ commands:
       velocity RMSE, static precision and cloud accuracy/completeness (docs/evaluation.md)
   eval-disparity DIR | LEFT RIGHT GT.pfm [--calib FILE] [--config FILE] [--json]
       bad-pixel rates, mean absolute error and density of the disparity against ground truth
-  detect IMAGE_DIR --out DETS.csv [--backend darknet|caffe|onnx|hog|file] [--model PATH]
-              [--weights PATH]
+  detect IMAGE_DIR --out DETS.csv [--config FILE] [--backend darknet|caffe|onnx|hog|file]
+              [--model PATH] [--weights PATH]
       run a people detector on every image of a folder (sorted by name) and write
-      image,x,y,w,h,score boxes in image pixels (docs/people-detector.md)
+      image,x,y,w,h,score boxes in image pixels; the flags override the config's
+      people_detector section (docs/people-detector.md)
+
+  bench SUITE_DIR --out DIR [--data DIR] [--config FILE] [--detector on|off|both|config]
+              [--max-frames N] [--timing] [--json]
+      render what is missing of a folder of scenarios (into --data, default DIR/data), run and
+      score each with the simulated detector on and off (config: the --config's own detector
+      settings), and write DIR/RESULTS.md,
+      DIR/results.json and DIR/plots/; --timing times the pipeline alone instead
+      (DIR/timing.json; docs/PERFORMANCE.md)
 
 exit codes: 0 ok, 1 bad input (the message names the file or field), 2 bad usage
 )";
@@ -60,6 +70,7 @@ int main(int argc, char** argv) {
         if (!std::strcmp(command, "eval-disparity")) return EvalDisparityCommand(argc, argv);
         if (!std::strcmp(command, "detect")) return DetectCommand(argc, argv);
         if (!std::strcmp(command, "sim")) return SimCommand(argc, argv);
+        if (!std::strcmp(command, "bench")) return BenchCommand(argc, argv);
         std::fprintf(stderr, "dynobs: unknown command '%s'\n\n%s", command, kUsage);
         return 2;
     } catch (const UsageError& e) {

@@ -9,3 +9,9 @@ add_executable(dynobs_bench
 target_link_libraries(dynobs_bench PRIVATE dynobs_io benchmark::benchmark)
 dynobs_target_options(dynobs_bench)
 set_target_properties(dynobs_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# PCL baseline (issue 6): PCL vs dynobs core, per step and whole, side by side.
+if(DYNOBS_HAVE_PCL)
+  target_sources(dynobs_bench PRIVATE bench_pcl.cpp)
+  target_link_libraries(dynobs_bench PRIVATE dynobs_pcl_baseline)
+endif()

@@ -6,6 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libopencv-dev libopencv-contrib-dev libyaml-cpp-dev libnanoflann-dev
   libgtest-dev libbenchmark-dev
+  libpcl-dev  # optional PCL baseline (issue 6); CMake skips it when absent
 )
 
 missing=()

@@ -1,16 +1,16 @@
 /// The dynobs program as a user runs it: exit codes, messages naming the bad file or field, and
 /// the files a run writes.
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgcodecs.hpp>
+
+#include "cli_runner.hpp"
 #include "dynobs/io/sim_writer.hpp"
 
 namespace dynobs {
@@ -18,23 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-    int exit_code{-1};
-    std::string output;  ///< stdout and stderr together
-};
-
-Result RunCli(const std::string& arguments) {
-    const std::string command = std::string(DYNOBS_CLI) + " " + arguments + " 2>&1";
-    Result r;
-    FILE* pipe = popen(command.c_str(), "r");
-    if (pipe == nullptr) return r;
-    std::array<char, 4096> buffer{};
-    size_t n = 0;
-    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
-    const int status = pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+using test::CliResult;
+using test::ReadFile;
+using test::RunCli;
 
 /// A short rendered dataset shared by the tests of this file (written once).
 class Cli : public ::testing::Test {
@@ -50,14 +36,9 @@ protected:
 };
 fs::path Cli::root_;
 
-std::string ReadFile(const fs::path& p) {
-    std::ifstream in(p);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 TEST_F(Cli, RunWritesTracksGridPicturesAndSummary) {
     const fs::path out = root_ / "out";
-    const Result r = RunCli("run " + (root_ / "data").string() + " --out " + out.string() +
+    const CliResult r = RunCli("run " + (root_ / "data").string() + " --out " + out.string() +
                          " --pictures-every 5 --ply-every 10");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("Point Cloud Generation"), std::string::npos) << r.output;
@@ -72,7 +53,7 @@ TEST_F(Cli, RunWritesTracksGridPicturesAndSummary) {
 }
 
 TEST_F(Cli, MissingDatasetFolderIsNamed) {
-    const Result r = RunCli("run /nonexistent/dynobs_data --out " + (root_ / "o2").string());
+    const CliResult r = RunCli("run /nonexistent/dynobs_data --out " + (root_ / "o2").string());
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.output.find("/nonexistent/dynobs_data"), std::string::npos) << r.output;
 }
@@ -83,7 +64,7 @@ TEST_F(Cli, CorruptImageIsNamed) {
     const fs::path image = data / "left" / "000003.png";
     ASSERT_TRUE(fs::exists(image));
     fs::resize_file(image, 40);  // a truncated PNG
-    const Result r = RunCli("run " + data.string() + " --out " + (root_ / "o3").string());
+    const CliResult r = RunCli("run " + data.string() + " --out " + (root_ / "o3").string());
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.output.find("000003.png"), std::string::npos) << r.output;
 }
@@ -91,7 +72,7 @@ TEST_F(Cli, CorruptImageIsNamed) {
 TEST_F(Cli, UnknownConfigKeyIsNamed) {
     const fs::path config = root_ / "bad.yaml";
     std::ofstream(config) << "filter:\n  voxel_sise_m: 0.1\n";
-    const Result r = RunCli("run " + (root_ / "data").string() + " --config " + config.string() +
+    const CliResult r = RunCli("run " + (root_ / "data").string() + " --config " + config.string() +
                          " --out " + (root_ / "o4").string());
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.output.find("voxel_sise_m"), std::string::npos) << r.output;
@@ -100,19 +81,77 @@ TEST_F(Cli, UnknownConfigKeyIsNamed) {
 TEST_F(Cli, OutOfRangeConfigValueIsNamed) {
     const fs::path config = root_ / "range.yaml";
     std::ofstream(config) << "classification:\n  min_dynamic_fraction: 1.5\n";
-    const Result r = RunCli("config --check " + config.string());
+    const CliResult r = RunCli("config --check " + config.string());
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.output.find("min_dynamic_fraction"), std::string::npos) << r.output;
 }
 
 TEST_F(Cli, DumpListsEveryKeyWithUnitsAndLoadsBack) {
-    const Result r = RunCli("config --dump");
+    const CliResult r = RunCli("config --dump");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("max_depth_m: 5"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("[m/s]"), std::string::npos);
     const fs::path dumped = root_ / "dumped.yaml";
     std::ofstream(dumped) << r.output;
     EXPECT_EQ(RunCli("config --check " + dumped.string()).exit_code, 0);
+}
+
+/// A folder of two blank images and a detections CSV for them (file backend input; the scores
+/// are exact in float, so the written CSV repeats them digit for digit).
+fs::path DetectInput(const fs::path& root) {
+    const fs::path images = root / "detect_images";
+    fs::create_directories(images);
+    for (const char* name : {"a.png", "b.png"})
+        cv::imwrite((images / name).string(), cv::Mat(48, 64, CV_8UC3, cv::Scalar::all(90)));
+    std::ofstream(root / "boxes.csv") << "image,x,y,w,h,score\n"
+                                      << "a.png,1,2,10,20,0.75\n"
+                                      << "a.png,30,2,10,20,0.4375\n"
+                                      << "b.png,5,6,7,8,0.625\n";
+    std::ofstream(root / "other.csv") << "image,x,y,w,h,score\nb.png,9,9,9,9,1\n";
+    return images;
+}
+
+TEST_F(Cli, DetectTakesTheDetectorFromTheConfigAndTheFlagsOverrideIt) {
+    const fs::path images = DetectInput(root_);
+    const fs::path config = root_ / "detector.yaml";
+    std::ofstream(config) << "people_detector:\n  backend: file\n  model: "
+                          << (root_ / "boxes.csv").string() << "\n  confidence_threshold: 0.5\n";
+    const fs::path dets = root_ / "dets.csv";
+    const CliResult r = RunCli("detect " + images.string() + " --config " + config.string() +
+                            " --out " + dets.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    // The config's threshold 0.5 drops the 0.4375 box (the default 0.4 would keep it).
+    EXPECT_NE(r.output.find("2 people boxes on 2 images"), std::string::npos) << r.output;
+    EXPECT_EQ(ReadFile(dets), "image,x,y,w,h,score\na.png,1,2,10,20,0.75\nb.png,5,6,7,8,0.625\n");
+    // --model replaces the config's file; the config's backend and threshold stay.
+    const CliResult o = RunCli("detect " + images.string() + " --config " + config.string() +
+                            " --model " + (root_ / "other.csv").string() + " --out " +
+                            dets.string());
+    ASSERT_EQ(o.exit_code, 0) << o.output;
+    EXPECT_EQ(ReadFile(dets), "image,x,y,w,h,score\nb.png,9,9,9,9,1\n");
+    // --backend replaces the config's backend: hog needs no model and finds nobody here.
+    const CliResult h = RunCli("detect " + images.string() + " --config " + config.string() +
+                            " --backend hog --out " + dets.string());
+    ASSERT_EQ(h.exit_code, 0) << h.output;
+    EXPECT_EQ(ReadFile(dets), "image,x,y,w,h,score\n");
+}
+
+TEST_F(Cli, DetectNamesABadConfig) {
+    const fs::path images = DetectInput(root_);
+    const fs::path out = root_ / "never.csv";
+    const CliResult missing = RunCli("detect " + images.string() +
+                                  " --config /nonexistent/detector.yaml --out " + out.string());
+    EXPECT_EQ(missing.exit_code, 1);
+    EXPECT_NE(missing.output.find("/nonexistent/detector.yaml"), std::string::npos)
+        << missing.output;
+    const fs::path typo = root_ / "typo.yaml";
+    std::ofstream(typo) << "people_detector:\n  backend: file\n  modle: boxes.csv\n";
+    const CliResult bad = RunCli("detect " + images.string() + " --config " + typo.string() +
+                              " --out " + out.string());
+    EXPECT_EQ(bad.exit_code, 1);
+    EXPECT_NE(bad.output.find("modle"), std::string::npos) << bad.output;
+    EXPECT_NE(bad.output.find(typo.string()), std::string::npos) << bad.output;
+    EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(Cli, BadUsageExitsWithTwo) {

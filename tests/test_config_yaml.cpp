@@ -152,7 +152,7 @@ PipelineConfig ModifiedConfig() {
     c.clustering = {0.17, 7, 25};
     c.boxes = {0.55, 12, 8};
     c.tracking = {0.75};
-    c.classification = {0.3, 0.5, 80, 0.7, 0.6, 4, 2, 5000, 2.5, 0.2};
+    c.classification = {0.3, 0.5, 80, 0.7, 0.6, 4, 2, 5000, 2.5, 0.2, 0.75};
     c.motion.kalman = {1e-7, 0.125, 1.5};
     c.motion.max_lost_time_s = 1.25;
     c.motion.min_reassociation_likelihood = 1.0 / 3.0;

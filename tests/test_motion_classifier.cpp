@@ -111,6 +111,8 @@ TEST(MotionClassifier, ValidateRejectsEachBadFieldByName) {
         {"occlusion_samples", [](auto& c) { c.occlusion_samples = -1; }},
         {"occlusion_radius_px", [](auto& c) { c.occlusion_radius_px = 0.0; }},
         {"occlusion_depth_margin_m", [](auto& c) { c.occlusion_depth_margin_m = -0.01; }},
+        {"disparity_noise_px", [](auto& c) { c.disparity_noise_px = -0.1; }},
+        {"disparity_noise_px", [&](auto& c) { c.disparity_noise_px = nan; }},
     };
     for (const auto& [field, mutate] : cases) {
         ClassifierConfig c;
@@ -145,6 +147,40 @@ TEST(MotionClassifier, StaticWallSeenTwiceVotesStatic) {
     EXPECT_EQ(votes[0].num_static, static_cast<int>(wall.size()));
     EXPECT_EQ(votes[0].num_dynamic + votes[0].num_outside_fov + votes[0].num_occluded, 0);
     EXPECT_EQ(votes[0].frame_class, ObjectClass::kStatic);
+}
+
+TEST(MotionClassifier, DepthNoiseRadiusKeepsAFarNoisyWallStaticButNotAMovingBox) {
+    // f b = 30 px m: at 4.5 m one pixel of disparity is 0.68 m of depth. Stereo depth errors
+    // are correlated over a surface: 0.37 px of disparity error moves the whole wall 0.25 m,
+    // beyond the paper's radius l_NN dt = 0.18 m.
+    const auto with_baseline = [](ClassifierFrame f) {
+        f.camera.baseline_m = 0.1;
+        return f;
+    };
+    const Cloud wall = Wall(4.5f, -1.f, 1.f, 0.2f, 1.8f, 0.05f);
+    Cloud farther = wall;
+    for (auto& p : farther) p.x() += 0.25f;
+    const auto previous = with_baseline(Frame(0.0, farther, farther, {}));
+    const auto current = with_baseline(Frame(0.4, wall, wall, {}));
+    ClassifierConfig paper, noise_aware;
+    noise_aware.disparity_noise_px = 0.5;  // radius at 4.5 m: 4.5^2 / 30 * 0.5 = 0.34 m
+    const auto votes = [&](const ClassifierFrame& c, const ClassifierFrame& p,
+                           const ClassifierConfig& config) {
+        return VoteClusters(c, {Range(c.filtered)}, {0}, p, config)[0];
+    };
+    EXPECT_EQ(votes(current, previous, paper).num_dynamic, static_cast<int>(wall.size()));
+    EXPECT_EQ(votes(current, previous, paper).frame_class, ObjectClass::kDynamic);
+    EXPECT_EQ(votes(current, previous, noise_aware).num_dynamic, 0);
+    EXPECT_EQ(votes(current, previous, noise_aware).frame_class, ObjectClass::kStatic);
+    // A person-sized face at 2.5 m moved 0.5 m sideways is still dynamic (radius 0.18 m there:
+    // 2.5^2 / 30 * 0.5 = 0.10 m < l_NN dt).
+    const Cloud before = Wall(2.5f, -0.3f, 0.3f, 0.2f, 1.8f, 0.03f);
+    Cloud after = before;
+    for (auto& p : after) p.y() += 0.5f;
+    const auto moved =
+        votes(with_baseline(Frame(0.4, after, after, {})),
+              with_baseline(Frame(0.0, before, before, {})), noise_aware);
+    EXPECT_EQ(moved.frame_class, ObjectClass::kDynamic);
 }
 
 TEST(MotionClassifier, BoxMovedSidewaysVotesDynamicAtItsLeadingEdge) {

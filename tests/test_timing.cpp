@@ -36,6 +36,29 @@ TEST(Timing, EmptyInputGivesZeroRows) {
     }
 }
 
+TEST(Timing, PaperGroupsAreMediansOfPerFrameSums) {
+    // Clustering and cost grid peak in different frames: the median of their per-frame sum
+    // (remaining) is not the sum of their medians.
+    std::vector<ModuleTimes> frames(3);
+    const auto set = [](ModuleTimes& f, Module m, double ms) { f.ms[static_cast<size_t>(m)] = ms; };
+    set(frames[0], Module::kClustering, 10.0);
+    set(frames[1], Module::kCostGrid, 10.0);
+    set(frames[2], Module::kMotion, 1.0);
+    for (ModuleTimes& f : frames) {
+        set(f, Module::kPointCloudGeneration, 20.0);
+        set(f, Module::kFiltering, 2.0);
+        set(f, Module::kClassification, 3.0);
+    }
+    const PaperTiming t = SummarizePaperTiming(frames);
+    EXPECT_DOUBLE_EQ(t.point_cloud_generation, 20.0);
+    EXPECT_DOUBLE_EQ(t.people_detector, 0.0);
+    EXPECT_DOUBLE_EQ(t.filtering, 2.0);
+    EXPECT_DOUBLE_EQ(t.classification, 3.0);
+    EXPECT_DOUBLE_EQ(t.remaining, 10.0);  // per frame 10, 10, 1; the modules' medians are 0
+    EXPECT_DOUBLE_EQ(t.core, 15.0);       // 15, 15, 6
+    EXPECT_DOUBLE_EQ(t.total, 35.0);
+}
+
 TEST(Timing, ScopedTimerAccumulatesElapsedTime) {
     ModuleTimes t;
     {

@@ -26,4 +26,43 @@ std::string Validate(const DbscanConfig& config);
 /// to the textbook O(n^2) algorithm run in index order). Points must be finite, as h^s is.
 std::vector<int> Dbscan(const Cloud& points, const DbscanConfig& config);
 
+/// DBSCAN's labelling over any neighbourhood search (Ester et al. 1996): Dbscan is this on a
+/// hash grid, the PCL baseline on pcl::KdTreeFLANN. is_core(i) tells whether point i has at
+/// least min_points neighbours within eps, itself included; neighbours(i, out) replaces `out`
+/// (a std::vector<int>) with them. Seeds in index order; a point is labelled when first reached,
+/// so each is queued and queried at most once, and noise reached by a cluster becomes its
+/// border point without being expanded.
+template <typename IsCore, typename Neighbours>
+std::vector<int> DbscanLabels(size_t num_points, int min_points, IsCore&& is_core,
+                              Neighbours&& neighbours) {
+    constexpr int kUnvisited = -2;
+    std::vector<int> labels(num_points, kUnvisited);
+    std::vector<int> queue, found;
+    int next_id = 0;
+    for (size_t i = 0; i < num_points; ++i) {
+        if (labels[i] != kUnvisited) continue;
+        if (!is_core(static_cast<int>(i))) {
+            labels[i] = kNoise;
+            continue;
+        }
+        const int id = next_id++;
+        labels[i] = id;
+        queue.assign(1, static_cast<int>(i));
+        for (size_t head = 0; head < queue.size(); ++head) {
+            neighbours(queue[head], found);
+            if (static_cast<int>(found.size()) < min_points) continue;  // border point
+            for (const int j : found) {
+                int& label = labels[static_cast<size_t>(j)];
+                if (label == kUnvisited) {
+                    label = id;
+                    queue.push_back(j);
+                } else if (label == kNoise) {
+                    label = id;  // border: already known not to be core
+                }
+            }
+        }
+    }
+    return labels;
+}
+
 }  // namespace dynobs

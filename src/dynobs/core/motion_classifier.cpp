@@ -152,7 +152,11 @@ public:
         : previous_(previous),
           dense_grid_(dense_grid),
           T_camera_world_(previous.T_world_camera.inverse()),
-          radius_m_(radius_m) {
+          radius_m_(radius_m),
+          noise_m_per_m2_(previous.camera.baseline_m > 0.0 && previous.camera.fx > 0.0
+                              ? static_cast<float>(config.disparity_noise_px /
+                                                   (previous.camera.fx * previous.camera.baseline_m))
+                              : 0.0f) {
         if (config.occlusion_samples > 0) occlusion_.emplace(previous, T_camera_world_, config);
     }
 
@@ -166,8 +170,10 @@ public:
         if (occlusion_ && occlusion_->Occluded(*uv, p_camera.z(), track_id))
             return PointVote::kOccluded;
         // Static iff some point of h^d_{t-delta} is strictly closer than l_NN * dt: d/dt < l_NN.
-        const float r2 = radius_m_ * radius_m_;
-        const bool has_near = !dense_grid_.VisitWithin(p, radius_m_, [&](int i) {
+        const float radius =
+            std::max(radius_m_, noise_m_per_m2_ * p_camera.z() * p_camera.z());
+        const float r2 = radius * radius;
+        const bool has_near = !dense_grid_.VisitWithin(p, radius, [&](int i) {
             return !((previous_.dense[static_cast<size_t>(i)] - p).squaredNorm() < r2);
         });
         return has_near ? PointVote::kStatic : PointVote::kDynamic;
@@ -178,6 +184,7 @@ private:
     const PointGrid& dense_grid_;
     Eigen::Isometry3f T_camera_world_;
     float radius_m_;
+    float noise_m_per_m2_;  ///< depth noise per squared metre of depth [1/m]
     std::optional<OcclusionTest> occlusion_;
 };
 
@@ -207,6 +214,8 @@ std::string Validate(const ClassifierConfig& c) {
         return "occlusion_radius_px must be a positive number of pixels";
     if (!(std::isfinite(c.occlusion_depth_margin_m) && c.occlusion_depth_margin_m >= 0.0))
         return "occlusion_depth_margin_m must be a non-negative number of metres";
+    if (!(std::isfinite(c.disparity_noise_px) && c.disparity_noise_px >= 0.0))
+        return "disparity_noise_px must be a non-negative number of pixels";
     return {};
 }
 

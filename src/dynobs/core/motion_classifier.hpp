@@ -32,6 +32,11 @@ struct ClassifierConfig {
     double occlusion_radius_px{3.0};
     /// The previous point occludes when it is nearer than the query by more than this [m].
     double occlusion_depth_margin_m{0.15};
+    /// Beyond the paper: the voting radius is at least the stereo depth noise at the point,
+    /// z^2 / (f * b) * this, with f and b of the previous frame's (disparity) camera; a wall at
+    /// 5 m is otherwise seen to move by its depth noise alone. 0 = the paper's l_NN * dt only
+    /// (and for cameras without a baseline) [px of disparity].
+    double disparity_noise_px{0.0};
 };
 
 /// Empty string if valid, else a message naming the bad field.

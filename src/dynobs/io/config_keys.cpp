@@ -99,6 +99,8 @@ std::vector<ConfigKey> BuildKeys() {
                    "2-D nearest-neighbour radius on the previous image plane"),
         DYNOBS_KEY(classification, occlusion_depth_margin_m, "m",
                    "a previous point occludes when nearer than the query by more"),
+        DYNOBS_KEY(classification, disparity_noise_px, "px",
+                   "the voting radius is at least the depth noise z^2 / (f b) * this (0 = paper)"),
         // Section III-G: motion estimation.
         DYNOBS_KEY(motion, max_lost_time_s, "s",
                    "a lost track keeps predicting this long before it is dropped"),

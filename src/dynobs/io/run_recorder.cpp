@@ -126,12 +126,10 @@ RunSummary RunRecorder::Finish(const CostGrid& grid) {
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - s.first_add).count();
     summary.throughput_hz = summary.num_frames > 1 && wall_s > 0.0 ? (summary.num_frames - 1) / wall_s : 0.0;
-    if (!s.latencies_ms.empty()) {
-        std::vector<double> l = s.latencies_ms;
-        std::nth_element(l.begin(), l.begin() + static_cast<std::ptrdiff_t>(l.size() / 2), l.end());
-        summary.median_latency_ms = l[l.size() / 2];
-    }
+    summary.median_latency_ms = Median(s.latencies_ms);
     summary.timing = SummarizeTimes(s.times);
+    summary.frame_times = s.times;
+    summary.latencies_ms = s.latencies_ms;
     summary.out_dir = s.options.out_dir;
     for (const auto& [id, counts] : s.class_counts) {
         auto best = counts.begin();

@@ -29,6 +29,8 @@ struct RunSummary {
     /// Distinct track ids by the class they had most often.
     std::map<ObjectClass, int> tracks_by_class;
     std::vector<TimingRow> timing;
+    std::vector<ModuleTimes> frame_times;  ///< per frame, for medians over several runs
+    std::vector<double> latencies_ms;      ///< per frame
     std::string out_dir;
 };
 

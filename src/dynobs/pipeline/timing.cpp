@@ -22,7 +22,6 @@ const char* ToString(Module m) {
 
 double ModuleTimes::total_ms() const { return std::accumulate(ms.begin(), ms.end(), 0.0); }
 
-namespace {
 double Median(std::vector<double> v) {
     if (v.empty()) return 0.0;
     const size_t mid = v.size() / 2;
@@ -31,7 +30,6 @@ double Median(std::vector<double> v) {
     if (v.size() % 2 == 1) return upper;
     return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid)));
 }
-}  // namespace
 
 std::vector<TimingRow> SummarizeTimes(const std::vector<ModuleTimes>& frames) {
     std::vector<TimingRow> rows;
@@ -45,6 +43,34 @@ std::vector<TimingRow> SummarizeTimes(const std::vector<ModuleTimes>& frames) {
     }
     for (TimingRow& r : rows) r.percent = sum > 0.0 ? 100.0 * r.median_ms / sum : 0.0;
     return rows;
+}
+
+PaperTiming SummarizePaperTiming(const std::vector<ModuleTimes>& frames) {
+    const auto median_of = [&](auto&& value) {
+        std::vector<double> values;
+        values.reserve(frames.size());
+        for (const ModuleTimes& f : frames) values.push_back(value(f));
+        return Median(std::move(values));
+    };
+    const auto ms = [](const ModuleTimes& f, Module m) { return f.ms[static_cast<size_t>(m)]; };
+    const auto remaining = [&](const ModuleTimes& f) {
+        return ms(f, Module::kClustering) + ms(f, Module::kMotion) + ms(f, Module::kCostGrid);
+    };
+    const auto core = [&](const ModuleTimes& f) {
+        return ms(f, Module::kFiltering) + ms(f, Module::kClassification) + remaining(f);
+    };
+    PaperTiming t;
+    t.point_cloud_generation =
+        median_of([&](const ModuleTimes& f) { return ms(f, Module::kPointCloudGeneration); });
+    t.people_detector =
+        median_of([&](const ModuleTimes& f) { return ms(f, Module::kPeopleDetector); });
+    t.filtering = median_of([&](const ModuleTimes& f) { return ms(f, Module::kFiltering); });
+    t.classification =
+        median_of([&](const ModuleTimes& f) { return ms(f, Module::kClassification); });
+    t.remaining = median_of(remaining);
+    t.core = median_of(core);
+    t.total = median_of([](const ModuleTimes& f) { return f.total_ms(); });
+    return t;
 }
 
 std::string FormatTimingTable(const std::vector<TimingRow>& rows) {

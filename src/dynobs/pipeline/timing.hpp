@@ -50,6 +50,23 @@ struct TimingRow {
     double percent{0.0};
 };
 std::vector<TimingRow> SummarizeTimes(const std::vector<ModuleTimes>& frames);
+/// The median of `values` (the mean of the middle pair for an even count); 0 when empty.
+double Median(std::vector<double> values);
+
+/// Medians over frames of the groups of the paper's Table I [ms]. Each group is summed per
+/// frame before the median is taken, so core is the median of the per-frame core time.
+struct PaperTiming {
+    double point_cloud_generation{0.0};
+    double people_detector{0.0};
+    double filtering{0.0};
+    double classification{0.0};
+    double remaining{0.0};  ///< clustering + 3-D tracking, motion estimation, cost grid
+    double core{0.0};       ///< filtering + classification + remaining (paper: 21 ms)
+    double total{0.0};      ///< every module
+};
+
+PaperTiming SummarizePaperTiming(const std::vector<ModuleTimes>& frames);
+
 /// The rows as a text table in the layout of the paper's Table I, with a total row.
 std::string FormatTimingTable(const std::vector<TimingRow>& rows);
 

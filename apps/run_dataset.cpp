@@ -1,0 +1,56 @@
+#include "run_dataset.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include <unistd.h>
+
+#include "dynobs/io/detector_factory.hpp"
+#include "dynobs/pipeline/pipelined_runner.hpp"
+
+namespace dynobs::cli {
+
+ProgressBar::ProgressBar(const char* label, int total)
+    : label_(label), total_(total), tty_(isatty(fileno(stderr)) != 0) {}
+
+void ProgressBar::Update(int done, double hz) {
+    const int decile = total_ > 0 ? 10 * done / total_ : 10;
+    if (!tty_ && decile == last_decile_ && done != total_) return;
+    last_decile_ = decile;
+    constexpr int kWidth = 30;
+    const int filled = total_ > 0 ? kWidth * done / total_ : kWidth;
+    std::fprintf(stderr, "%s%-7s [%s%s] %d/%d frames %6.1f Hz%s", tty_ ? "\r" : "", label_,
+                 std::string(static_cast<size_t>(filled), '#').c_str(),
+                 std::string(static_cast<size_t>(kWidth - filled), '.').c_str(), done, total_, hz,
+                 tty_ && done != total_ ? "" : "\n");
+}
+
+RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& config,
+                      const RecorderOptions& options, const DatasetOptions& dataset_options,
+                      int max_frames) {
+    const StereoDataset dataset = StereoDataset::Open(dataset_dir, dataset_options);
+    for (const std::string& m : dataset.messages()) std::fprintf(stderr, "dynobs: %s\n", m.c_str());
+    Pipeline pipeline(config, nullptr,
+                      config.detect_people ? MakePeopleDetector(config.people_detector) : nullptr);
+    RunRecorder recorder(options);
+    const int total = std::min(static_cast<int>(dataset.size()), max_frames);
+    ProgressBar bar("run", total);
+    int read = 0, done = 0;
+    const auto start = std::chrono::steady_clock::now();
+    // Frame t+1 is read and matched while the core and the writers work on frame t.
+    RunPipelined(
+        pipeline,
+        [&]() -> std::optional<StereoFrame> {
+            if (read >= total) return std::nullopt;
+            return dataset.Frame(static_cast<size_t>(read++));
+        },
+        [&](const StereoFrame& frame, const FrameResult& result, const FrameTiming& timing) {
+            recorder.Add(done++, frame, result, pipeline.cost_grid(), timing);
+            const double s =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            bar.Update(done, done / s);
+        });
+    return recorder.Finish(pipeline.cost_grid());
+}
+
+}  // namespace dynobs::cli

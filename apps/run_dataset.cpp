@@ -1,5 +1,6 @@
 #include "run_dataset.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -32,7 +33,11 @@ RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& conf
     for (const std::string& m : dataset.messages()) std::fprintf(stderr, "dynobs: %s\n", m.c_str());
     Pipeline pipeline(config, nullptr,
                       config.detect_people ? MakePeopleDetector(config.people_detector) : nullptr);
-    RunRecorder recorder(options);
+    RecorderOptions fitted = options;  // the bird's-eye view shows the whole of l_d
+    fitted.birds_eye.fov_range_m = config.filter.max_depth_m;
+    fitted.birds_eye.extent_m =
+        std::max(fitted.birds_eye.extent_m, 2.0 * config.filter.max_depth_m + 2.0);
+    RunRecorder recorder(fitted);
     const int total = std::min(static_cast<int>(dataset.size()), max_frames);
     ProgressBar bar("run", total);
     int read = 0, done = 0;

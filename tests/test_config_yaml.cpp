@@ -396,5 +396,13 @@ TEST(ConfigYaml, DefaultYamlLoadsToTheStructDefaults) {
     ExpectSameConfig(LoadConfig((ConfigDir() / "default.yaml").string()), PipelineConfig{});
 }
 
+TEST(ConfigYaml, ShippedDetectorConfigTurnsOnYoloFastest) {
+    const PipelineConfig c = LoadConfig((ConfigDir() / "yolo-fastest.yaml").string());
+    EXPECT_TRUE(c.detect_people);
+    EXPECT_EQ(c.people_detector.backend, "darknet");
+    EXPECT_NE(c.people_detector.model.find("yolo-fastest-1.1_body.cfg"), std::string::npos);
+    EXPECT_NE(c.people_detector.weights.find("yolo-fastest-1.1_body.weights"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace dynobs

@@ -102,7 +102,8 @@ void RunRecorder::Add(int index, const StereoFrame& frame, const FrameResult& re
     const cv::Mat overlay = DrawImageOverlay(frame.left, result, frame.camera, frame.T_world_camera,
                                              result.people);
     const cv::Mat birds_eye = DrawBirdsEye(result, grid.Aggregate(result.time_s),
-                                           frame.T_world_camera, s.trails, frame.camera);
+                                           frame.T_world_camera, s.trails, frame.camera,
+                                           s.options.birds_eye);
     if (pictures) {
         cv::imwrite(Numbered(s.Dir("images"), "overlay", index, ".png"), overlay);
         cv::imwrite(Numbered(s.Dir("images"), "birds_eye", index, ".png"), birds_eye);

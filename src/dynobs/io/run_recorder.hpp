@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "dynobs/io/birds_eye.hpp"
 #include "dynobs/pipeline/pipeline.hpp"
 #include "dynobs/pipeline/pipelined_runner.hpp"
 
@@ -18,6 +19,7 @@ struct RecorderOptions {
     int ply_every{0};        ///< write a classified PLY every N frames (0 = never)
     bool video{false};       ///< also write video.mp4: overlay and bird's-eye side by side
     double video_fps{20.0};  ///< frame rate of the video [Hz]
+    BirdsEyeConfig birds_eye;  ///< the bird's-eye pictures (RunDataset fits it to l_d)
 };
 
 /// What a run found, for the summary printed at the end.

@@ -257,6 +257,23 @@ TEST(MotionClassifier, PointsBeyondThePreviousMaxDepthDoNotVote) {
     EXPECT_EQ(votes[0].num_static, static_cast<int>(far_wall.size()));
 }
 
+TEST(MotionClassifier, PointsWithinTheVotingRadiusOfThePreviousMaxDepthDoNotVote) {
+    // The wall's points at depth 6 are 0.1 m inside l_d = 6.1: within the voting radius
+    // l_NN * dt = 0.18 m of it, their earlier measurement may have been cropped. At l_d = 6.2
+    // the 0.18 m ball fits.
+    const Cloud wall = Wall(6.f, -0.2f, 0.2f, 0.8f, 1.2f, 0.05f);
+    auto previous = Frame(0.0, {}, {}, {});
+    previous.dense = {Eigen::Vector3f(1.f, 0.5f, 1.f)};  // off to the side: the wall votes dynamic
+    const auto current = Frame(0.4, wall, wall, {});
+    previous.max_depth_m = 6.1;
+    EXPECT_EQ(VoteClusters(current, {Range(wall)}, {0}, previous, {})[0].num_outside_fov,
+              static_cast<int>(wall.size()));
+    previous.max_depth_m = 6.2;
+    const auto votes = VoteClusters(current, {Range(wall)}, {0}, previous, {});
+    EXPECT_EQ(votes[0].num_outside_fov, 0);
+    EXPECT_EQ(votes[0].num_dynamic, static_cast<int>(wall.size()));
+}
+
 /// Previous frame: a pillar (track 7) at x = 2 hides the area behind it, and the background at
 /// x = 6 is seen beside it (|y| > 1.5). Current frame: the pillar, and a person (track 3) at
 /// x = 4 right behind it.

@@ -141,13 +141,13 @@ std::vector<int> DbscanLabelsFlann(const PclCloud::ConstPtr& cloud, const Dbscan
         });
 }
 
-/// True when p (world) was not observed by `previous`: outside its image or beyond its l_d.
-bool OutsidePreviousView(const ClassifierFrame& previous, const Eigen::Isometry3f& T_camera_world,
-                         const Eigen::Vector3f& p) {
-    const Eigen::Vector3f p_camera = T_camera_world * p;
+/// True when p (camera frame of `previous`) was not observed by `previous`: outside its image,
+/// or its search ball of `radius` reaching beyond its l_d (Voter::Vote).
+bool OutsidePreviousView(const ClassifierFrame& previous, const Eigen::Vector3f& p_camera,
+                         float radius) {
     const auto uv = previous.camera.Project(p_camera);
     return !uv || !previous.camera.Contains(*uv) ||
-           static_cast<double>(p_camera.z()) > previous.max_depth_m;
+           static_cast<double>(p_camera.z() + radius) > previous.max_depth_m;
 }
 
 /// DBSCAN's clusters of at least min_points points, as the pipeline keeps them.
@@ -245,14 +245,14 @@ std::vector<ClusterVotes> PclVoteClusters(const ClassifierFrame& current,
         ClusterVotes& v = out[c];
         for (const int i : clusters[c].indices) {
             const Eigen::Vector3f& p = current.filtered[static_cast<size_t>(i)];
-            if (OutsidePreviousView(previous, T_camera_world, p)) {
+            const Eigen::Vector3f p_camera = T_camera_world * p;
+            const float r = std::max(radius, noise_m_per_m2 * p_camera.z() * p_camera.z());
+            if (OutsidePreviousView(previous, p_camera, r)) {
                 ++v.num_outside_fov;
                 continue;
             }
             // The nearest neighbour (exact: FLANN's eps is 0) decides, strictly as dynobs.
             tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), 1, nearest, sqr_distances);
-            const float z = (T_camera_world * p).z();
-            const float r = std::max(radius, noise_m_per_m2 * z * z);
             if (sqr_distances[0] < r * r)
                 ++v.num_static;
             else

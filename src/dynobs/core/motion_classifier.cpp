@@ -163,15 +163,17 @@ public:
     /// Vote of the world point p of a cluster of track track_id.
     PointVote Vote(const Eigen::Vector3f& p, int track_id) {
         const Eigen::Vector3f p_camera = T_camera_world_ * p;
+        const float radius =
+            std::max(radius_m_, noise_m_per_m2_ * p_camera.z() * p_camera.z());
+        // The search ball must lie within the depth the previous frame kept (l_d): a static
+        // point just inside l_d had its earlier measurement, as likely just beyond it, cropped.
         const auto uv = previous_.camera.Project(p_camera);
         if (!uv || !previous_.camera.Contains(*uv) ||
-            static_cast<double>(p_camera.z()) > previous_.max_depth_m)
+            static_cast<double>(p_camera.z() + radius) > previous_.max_depth_m)
             return PointVote::kOutsideFov;
         if (occlusion_ && occlusion_->Occluded(*uv, p_camera.z(), track_id))
             return PointVote::kOccluded;
-        // Static iff some point of h^d_{t-delta} is strictly closer than l_NN * dt: d/dt < l_NN.
-        const float radius =
-            std::max(radius_m_, noise_m_per_m2_ * p_camera.z() * p_camera.z());
+        // Static iff some point of h^d_{t-delta} is strictly closer than the radius: d/dt < l_NN.
         const float r2 = radius * radius;
         const bool has_near = !dense_grid_.VisitWithin(p, radius, [&](int i) {
             return !((previous_.dense[static_cast<size_t>(i)] - p).squaredNorm() < r2);

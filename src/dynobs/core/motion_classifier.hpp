@@ -1,8 +1,9 @@
 #pragma once
 /// Static / dynamic classification by per-point voting (paper Section III-D): each point of a
 /// cluster in the filtered cloud h^s_t votes dynamic when its nearest neighbour in the dense cloud
-/// h^d_{t-delta} is at least l_NN * delta away. Points outside the previous field of view, and
-/// points previously occluded by a cluster of another track, do not vote.
+/// h^d_{t-delta} is at least l_NN * delta away. Points outside the previous field of view (or
+/// whose search ball reaches beyond the previous l_d), and points previously occluded by a
+/// cluster of another track, do not vote.
 #include <deque>
 #include <map>
 #include <string>
@@ -56,7 +57,8 @@ struct ClassifierFrame {
 struct ClusterVotes {
     int num_static{0};
     int num_dynamic{0};
-    int num_outside_fov{0};  ///< excluded: outside the previous field of view (or beyond l_d)
+    int num_outside_fov{0};  ///< excluded: outside the previous field of view, or within the
+                             ///< voting radius of its l_d (or beyond it)
     int num_occluded{0};     ///< excluded: previously occluded by another track
     /// kStatic or kDynamic by l_dyn^abs / l_dyn^rel, kUncertain with fewer than min_votes.
     ObjectClass frame_class{ObjectClass::kUncertain};

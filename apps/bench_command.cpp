@@ -8,7 +8,6 @@
 #include <fstream>
 #include <optional>
 #include <opencv2/imgcodecs.hpp>
-#include <sstream>
 #include <thread>
 
 #include "args.hpp"
@@ -22,6 +21,7 @@
 #include "dynobs/io/sim_writer.hpp"
 #include "dynobs/io/suite_report.hpp"
 #include "dynobs/io/track_plot.hpp"
+#include "dynobs/io/writers.hpp"
 #include "run_dataset.hpp"
 
 namespace dynobs::cli {
@@ -29,33 +29,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadText(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path.string() + ": cannot be read");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-void WriteText(const fs::path& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw InputError(path.string() + ": cannot be written");
-}
-
 /// Renders `scenario` into `dataset` unless a rendering of the same YAML text is there: the
 /// YAML is kept as dataset/scenario.yaml to tell.
 void EnsureRendered(const fs::path& scenario, const fs::path& dataset) {
-    const std::string yaml = ReadText(scenario);
+    const std::string yaml = ReadFile(scenario.string());
     const fs::path stamp = dataset / "scenario.yaml";
     if (fs::is_regular_file(stamp) && fs::is_regular_file(dataset / "gt" / "objects.csv") &&
-        ReadText(stamp) == yaml)
+        ReadFile(stamp.string()) == yaml)
         return;
     fs::remove_all(dataset);
     const Scenario s = ParseScenario(yaml, scenario.string());
     const sim::Simulator sim(s.scene, s.seed, s.render);
     const double hz = WriteSimulation(sim, dataset.string(), s.writer, [](int, int) {});
-    WriteText(stamp, yaml);
+    WriteFile(stamp.string(), yaml);
     std::fprintf(stderr, "bench: rendered %s, %d frames at %.1f frames/s\n", s.name.c_str(),
                  sim.num_frames(), hz);
 }
@@ -191,9 +177,9 @@ int BenchCommand(int argc, char** argv) {
         }
     }
     const SuiteReportHeader header{CommandLine(argc, argv), Machine(), Today()};
-    WriteText(out / "RESULTS.md", SuiteResultsMarkdown(report, header));
+    WriteFile((out / "RESULTS.md").string(), SuiteResultsMarkdown(report, header));
     const std::string json = SuiteResultsJson(report);
-    WriteText(out / "results.json", json);
+    WriteFile((out / "results.json").string(), json);
     if (args.Has("json")) {
         std::fputs(json.c_str(), stdout);
     } else {

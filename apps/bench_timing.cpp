@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 
 #include "core_comparison.hpp"
@@ -12,6 +11,8 @@
 #include "dynobs/io/detector_factory.hpp"
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/number_text.hpp"
+#include "dynobs/io/suite_report.hpp"
+#include "dynobs/io/writers.hpp"
 #include "dynobs/pipeline/pipelined_runner.hpp"
 #include "dynobs/pipeline/timing.hpp"
 
@@ -57,15 +58,6 @@ Timed TimeJob(const TimingJob& job, int max_frames, CoreComparison& cores) {
     return t;
 }
 
-std::string TimingJson(const PaperTiming& t) {
-    return "{\"point_cloud_generation\": " + JsonNumber(t.point_cloud_generation) +
-           ", \"people_detector\": " + JsonNumber(t.people_detector) +
-           ", \"filtering\": " + JsonNumber(t.filtering) +
-           ", \"classification\": " + JsonNumber(t.classification) +
-           ", \"remaining\": " + JsonNumber(t.remaining) + ", \"core\": " + JsonNumber(t.core) +
-           ", \"total\": " + JsonNumber(t.total) + "}";
-}
-
 }  // namespace
 
 int BenchTiming(const std::vector<TimingJob>& jobs, int max_frames, const std::string& out_dir,
@@ -81,7 +73,7 @@ int BenchTiming(const std::vector<TimingJob>& jobs, int max_frames, const std::s
                      job.name + "\", \"num_frames\": " + std::to_string(t.frames.size()) +
                      ", \"throughput_hz\": " + JsonNumber(hz) +
                      ", \"latency_ms\": " + JsonNumber(Median(t.latencies_ms)) +
-                     ", \"timing_ms\": " + TimingJson(SummarizePaperTiming(t.frames)) + "}";
+                     ", \"timing_ms\": " + PaperTimingJson(SummarizePaperTiming(t.frames)) + "}";
         all.frames.insert(all.frames.end(), t.frames.begin(), t.frames.end());
         all.latencies_ms.insert(all.latencies_ms.end(), t.latencies_ms.begin(),
                                 t.latencies_ms.end());
@@ -101,7 +93,7 @@ int BenchTiming(const std::vector<TimingJob>& jobs, int max_frames, const std::s
         "{\"num_frames\": " + std::to_string(all.frames.size()) +
         ", \"detector\": " + (config.detect_people ? "true" : "false") +
         ", \"num_threads\": " + std::to_string(config.num_threads) +
-        ",\n\"timing_ms\": " + TimingJson(timing) + ",\n\"throughput_hz\": " +
+        ",\n\"timing_ms\": " + PaperTimingJson(timing) + ",\n\"throughput_hz\": " +
         JsonNumber(throughput) + ", \"latency_ms\": " + JsonNumber(latency) +
         ",\n\"pcl_core_ms\": " + JsonNumber(pcl_ms) + ", \"dynobs_core_ms\": " +
         JsonNumber(dynobs_ms) + ", \"pcl_ratio\": " + JsonNumber(ratio) +
@@ -109,22 +101,14 @@ int BenchTiming(const std::vector<TimingJob>& jobs, int max_frames, const std::s
         ", \"pcl_identical_frames\": " + std::to_string(cores.num_identical) +
         ",\n\"scenarios\": [" + scenarios + "]}\n";
     const std::string path = (std::filesystem::path(out_dir) / "timing.json").string();
-    std::ofstream(path) << text;
+    WriteFile(path, text);
     if (json) {
         std::fputs(text.c_str(), stdout);
         return 0;
     }
     std::printf("%zu frames of %zu scenarios, detector %s, %d threads\n", all.frames.size(),
                 jobs.size(), config.detect_people ? "on" : "off", config.num_threads);
-    const std::pair<const char*, double> rows[] = {
-        {"Point Cloud Generation", timing.point_cloud_generation},
-        {"2D People Detector", timing.people_detector},
-        {"Point Cloud Filtering", timing.filtering},
-        {"Classification as Dynamic or Static", timing.classification},
-        {"Remaining modules", timing.remaining},
-        {"core (filtering .. cost grid)", timing.core},
-        {"all modules", timing.total}};
-    for (const auto& [label, ms] : rows) std::printf("%-38s %8.2f ms\n", label, ms);
+    std::fputs(PaperTimingTable(timing).c_str(), stdout);
     std::printf("throughput %.1f frames/s, median latency %.1f ms -> %s\n", throughput, latency,
                 path.c_str());
     if (ratio)

@@ -55,37 +55,12 @@ std::string MarkdownRow(const Row& r) {
            Fixed(r.velocity_rmse) + " | " + Format("%.1f", r.hz) + " |\n";
 }
 
-std::string ScenarioTable(const SuiteVariant& v) {
+std::string ScenarioTable(const SuiteVariant& v, const SuiteTotal& total) {
     std::string out =
         "| scenario | GT positions | MOTA | MOTP [m] | FN rate | FP rate | mismatch rate | "
         "static precision | velocity RMSE [m/s] | Hz |\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (const ScenarioResult& s : v.scenarios) out += MarkdownRow(RowOf(s));
-    return out + MarkdownRow(RowOf(SuiteTotalOf(v.scenarios)));
-}
-
-std::string TimingTable(const PaperTiming& t) {
-    const std::pair<const char*, double> rows[] = {
-        {"Point Cloud Generation", t.point_cloud_generation},
-        {"2D People Detector", t.people_detector},
-        {"Point Cloud Filtering", t.filtering},
-        {"Classification as Dynamic or Static", t.classification},
-        {"Remaining modules (clustering and 3-D tracking, Kalman filters, cost grid)", t.remaining}};
-    const std::pair<const char*, double> paper[] = {
-        {"55.2", 46.4}, {"42.4", 35.6}, {"9.9", 8.3}, {"8.2", 6.9}, {"3.3", 2.8}};
-    double sum = 0.0;
-    for (const auto& r : rows) sum += r.second;
-    std::string out =
-        "| Module | Timing [ms] | Portion [%] | paper Table I [ms] | paper portion [%] |\n"
-        "|---|---|---|---|---|\n";
-    for (size_t i = 0; i < std::size(rows); ++i)
-        out += std::string("| ") + rows[i].first + " | " + Format("%.2f", rows[i].second) + " | " +
-               Format("%.1f", sum > 0.0 ? 100.0 * rows[i].second / sum : 0.0) + " | " +
-               paper[i].first + " | " + Format("%.1f", paper[i].second) + " |\n";
-    out += "| core (filtering + classification + remaining), median of per-frame sums | " +
-           Format("%.2f", t.core) + " | | 21 | |\n";
-    out += "| all modules, median of per-frame sums | " + Format("%.2f", t.total) +
-           " | | 119.0 | |\n";
-    return out;
+    return out + MarkdownRow(RowOf(total));
 }
 
 std::string TotalJson(const SuiteTotal& t) {
@@ -104,14 +79,7 @@ std::string TotalJson(const SuiteTotal& t) {
            ", \"velocity_rmse\": " + JsonNumber(t.velocity_rmse_mps) +
            ", \"hz\": " + JsonNumber(t.mean_hz) +
            ", \"median_latency_ms\": " + JsonNumber(t.median_latency_ms) +
-           ", \"timing_ms\": {\"point_cloud_generation\": " +
-           JsonNumber(t.timing.point_cloud_generation) +
-           ", \"people_detector\": " + JsonNumber(t.timing.people_detector) +
-           ", \"filtering\": " + JsonNumber(t.timing.filtering) +
-           ", \"classification\": " + JsonNumber(t.timing.classification) +
-           ", \"remaining\": " + JsonNumber(t.timing.remaining) +
-           ", \"core\": " + JsonNumber(t.timing.core) +
-           ", \"total\": " + JsonNumber(t.timing.total) + "}}";
+           ", \"timing_ms\": " + PaperTimingJson(t.timing) + "}";
 }
 
 std::string ScenarioJson(const ScenarioResult& s) {
@@ -141,6 +109,40 @@ std::string VariantJson(const SuiteVariant& v) {
 }
 
 }  // namespace
+
+std::string PaperTimingJson(const PaperTiming& t) {
+    return "{\"point_cloud_generation\": " + JsonNumber(t.point_cloud_generation) +
+           ", \"people_detector\": " + JsonNumber(t.people_detector) +
+           ", \"filtering\": " + JsonNumber(t.filtering) +
+           ", \"classification\": " + JsonNumber(t.classification) +
+           ", \"remaining\": " + JsonNumber(t.remaining) + ", \"core\": " + JsonNumber(t.core) +
+           ", \"total\": " + JsonNumber(t.total) + "}";
+}
+
+std::string PaperTimingTable(const PaperTiming& t) {
+    const std::pair<const char*, double> rows[] = {
+        {"Point Cloud Generation", t.point_cloud_generation},
+        {"2D People Detector", t.people_detector},
+        {"Point Cloud Filtering", t.filtering},
+        {"Classification as Dynamic or Static", t.classification},
+        {"Remaining modules (clustering and 3-D tracking, Kalman filters, cost grid)", t.remaining}};
+    const std::pair<const char*, double> paper[] = {
+        {"55.2", 46.4}, {"42.4", 35.6}, {"9.9", 8.3}, {"8.2", 6.9}, {"3.3", 2.8}};
+    double sum = 0.0;
+    for (const auto& r : rows) sum += r.second;
+    std::string out =
+        "| Module | Timing [ms] | Portion [%] | paper Table I [ms] | paper portion [%] |\n"
+        "|---|---|---|---|---|\n";
+    for (size_t i = 0; i < std::size(rows); ++i)
+        out += std::string("| ") + rows[i].first + " | " + Format("%.2f", rows[i].second) + " | " +
+               Format("%.1f", sum > 0.0 ? 100.0 * rows[i].second / sum : 0.0) + " | " +
+               paper[i].first + " | " + Format("%.1f", paper[i].second) + " |\n";
+    out += "| core (filtering + classification + remaining), median of per-frame sums | " +
+           Format("%.2f", t.core) + " | | 21 | |\n";
+    out += "| all modules, median of per-frame sums | " + Format("%.2f", t.total) +
+           " | | 119.0 | |\n";
+    return out;
+}
 
 SuiteTotal SuiteTotalOf(const std::vector<ScenarioResult>& scenarios) {
     SuiteTotal t;
@@ -201,9 +203,11 @@ std::string SuiteResultsMarkdown(const std::vector<SuiteVariant>& variants,
                       "velocity matches) of the suite, not as a mean of rates. Hz is each "
                       "scenario's pipelined throughput with its outputs written; the total's is "
                       "their mean.\n";
+    std::vector<SuiteTotal> totals;
     for (const SuiteVariant& v : variants) {
-        out += "\n## " + v.label + "\n\n" + ScenarioTable(v);
-        out += "\n" + SuiteTotalLine(SuiteTotalOf(v.scenarios)) + ".\n";
+        totals.push_back(SuiteTotalOf(v.scenarios));
+        out += "\n## " + v.label + "\n\n" + ScenarioTable(v, totals.back());
+        out += "\n" + SuiteTotalLine(totals.back()) + ".\n";
     }
     if (variants.size() >= 2) {
         out += "\n## Side by side\n\n| scenario |";
@@ -230,7 +234,7 @@ std::string SuiteResultsMarkdown(const std::vector<SuiteVariant>& variants,
         out += "\n## Per-module timing (" + variants[0].label +
                "), in the layout of the paper's Table I\n\nMedians over every frame of the "
                "suite, pipelined on this machine; the paper's columns are its own CPU and data.\n\n" +
-               TimingTable(SuiteTotalOf(variants[0].scenarios).timing);
+               PaperTimingTable(totals[0].timing);
         out += "\n## Ground truth against estimated tracks (" + variants[0].label +
                "), as the paper's Fig. 7\n\n";
         for (const ScenarioResult& s : variants[0].scenarios)

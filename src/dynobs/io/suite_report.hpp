@@ -61,6 +61,13 @@ std::string SuiteResultsMarkdown(const std::vector<SuiteVariant>& variants,
 /// variant as {"label", "scenarios", "total"} under "variants" (the first included).
 std::string SuiteResultsJson(const std::vector<SuiteVariant>& variants);
 
+/// {"point_cloud_generation", "people_detector", "filtering", "classification", "remaining",
+/// "core", "total"} [ms], the `timing_ms` of results.json and of `dynobs bench --timing`.
+std::string PaperTimingJson(const PaperTiming& timing);
+
+/// The timing as a Markdown table in the rows of the paper's Table I, beside the paper's values.
+std::string PaperTimingTable(const PaperTiming& timing);
+
 /// The README's one-line summary of a total ("MOTA 93.1 %, MOTP 0.052 m, ...").
 std::string SuiteTotalLine(const SuiteTotal& total);
 

@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "dynobs/io/birds_eye.hpp"
 #include "dynobs/io/drawing.hpp"
 
 namespace dynobs {
@@ -14,33 +15,28 @@ namespace {
 /// The map's points drawn: obstacles, not the floor or the ceiling (world z up) [m].
 constexpr float kMapMinHeightM = 0.2f, kMapMaxHeightM = 2.0f;
 
-/// World x-y to pixels: x to the right, y up, a margin around the fitted box.
-struct Frame2D {
-    Eigen::Vector2d centre{Eigen::Vector2d::Zero()};
-    double px_per_m{1.0};
-    int size_px{640};
-    cv::Point operator()(double x, double y) const {
-        return {cvRound(size_px / 2.0 + (x - centre.x()) * px_per_m),
-                cvRound(size_px / 2.0 - (y - centre.y()) * px_per_m)};
-    }
-};
-
-Frame2D Fit(const TrackPlotInput& in, int size_px) {
+/// The view that fits the trajectories and the camera path, with a one-metre margin (world x to
+/// the right, y up, as the bird's-eye view).
+BirdsEyeView Fit(const TrackPlotInput& in, int size_px) {
     Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e30), hi = -lo;
-    const auto grow = [&](double x, double y) {
-        lo = lo.cwiseMin(Eigen::Vector2d(x, y));
-        hi = hi.cwiseMax(Eigen::Vector2d(x, y));
+    const auto grow = [&](const Eigen::Vector2d& p) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
     };
-    for (const MotPoint& p : in.ground_truth) grow(p.x, p.y);
-    for (const MotPoint& p : in.tracks) grow(p.x, p.y);
-    for (const Eigen::Vector2d& c : in.camera) grow(c.x(), c.y());
+    for (const MotPoint& p : in.ground_truth) grow({p.x, p.y});
+    for (const MotPoint& p : in.tracks) grow({p.x, p.y});
+    for (const Eigen::Vector2d& c : in.camera) grow(c);
     if (lo.x() > hi.x()) lo = hi = Eigen::Vector2d::Zero();
-    Frame2D f;
-    f.size_px = size_px;
-    f.centre = (lo + hi) / 2.0;
+    BirdsEyeView view;
+    view.size_px = size_px;
+    view.center_m = (lo + hi) / 2.0;
     const double extent_m = std::max({hi.x() - lo.x(), hi.y() - lo.y(), 2.0}) + 1.0;
-    f.px_per_m = size_px / extent_m;
-    return f;
+    view.px_per_m = size_px / extent_m;
+    return view;
+}
+
+cv::Point At(const BirdsEyeView& view, double x, double y) {
+    return draw::ToCv(view.ToPixel({x, y}));
 }
 
 /// A distinct, saturated colour per track id.
@@ -52,16 +48,16 @@ cv::Scalar TrackColour(int id) {
 }
 
 /// Points grouped by id in frame order, drawn as polylines broken where frames are missing.
-void DrawPaths(cv::Mat& img, const Frame2D& f, std::vector<MotPoint> points, bool ground_truth) {
+void DrawPaths(cv::Mat& img, const BirdsEyeView& view, std::vector<MotPoint> points, bool ground_truth) {
     std::stable_sort(points.begin(), points.end(), [](const MotPoint& a, const MotPoint& b) {
         return a.id != b.id ? a.id < b.id : a.frame < b.frame;
     });
     for (size_t i = 0; i < points.size(); ++i) {
         const MotPoint& p = points[i];
         const cv::Scalar colour = ground_truth ? cv::Scalar(40, 40, 40) : TrackColour(p.id);
-        const cv::Point at = f(p.x, p.y);
+        const cv::Point at = At(view, p.x, p.y);
         if (i > 0 && points[i - 1].id == p.id && p.frame - points[i - 1].frame <= 3)
-            cv::line(img, f(points[i - 1].x, points[i - 1].y), at, colour, ground_truth ? 1 : 2,
+            cv::line(img, At(view, points[i - 1].x, points[i - 1].y), at, colour, ground_truth ? 1 : 2,
                      cv::LINE_AA);
         else if (!ground_truth)
             draw::Label(img, std::to_string(p.id), at, 0.35, colour, draw::kBlack);
@@ -73,26 +69,26 @@ void DrawPaths(cv::Mat& img, const Frame2D& f, std::vector<MotPoint> points, boo
 
 cv::Mat PlotTracksTopDown(const TrackPlotInput& in, int size_px) {
     cv::Mat img(size_px, size_px, CV_8UC3, cv::Scalar::all(255));
-    const Frame2D f = Fit(in, size_px);
+    const BirdsEyeView view = Fit(in, size_px);
     // One-metre grid.
-    const double half_m = size_px / (2.0 * f.px_per_m);
-    for (double x = std::floor(f.centre.x() - half_m); x <= f.centre.x() + half_m; x += 1.0)
-        cv::line(img, f(x, f.centre.y() - half_m), f(x, f.centre.y() + half_m),
+    const double half_m = size_px / (2.0 * view.px_per_m);
+    for (double x = std::floor(view.center_m.x() - half_m); x <= view.center_m.x() + half_m; x += 1.0)
+        cv::line(img, At(view, x, view.center_m.y() - half_m), At(view, x, view.center_m.y() + half_m),
                  cv::Scalar::all(230));
-    for (double y = std::floor(f.centre.y() - half_m); y <= f.centre.y() + half_m; y += 1.0)
-        cv::line(img, f(f.centre.x() - half_m, y), f(f.centre.x() + half_m, y),
+    for (double y = std::floor(view.center_m.y() - half_m); y <= view.center_m.y() + half_m; y += 1.0)
+        cv::line(img, At(view, view.center_m.x() - half_m, y), At(view, view.center_m.x() + half_m, y),
                  cv::Scalar::all(230));
     const cv::Rect inside(0, 0, size_px, size_px);
     for (const Eigen::Vector3f& p : in.static_map) {
         if (p.z() < kMapMinHeightM || p.z() > kMapMaxHeightM) continue;
-        const cv::Point at = f(p.x(), p.y());
+        const cv::Point at = At(view, p.x(), p.y());
         if (inside.contains(at)) img.at<cv::Vec3b>(at) = cv::Vec3b(170, 170, 170);
     }
     for (size_t i = 1; i < in.camera.size(); ++i)
-        cv::line(img, f(in.camera[i - 1].x(), in.camera[i - 1].y()),
-                 f(in.camera[i].x(), in.camera[i].y()), cv::Scalar(200, 120, 0), 2, cv::LINE_AA);
-    DrawPaths(img, f, in.tracks, false);
-    DrawPaths(img, f, in.ground_truth, true);
+        cv::line(img, At(view, in.camera[i - 1].x(), in.camera[i - 1].y()),
+                 At(view, in.camera[i].x(), in.camera[i].y()), cv::Scalar(200, 120, 0), 2, cv::LINE_AA);
+    DrawPaths(img, view, in.tracks, false);
+    DrawPaths(img, view, in.ground_truth, true);
     draw::Text(img, in.title, {8, 20}, 0.55, draw::kBlack);
     draw::Text(img, "black: ground truth   colour: estimated tracks   blue: camera   1 m grid",
                {8, size_px - 10}, 0.4, draw::kBlack);

@@ -23,23 +23,6 @@ std::string CannotWrite(const std::string& path) {
     return "cannot write '" + path + "': " + std::strerror(errno);
 }
 
-void WriteFile(const std::string& path, const std::string& bytes) {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(CannotWrite(path));
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) throw InputError(CannotWrite(path));
-}
-
-std::string ReadFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError("cannot open '" + path + "': " + std::strerror(errno));
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    if (in.bad()) throw InputError("cannot read '" + path + "'");
-    return bytes.str();
-}
-
 /// Appends the bytes of an unsigned integer, least significant first, whatever the host order.
 template <typename U>
 void AppendLittleEndian(std::string& bytes, U value) {
@@ -97,6 +80,23 @@ std::uint8_t CostToPixel(std::uint8_t cost) {
 }
 
 }  // namespace
+
+void WriteFile(const std::string& path, const std::string& bytes) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(CannotWrite(path));
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) throw InputError(CannotWrite(path));
+}
+
+std::string ReadFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError("cannot open '" + path + "': " + std::strerror(errno));
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    if (in.bad()) throw InputError("cannot read '" + path + "'");
+    return bytes.str();
+}
 
 std::array<std::uint8_t, 3> ClassColour(ObjectClass c) {
     switch (c) {

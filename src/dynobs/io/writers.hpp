@@ -16,6 +16,11 @@ namespace dynobs {
 /// Colour of a point of an object of class c (the paper's figures: static red, dynamic yellow,
 /// people blue; uncertain light grey). One palette for the PLY writer and the visualisation.
 std::array<std::uint8_t, 3> ClassColour(ObjectClass c);
+
+/// Writes `bytes` to `path` (replacing it); InputError naming the file when it cannot.
+void WriteFile(const std::string& path, const std::string& bytes);
+/// The whole content of `path`; InputError naming the file when it cannot be read.
+std::string ReadFile(const std::string& path);
 /// Colour of a filtered point that belongs to no object.
 inline constexpr std::array<std::uint8_t, 3> kNoObjectColour{90, 90, 90};
 

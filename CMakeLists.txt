@@ -23,6 +23,7 @@ add_library(dynobs_core STATIC
   src/dynobs/core/types.cpp
   src/dynobs/core/point_grid.cpp
   src/dynobs/core/stereo.cpp
+  src/dynobs/core/wls_filter.cpp
   src/dynobs/core/point_cloud.cpp
   src/dynobs/core/filters.cpp
   src/dynobs/core/dbscan.cpp

@@ -5,6 +5,7 @@ find_package(benchmark REQUIRED)
 add_executable(dynobs_bench
   bench_fixture.cpp
   bench_modules.cpp
+  bench_stereo.cpp
   bench_pipeline.cpp)
 target_link_libraries(dynobs_bench PRIVATE dynobs_io benchmark::benchmark)
 dynobs_target_options(dynobs_bench)

@@ -10,6 +10,9 @@
 #include "dynobs/pipeline/pipeline.hpp"
 #include "dynobs/sim/scene.hpp"
 
+/// Registers a benchmark reporting wall-clock milliseconds (the pipeline's threads count too).
+#define DYNOBS_BENCH(name) BENCHMARK(name)->Unit(benchmark::kMillisecond)->UseRealTime()
+
 namespace dynobs::bench {
 
 /// One pre-rendered frame (no ground truth) and, when requested, its SGBM + WLS disparity.

@@ -125,7 +125,6 @@ void BM_CostGridUpdate(benchmark::State& state) {
     Size(state, "dynamic", in.dynamic.size());
 }
 
-#define DYNOBS_BENCH(name) BENCHMARK(name)->Unit(benchmark::kMillisecond)->UseRealTime()
 DYNOBS_BENCH(BM_Sgbm3WayWls);
 DYNOBS_BENCH(BM_SgbmDefaultModeWls);
 DYNOBS_BENCH(BM_SgbmNoWls);

@@ -181,7 +181,6 @@ void RunSequence(benchmark::State& s) {
 void BM_Core_Sequence_dynobs(benchmark::State& s) { RunSequence<false>(s); }
 void BM_Core_Sequence_pcl(benchmark::State& s) { RunSequence<true>(s); }
 
-#define DYNOBS_BENCH(name) BENCHMARK(name)->Unit(benchmark::kMillisecond)->UseRealTime()
 DYNOBS_BENCH(BM_Core_CropDepth_dynobs);
 DYNOBS_BENCH(BM_Core_CropDepth_pcl);
 DYNOBS_BENCH(BM_Core_CropHeight_dynobs);

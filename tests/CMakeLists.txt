@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # One test binary per module, test_<module>.cpp mirroring src/dynobs/.
 set(DYNOBS_TESTS
-  test_types test_point_grid test_stereo test_point_cloud test_filters test_dbscan test_box_association
+  test_types test_point_grid test_stereo test_wls_filter test_point_cloud test_filters test_dbscan test_box_association
   test_tracker test_kalman test_motion test_motion_classifier test_cost_grid test_timing
   test_pipeline test_sim test_calibration test_poses test_dataset test_config_yaml test_writers test_visualization
   test_cli test_end_to_end test_clear_mot test_mot_csv test_pipelined_runner

@@ -7,11 +7,15 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc/disparity_filter.hpp>
 
+#include "dynobs/core/wls_filter.hpp"
+
 namespace dynobs {
 namespace {
 
 /// Left-right consistency tolerance of SGBM [px]; 1 is OpenCV's effective minimum.
 constexpr int kDisp12MaxDiff = 1;
+/// A left-right tolerance that disables OpenCV's check (the value its WLS filter sets).
+constexpr int kNoLeftRightCheck = 1000000;
 /// Truncation of the Sobel-like prefilter, as in OpenCV's stereo_match and WLS samples.
 constexpr int kPreFilterCap = 63;
 /// SGBM and WLS return fixed-point disparities with 4 fractional bits.
@@ -52,20 +56,20 @@ DisparityImage InvalidDisparity(cv::Size size) {
     return out;
 }
 
-/// Fixed-point CV_16S disparity -> DisparityImage [px]. Pixels left of `first_valid_u` (where
-/// the search range leaves the right image), non-positive ones and, when `confidence` is given,
-/// those below `min_confidence` are written as 0 (invalid).
-DisparityImage ToDisparityImage(const cv::Mat& disp16, int first_valid_u, const cv::Mat& confidence,
+/// CV_32F disparity [px] -> DisparityImage. Pixels left of `first_valid_u` (where the search
+/// range leaves the right image), non-positive ones and, when `confidence` is given, those below
+/// `min_confidence` are written as 0 (invalid).
+DisparityImage ToDisparityImage(const cv::Mat& disp, int first_valid_u, const cv::Mat& confidence,
                                 double min_confidence) {
-    DisparityImage out = InvalidDisparity(disp16.size());
+    DisparityImage out = InvalidDisparity(disp.size());
     const auto min_conf = static_cast<float>(min_confidence);
-    for (int v = 0; v < disp16.rows; ++v) {
-        const auto* d = disp16.ptr<std::int16_t>(v);
+    for (int v = 0; v < disp.rows; ++v) {
+        const float* d = disp.ptr<float>(v);
         const float* c = confidence.empty() ? nullptr : confidence.ptr<float>(v);
         float* o = out.values.data() + static_cast<size_t>(v) * static_cast<size_t>(out.width);
-        for (int u = first_valid_u; u < disp16.cols; ++u) {
-            if (d[u] <= 0 || (c != nullptr && c[u] < min_conf)) continue;
-            o[u] = static_cast<float>(d[u]) * kDispScale;
+        for (int u = first_valid_u; u < disp.cols; ++u) {
+            if (!(d[u] > 0.f) || (c != nullptr && c[u] < min_conf)) continue;
+            o[u] = d[u];
         }
     }
     return out;
@@ -103,9 +107,10 @@ std::string Validate(const StereoConfig& c) {
 struct SgbmDisparity::Impl {
     StereoConfig config;
     cv::Ptr<cv::StereoSGBM> left_matcher;
-    cv::Ptr<cv::StereoMatcher> right_matcher;       ///< only with wls_filter
-    cv::Ptr<cv::ximgproc::DisparityWLSFilter> wls;  ///< only with wls_filter
-    cv::Mat left_disp, right_disp, filtered_disp;   ///< reused CV_16S buffers
+    cv::Ptr<cv::StereoMatcher> right_matcher;  ///< only with wls_filter
+    std::unique_ptr<WlsDisparityFilter> wls;   ///< only with wls_filter
+    cv::Mat left_disp, right_disp;             ///< reused CV_16S buffers
+    cv::Mat disparity, confidence;             ///< reused CV_32F buffers
 };
 
 SgbmDisparity::SgbmDisparity(const StereoConfig& config) : impl_(std::make_unique<Impl>()) {
@@ -121,10 +126,15 @@ SgbmDisparity::SgbmDisparity(const StereoConfig& config) : impl_(std::make_uniqu
         config.speckle_range,
         config.three_way ? cv::StereoSGBM::MODE_SGBM_3WAY : cv::StereoSGBM::MODE_SGBM);
     if (config.wls_filter) {
+        // The WLS filter wants every raw match, its confidence does the left-right check: as in
+        // OpenCV's createDisparityWLSFilter, the left matcher's own check, uniqueness test and
+        // speckle filter are off (so uniqueness_ratio and speckle_* act only without WLS).
+        impl_->left_matcher->setDisp12MaxDiff(kNoLeftRightCheck);
+        impl_->left_matcher->setUniquenessRatio(0);
+        impl_->left_matcher->setSpeckleWindowSize(0);
         impl_->right_matcher = cv::ximgproc::createRightMatcher(impl_->left_matcher);
-        impl_->wls = cv::ximgproc::createDisparityWLSFilter(impl_->left_matcher);
-        impl_->wls->setLambda(config.wls_lambda);
-        impl_->wls->setSigmaColor(config.wls_sigma);
+        impl_->wls = std::make_unique<WlsDisparityFilter>(config.wls_lambda, config.wls_sigma,
+                                                          config.block_size);
     }
 }
 
@@ -151,15 +161,17 @@ DisparityImage SgbmDisparity::Compute(const cv::Mat& left, const cv::Mat& right)
     const cv::Mat right_small = PadLeft(Shrink(ToGrey(right), factor), pad);
     const cv::Rect image(pad, 0, small_size.width, small_size.height);
     m.left_matcher->compute(left_small, right_small, m.left_disp);
-    if (!m.config.wls_filter)
-        return ToDisparityImage(m.left_disp(image), first_valid_u - pad, cv::Mat(), 0.0);
-
+    if (!m.config.wls_filter) {
+        m.left_disp.convertTo(m.disparity, CV_32F, kDispScale);
+        return ToDisparityImage(m.disparity(image), first_valid_u - pad, cv::Mat(), 0.0);
+    }
     // WLS (Min 2014) guided by the left image, with left-right confidence from the right matcher.
     m.right_matcher->compute(right_small, left_small, m.right_disp);
-    m.wls->filter(m.left_disp, left_small, m.filtered_disp, m.right_disp);
+    m.wls->Filter(m.left_disp, m.right_disp, left_small, first_valid_u, &m.disparity,
+                  &m.confidence);
     const cv::Mat confidence =
-        m.config.min_wls_confidence > 0.0 ? m.wls->getConfidenceMap()(image) : cv::Mat();
-    return ToDisparityImage(m.filtered_disp(image), first_valid_u - pad, confidence,
+        m.config.min_wls_confidence > 0.0 ? m.confidence(image) : cv::Mat();
+    return ToDisparityImage(m.disparity(image), first_valid_u - pad, confidence,
                             m.config.min_wls_confidence);
 }
 

@@ -167,6 +167,17 @@ TEST(Filters, VoxelFilterMatchesReferenceWhenCloudSpansMoreCellsThanTheKeyPacks)
     ExpectSameClouds(VoxelFilter(points, 0.5), NaiveVoxelFilter(points, 0.5));
 }
 
+TEST(Filters, VoxelFilterMatchesReferenceWhenTheKeyNeedsSeveralRadixPasses) {
+    // The linear voxel index over the box spans 26 bits (3 passes of 11) and, for the two far
+    // corners, 60 bits (6 passes): the radix sort must keep the (z, y, x) order in every pass.
+    Cloud wide = RandomCloud(20000, -20.f, 20.f, 6);
+    for (auto& p : wide) p.z() *= 0.1f;
+    ExpectSameClouds(VoxelFilter(wide, 0.05), NaiveVoxelFilter(wide, 0.05));
+    Cloud corners = RandomCloud(3000, -0.5f, 0.5f, 7);
+    corners = test::Concat(corners, {{-5e4f, -5e4f, -5e4f}, {5e4f, 5e4f, 5e4f}});
+    ExpectSameClouds(VoxelFilter(corners, 0.05), NaiveVoxelFilter(corners, 0.05));
+}
+
 TEST(Filters, VoxelFilterHandlesEmptySingleAndNonFinitePoints) {
     EXPECT_TRUE(VoxelFilter({}, 0.05).empty());
     ExpectSameClouds(VoxelFilter({{1.f, -2.f, 3.f}}, 0.05), {{1.f, -2.f, 3.f}});

@@ -24,10 +24,7 @@ std::vector<int> Dbscan(const Cloud& points, const DbscanConfig& config) {
         },
         [&](int i, std::vector<int>& out) {
             out.clear();
-            grid.VisitWithin(points[static_cast<size_t>(i)], eps, [&](int j) {
-                out.push_back(j);
-                return true;
-            });
+            grid.CollectWithin(points[static_cast<size_t>(i)], eps, out);
         });
 }
 

@@ -44,10 +44,28 @@ bool VoxelLess(const VoxelEntry& a, const VoxelEntry& b) {
     return a.index < b.index;
 }
 
+/// Stable LSD radix sort of (key, index) pairs by key, kDigitBits a pass, over the bits that
+/// max_key needs: O(n) a pass where std::sort's comparisons were the filter's largest cost.
+void RadixSortByKey(std::vector<KeyedIndex>& keys, std::uint64_t max_key) {
+    constexpr int kDigitBits = 11;
+    constexpr std::uint64_t kDigitMask = (std::uint64_t{1} << kDigitBits) - 1;
+    std::vector<KeyedIndex> buffer(keys.size());
+    std::vector<std::uint32_t> start(size_t{1} << kDigitBits);
+    for (int shift = 0; shift < 64 && (max_key >> shift) != 0; shift += kDigitBits) {
+        std::fill(start.begin(), start.end(), 0u);
+        for (const auto& k : keys) ++start[(k.first >> shift) & kDigitMask];
+        std::uint32_t sum = 0;
+        for (auto& s : start) sum += std::exchange(s, sum);  // exclusive prefix sum
+        for (const auto& k : keys) buffer[start[(k.first >> shift) & kDigitMask]++] = k;
+        keys.swap(buffer);
+    }
+}
+
 /// Sorted (key, index) pairs. When every axis spans fewer than 2^21 cells (100 km at 5 cm)
-/// the cells relative to the minimum cell pack into one 64-bit key (z, y, x) that sorts fast;
-/// otherwise the cells are sorted directly and the key is the voxel's rank. Ties keep input
-/// order, so each centroid is summed in input order.
+/// the cell relative to the minimum cell has a 64-bit linear index (z slowest, x fastest) over
+/// the bounding box of the cells, which sorts by radix; otherwise the cells are sorted directly
+/// and the key is the voxel's rank. Ties keep input order, so each centroid is summed in input
+/// order.
 std::vector<KeyedIndex> SortedVoxelKeys(const std::vector<VoxelEntry>& entries) {
     std::vector<KeyedIndex> keys(entries.size());
     if (entries.empty()) return keys;
@@ -61,11 +79,12 @@ std::vector<KeyedIndex> SortedVoxelKeys(const std::vector<VoxelEntry>& entries) 
         hi.cast<std::int64_t>() - lo.cast<std::int64_t>();
     if (span.maxCoeff() < kAxisCells) {
         const auto u = [](int v) { return static_cast<std::uint64_t>(v); };
+        const std::uint64_t nx = u(span.x() + 1), ny = u(span.y() + 1);
         for (size_t i = 0; i < entries.size(); ++i) {
             const Eigen::Vector3i c = entries[i].cell - lo;
-            keys[i] = {(u(c.z()) << 42) | (u(c.y()) << 21) | u(c.x()), entries[i].index};
+            keys[i] = {(u(c.z()) * ny + u(c.y())) * nx + u(c.x()), entries[i].index};
         }
-        std::sort(keys.begin(), keys.end());
+        RadixSortByKey(keys, (u(span.z()) * ny + u(span.y())) * nx + u(span.x()));
         return keys;
     }
     std::vector<VoxelEntry> sorted = entries;

@@ -92,17 +92,19 @@ private:
         const int cx = Bucket(uv.x(), cols_), cy = Bucket(uv.y(), rows_);
         float best_d2 = radius_px_ * radius_px_;
         int best = -1;
-        for (int y = std::max(0, cy - 1); y <= std::min(rows_ - 1, cy + 1); ++y)
-            for (int x = std::max(0, cx - 1); x <= std::min(cols_ - 1, cx + 1); ++x) {
-                const auto c = static_cast<size_t>(y * cols_ + x);
-                for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-                    const float d2 = (samples_[static_cast<size_t>(k)].uv - uv).squaredNorm();
-                    if (d2 <= best_d2) {
-                        best_d2 = d2;
-                        best = k;
-                    }
+        // The cells x - 1 .. x + 1 of a row are one run of samples_, in the same order as cell
+        // by cell (the order matters: the last of equally near samples wins).
+        const int x0 = std::max(0, cx - 1), x1 = std::min(cols_ - 1, cx + 1);
+        for (int y = std::max(0, cy - 1); y <= std::min(rows_ - 1, cy + 1); ++y) {
+            const int end = cell_start_[static_cast<size_t>(y * cols_ + x1 + 1)];
+            for (int k = cell_start_[static_cast<size_t>(y * cols_ + x0)]; k < end; ++k) {
+                const float d2 = (samples_[static_cast<size_t>(k)].uv - uv).squaredNorm();
+                if (d2 <= best_d2) {
+                    best_d2 = d2;
+                    best = k;
                 }
             }
+        }
         return best;
     }
 
@@ -174,10 +176,7 @@ public:
         if (occlusion_ && occlusion_->Occluded(*uv, p_camera.z(), track_id))
             return PointVote::kOccluded;
         // Static iff some point of h^d_{t-delta} is strictly closer than the radius: d/dt < l_NN.
-        const float r2 = radius * radius;
-        const bool has_near = !dense_grid_.VisitWithin(p, radius, [&](int i) {
-            return !((previous_.dense[static_cast<size_t>(i)] - p).squaredNorm() < r2);
-        });
+        const bool has_near = dense_grid_.AnyCloserThan(p, radius);
         return has_near ? PointVote::kStatic : PointVote::kDynamic;
     }
 

@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <vector>
 
-#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace dynobs {
@@ -29,6 +28,9 @@ constexpr float kMinSmoothedConfidence = 1e-6f;
 /// without (43.9 %), static precision 97.6 % (97.8 %); rounded, the suite's results are exactly
 /// those of OpenCV's filter.
 constexpr float kSubpixelSteps = 16.f;
+/// Columns swept together in a vertical pass (a multiple of the SIMD width): 240 rows of 4 images
+/// of a strip take 240 KB, so the backward sweep reads from cache what the forward one wrote.
+constexpr int kColumnStrip = 64;
 /// Rows swept together in a horizontal pass: independent recurrences, so they fill SIMD lanes.
 constexpr int kLanes = 8;
 
@@ -48,15 +50,6 @@ void DiscontinuityWeight(const cv::Mat& disp16, int radius, cv::Mat& weight, cv:
         for (int u = 0; u < weight.cols; ++u)
             out[u] = std::max(1.f - kDiscontinuityRollOff * (m2[u] - m[u] * m[u]), 0.f);
     }
-}
-
-/// [begin, end) of part k of n equal parts of [0, size), rounded to multiples of `align`.
-cv::Range Part(int k, int n, int size, int align) {
-    const auto at = [&](int i) {
-        return std::min(size, static_cast<int>(static_cast<std::int64_t>(size) * i / n) / align *
-                                  align);
-    };
-    return {at(k), k + 1 == n ? size : at(k + 1)};
 }
 
 /// Solves (1 + s_{j-1} + s_j) u_j - s_{j-1} u_{j-1} - s_j u_{j+1} = f_j (s_{-1} = s_{n-1} = 0)
@@ -99,17 +92,17 @@ void SolveRowsInterleaved(int n, const float* s, float* e, float* x, float* y) {
     }
 }
 
-/// One horizontal pass of the smoother over rows [rows.start, rows.end) of x and y, with
-/// coupling lambda * weights(v, u) between pixels u and u + 1 of row v.
-void SmoothRows(const cv::Mat& weights, float lambda, cv::Range rows, cv::Mat& x, cv::Mat& y) {
+/// One horizontal pass of the smoother over x and y, with coupling lambda * weights(v, u)
+/// between pixels u and u + 1 of row v.
+void SmoothRows(const cv::Mat& weights, float lambda, cv::Mat& x, cv::Mat& y) {
     const int n = weights.cols;
     std::vector<float> scratch(static_cast<size_t>(4 * n * kLanes));
     float* s = scratch.data();
     float* e = s + n * kLanes;
     float* xs = e + n * kLanes;
     float* ys = xs + n * kLanes;
-    for (int v0 = rows.start; v0 < rows.end; v0 += kLanes) {
-        const int lanes = std::min(kLanes, rows.end - v0);
+    for (int v0 = 0; v0 < weights.rows; v0 += kLanes) {
+        const int lanes = std::min(kLanes, weights.rows - v0);
         for (int k = 0; k < kLanes; ++k) {
             // Missing rows of the last block are zero systems (identity), never written back.
             const bool real = k < lanes;
@@ -253,18 +246,15 @@ void WlsDisparityFilter::Filter(const cv::Mat& left16, const cv::Mat& right16,
     elimination_.create(h, n, CV_32F);
 
     // Fast global smoother: alternating 1-D solves along rows and columns, lambda shrinking.
-    const int parts = std::max(1, std::min(cv::getNumThreads(), h));
+    // On one thread: split over two (cv::parallel_for_) it was no faster on the 2-core machine,
+    // whose other core runs the rest of the pipeline meanwhile.
     float lambda = lambda_;
     for (int it = 0; it < kIterations; ++it, lambda *= kLambdaAttenuation) {
-        cv::parallel_for_(cv::Range(0, parts), [&](const cv::Range& r) {
-            for (int k = r.start; k < r.end; ++k)
-                SmoothRows(horizontal_, lambda, Part(k, parts, h, kLanes), weighted_, weight_sum_);
-        });
-        cv::parallel_for_(cv::Range(0, parts), [&](const cv::Range& r) {
-            for (int k = r.start; k < r.end; ++k)
-                SmoothColumns(vertical_, lambda, Part(k, parts, n, 4), elimination_, weighted_,
-                              weight_sum_);
-        });
+        SmoothRows(horizontal_, lambda, weighted_, weight_sum_);
+        // Strips of columns narrow enough that a strip's sweep back finds its data in cache.
+        for (int u0 = 0; u0 < n; u0 += kColumnStrip)
+            SmoothColumns(vertical_, lambda, cv::Range(u0, std::min(n, u0 + kColumnStrip)),
+                          elimination_, weighted_, weight_sum_);
     }
 
     disparity->create(h, left16.cols, CV_32F);

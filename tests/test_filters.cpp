@@ -17,14 +17,6 @@ namespace {
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Cloud RandomCloud(int n, float lo, float hi, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> u(lo, hi);
-    Cloud points(static_cast<size_t>(n));
-    for (auto& p : points) p = {u(rng), u(rng), u(rng)};
-    return points;
-}
-
 /// Naive VoxelFilter: std::map keyed by (z, y, x), centroid summed in input order.
 Cloud NaiveVoxelFilter(const Cloud& points, double leaf_m) {
     const float inv = 1.f / static_cast<float>(leaf_m);
@@ -114,7 +106,7 @@ TEST(Filters, CropHeightExcludesLowerBoundAndIncludesUpperBound) {
 
 TEST(Filters, VoxelFilterMatchesNaiveMapReference) {
     for (unsigned seed = 1; seed <= 5; ++seed) {
-        const Cloud points = RandomCloud(5000, -1.f, 1.f, seed);
+        const Cloud points = test::RandomCloud(5000, -1.f, 1.f, seed);
         for (const double leaf : {0.05, 0.1, 0.37}) {
             SCOPED_TRACE(::testing::Message() << "seed " << seed << " leaf " << leaf);
             const Cloud fast = VoxelFilter(points, leaf);
@@ -153,14 +145,14 @@ TEST(Filters, VoxelFilterSplitsNegativeCoordinatesAndBoundaries) {
     EXPECT_EQ(out[0], Eigen::Vector3f(-0.01f, 0, 0));
     EXPECT_NEAR(out[1].x(), (0.01f + 0.2499f) / 2.f, 1e-7f);
     EXPECT_EQ(out[2], Eigen::Vector3f(0.25f, 0, 0));
-    ExpectSameClouds(VoxelFilter(RandomCloud(3000, -3.f, -1.f, 9), 0.2),
-                     NaiveVoxelFilter(RandomCloud(3000, -3.f, -1.f, 9), 0.2));
+    ExpectSameClouds(VoxelFilter(test::RandomCloud(3000, -3.f, -1.f, 9), 0.2),
+                     NaiveVoxelFilter(test::RandomCloud(3000, -3.f, -1.f, 9), 0.2));
 }
 
 TEST(Filters, VoxelFilterMatchesReferenceWhenCloudSpansMoreCellsThanTheKeyPacks) {
     // 2e5 m at 1 cm leaves spans 2e7 > 2^21 cells along x: the rank-key path must agree too.
-    Cloud points = RandomCloud(2000, -0.5f, 0.5f, 4);
-    for (const auto& p : RandomCloud(2000, -0.5f, 0.5f, 5))
+    Cloud points = test::RandomCloud(2000, -0.5f, 0.5f, 4);
+    for (const auto& p : test::RandomCloud(2000, -0.5f, 0.5f, 5))
         points.push_back(p + Eigen::Vector3f(1e5f, 0.f, 0.f));
     points = test::Concat(points, {{-1e5f, 0.2f, 0.1f}, {-1e5f, 0.2f, 0.1f}});
     ExpectSameClouds(VoxelFilter(points, 0.01), NaiveVoxelFilter(points, 0.01));
@@ -170,10 +162,10 @@ TEST(Filters, VoxelFilterMatchesReferenceWhenCloudSpansMoreCellsThanTheKeyPacks)
 TEST(Filters, VoxelFilterMatchesReferenceWhenTheKeyNeedsSeveralRadixPasses) {
     // The linear voxel index over the box spans 26 bits (3 passes of 11) and, for the two far
     // corners, 60 bits (6 passes): the radix sort must keep the (z, y, x) order in every pass.
-    Cloud wide = RandomCloud(20000, -20.f, 20.f, 6);
+    Cloud wide = test::RandomCloud(20000, -20.f, 20.f, 6);
     for (auto& p : wide) p.z() *= 0.1f;
     ExpectSameClouds(VoxelFilter(wide, 0.05), NaiveVoxelFilter(wide, 0.05));
-    Cloud corners = RandomCloud(3000, -0.5f, 0.5f, 7);
+    Cloud corners = test::RandomCloud(3000, -0.5f, 0.5f, 7);
     corners = test::Concat(corners, {{-5e4f, -5e4f, -5e4f}, {5e4f, 5e4f, 5e4f}});
     ExpectSameClouds(VoxelFilter(corners, 0.05), NaiveVoxelFilter(corners, 0.05));
 }
@@ -188,7 +180,7 @@ TEST(Filters, VoxelFilterHandlesEmptySingleAndNonFinitePoints) {
 
 TEST(Filters, RadiusOutlierRemovalMatchesBruteForce) {
     for (unsigned seed = 1; seed <= 4; ++seed) {
-        Cloud points = RandomCloud(1500, -2.f, 2.f, seed);
+        Cloud points = test::RandomCloud(1500, -2.f, 2.f, seed);
         points = test::Concat(points, test::MakeBlob({0.5f, 0.5f, 0.5f}, 500, 0.1f, seed));
         for (const auto& [radius, min_n] :
              std::vector<std::pair<double, int>>{{0.5, 30}, {0.3, 5}, {0.2, 1}, {0.1, 12}}) {

@@ -7,16 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include "test_utils.hpp"
+
 namespace dynobs {
 namespace {
-
-Cloud RandomCloud(int n, float lo, float hi, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> u(lo, hi);
-    Cloud points(static_cast<size_t>(n));
-    for (auto& p : points) p = {u(rng), u(rng), u(rng)};
-    return points;
-}
 
 std::vector<int> Visited(const PointGrid& grid, const Eigen::Vector3f& q, float r) {
     std::vector<int> out;
@@ -74,7 +68,7 @@ TEST(PointGrid, NegativeCoordinatesFallInTheirOwnCells) {
 }
 
 TEST(PointGrid, CompactCloudIsDenseAndFarSpreadCloudFallsBackToHash) {
-    const Cloud compact = RandomCloud(500, -1.f, 1.f, 3);
+    const Cloud compact = test::RandomCloud(500, -1.f, 1.f, 3);
     EXPECT_TRUE(PointGrid(compact, 0.1f).dense());
     // Two points 1 km apart at 1 cm cells: a box of 1e15 cells, far over the dense limit.
     EXPECT_FALSE(PointGrid(Cloud{{0.f, 0.f, 0.f}, {1e3f, 1e3f, 1e3f}}, 0.01f).dense());
@@ -83,7 +77,7 @@ TEST(PointGrid, CompactCloudIsDenseAndFarSpreadCloudFallsBackToHash) {
 
 TEST(PointGrid, DenseAndHashVisitTheSameNeighboursInCellThenInputOrder) {
     // Points on cell borders and duplicates, so that cells hold several points and ties occur.
-    Cloud points = RandomCloud(3000, -1.f, 1.f, 11);
+    Cloud points = test::RandomCloud(3000, -1.f, 1.f, 11);
     for (int i = 0; i < 200; ++i)
         points.push_back(points[static_cast<size_t>(i * 7)].array().round() * 0.5f);
     Cloud spread = points;
@@ -104,7 +98,7 @@ TEST(PointGrid, DenseAndHashVisitTheSameNeighboursInCellThenInputOrder) {
 }
 
 TEST(PointGrid, HashFallbackCountsMatchBruteForce) {
-    Cloud points = RandomCloud(2000, -2.f, 2.f, 8);
+    Cloud points = test::RandomCloud(2000, -2.f, 2.f, 8);
     points.push_back({-4e3f, 4e3f, 0.f});
     const PointGrid grid(points, 0.3f);
     ASSERT_FALSE(grid.dense());
@@ -120,7 +114,7 @@ TEST(PointGrid, HashFallbackCountsMatchBruteForce) {
 }
 
 TEST(PointGrid, CollectWithinGivesTheVisitOrderOnBothStorages) {
-    Cloud points = RandomCloud(2000, -1.f, 1.f, 5);
+    Cloud points = test::RandomCloud(2000, -1.f, 1.f, 5);
     const PointGrid dense(points, 0.2f);
     points.push_back({3e3f, 3e3f, 3e3f});
     const PointGrid hash(points, 0.2f);
@@ -138,7 +132,7 @@ TEST(PointGrid, CollectWithinGivesTheVisitOrderOnBothStorages) {
 }
 
 TEST(PointGrid, CountsMatchBruteForceAndStopAtTheLimitOnBothStorages) {
-    Cloud points = RandomCloud(3000, -1.f, 1.f, 21);
+    Cloud points = test::RandomCloud(3000, -1.f, 1.f, 21);
     const PointGrid dense(points, 0.5f);
     points.push_back({-3e3f, 3e3f, 3e3f});
     const PointGrid hash(points, 0.5f);

@@ -15,6 +15,15 @@ inline Cloud MakeBlob(const Eigen::Vector3f& center, int n, float sigma_m, unsig
     return points;
 }
 
+/// n points uniformly distributed in the cube [lo, hi]^3, seeded.
+inline Cloud RandomCloud(int n, float lo, float hi, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(lo, hi);
+    Cloud points(static_cast<size_t>(n));
+    for (auto& p : points) p = {u(rng), u(rng), u(rng)};
+    return points;
+}
+
 /// Points on a regular grid of spacing_m covering [x0, x1] x [y0, y1] at height z.
 inline Cloud MakeHorizontalPatch(float x0, float x1, float y0, float y1, float z, float spacing_m) {
     Cloud points;

@@ -93,10 +93,11 @@ void SolveRowsInterleaved(int n, const float* s, float* e, float* x, float* y) {
 }
 
 /// One horizontal pass of the smoother over x and y, with coupling lambda * weights(v, u)
-/// between pixels u and u + 1 of row v.
-void SmoothRows(const cv::Mat& weights, float lambda, cv::Mat& x, cv::Mat& y) {
+/// between pixels u and u + 1 of row v. `scratch` is a reused buffer.
+void SmoothRows(const cv::Mat& weights, float lambda, std::vector<float>& scratch, cv::Mat& x,
+                cv::Mat& y) {
     const int n = weights.cols;
-    std::vector<float> scratch(static_cast<size_t>(4 * n * kLanes));
+    scratch.resize(static_cast<size_t>(4 * n * kLanes));
     float* s = scratch.data();
     float* e = s + n * kLanes;
     float* xs = e + n * kLanes;
@@ -246,11 +247,11 @@ void WlsDisparityFilter::Filter(const cv::Mat& left16, const cv::Mat& right16,
     elimination_.create(h, n, CV_32F);
 
     // Fast global smoother: alternating 1-D solves along rows and columns, lambda shrinking.
-    // On one thread: split over two (cv::parallel_for_) it was no faster on the 2-core machine,
+    // On one thread: split over two (cv::parallel_for_) it was slower on the 2-core machine,
     // whose other core runs the rest of the pipeline meanwhile.
     float lambda = lambda_;
     for (int it = 0; it < kIterations; ++it, lambda *= kLambdaAttenuation) {
-        SmoothRows(horizontal_, lambda, weighted_, weight_sum_);
+        SmoothRows(horizontal_, lambda, row_scratch_, weighted_, weight_sum_);
         // Strips of columns narrow enough that a strip's sweep back finds its data in cache.
         for (int u0 = 0; u0 < n; u0 += kColumnStrip)
             SmoothColumns(vertical_, lambda, cv::Range(u0, std::min(n, u0 + kColumnStrip)),

@@ -5,6 +5,8 @@
 /// the definition of OpenCV's ximgproc::DisparityWLSFilter for SGBM (its constants below), written
 /// for speed: the smoothing weights come from a 256-entry table built once, both images share one
 /// elimination per pass. It gives OpenCV's output (rounded to 1/16 px) about 4x faster.
+#include <vector>
+
 #include <opencv2/core.hpp>
 
 namespace dynobs {
@@ -38,6 +40,7 @@ private:
     cv::Mat weighted_, weight_sum_;    ///< confidence * disparity, confidence (smoothed)
     cv::Mat horizontal_, vertical_;    ///< smoothing weights to the right / lower neighbour
     cv::Mat elimination_;              ///< scratch of the vertical sweeps
+    std::vector<float> row_scratch_;   ///< interleaved rows of the horizontal sweeps
 };
 
 }  // namespace dynobs

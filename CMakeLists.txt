@@ -32,6 +32,9 @@ add_library(dynobs_core STATIC
   src/dynobs/core/kalman.cpp
   src/dynobs/core/motion.cpp
   src/dynobs/core/motion_classifier.cpp
+  src/dynobs/core/occlusion.cpp
+  src/dynobs/core/class_history.cpp
+  src/dynobs/core/voting_history.cpp
   src/dynobs/core/cost_grid.cpp
   src/dynobs/core/people_detector.cpp
   src/dynobs/core/dnn_detectors.cpp
@@ -44,6 +47,7 @@ dynobs_target_options(dynobs_core)
 # Pipeline: composes the core modules.
 add_library(dynobs_pipeline STATIC
   src/dynobs/pipeline/pipeline.cpp
+  src/dynobs/pipeline/track_states.cpp
   src/dynobs/pipeline/timing.cpp
   src/dynobs/pipeline/pipelined_runner.cpp
   src/dynobs/pipeline/cost_grid_input.cpp)
@@ -112,7 +116,8 @@ add_executable(dynobs
   apps/run_dataset.cpp
   apps/bench_command.cpp
   apps/bench_timing.cpp
-  apps/core_comparison.cpp)
+  apps/core_comparison.cpp
+  apps/front_end.cpp)
 target_link_libraries(dynobs PRIVATE dynobs_io)
 target_include_directories(dynobs PRIVATE ${CMAKE_BINARY_DIR}/generated)
 dynobs_target_options(dynobs)

@@ -8,13 +8,13 @@
 
 #include "core_comparison.hpp"
 #include "dynobs/io/dataset.hpp"
-#include "dynobs/io/detector_factory.hpp"
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/number_text.hpp"
 #include "dynobs/io/suite_report.hpp"
 #include "dynobs/io/writers.hpp"
 #include "dynobs/pipeline/pipelined_runner.hpp"
 #include "dynobs/pipeline/timing.hpp"
+#include "front_end.hpp"
 
 namespace dynobs::cli {
 namespace {
@@ -36,14 +36,12 @@ Timed TimeJob(const TimingJob& job, int max_frames, CoreComparison& cores) {
     std::vector<StereoFrame> frames;
     frames.reserve(total);
     for (size_t i = 0; i < total; ++i) frames.push_back(dataset.Frame(i));
-    Pipeline pipeline(job.config, nullptr,
-                      job.config.detect_people ? MakePeopleDetector(job.config.people_detector)
-                                               : nullptr);
+    const std::unique_ptr<Pipeline> pipeline = MakePipeline(job.config);
     Timed t;
     size_t next = 0;
     const Clock::time_point start = Clock::now();
     RunPipelined(
-        pipeline,
+        *pipeline,
         [&]() -> std::optional<StereoFrame> {
             if (next >= frames.size()) return std::nullopt;
             return frames[next++];  // shares the pixels

@@ -1,10 +1,10 @@
 #include "core_comparison.hpp"
 
 #include <chrono>
-#include <deque>
 
 #ifdef DYNOBS_HAVE_PCL
 #include "dynobs/baseline/pcl_core.hpp"
+#include "dynobs/core/voting_history.hpp"
 #endif
 
 namespace dynobs::cli {
@@ -42,20 +42,18 @@ bool PclBaselineAvailable() { return true; }
 void CompareCores(Pipeline& pipeline, const PipelineConfig& config,
                   const std::vector<StereoFrame>& frames, int stride, CoreComparison& out) {
     const baseline::CoreConfig core{config.filter, config.clustering, config.classification};
-    std::deque<ClassifierFrame> history;  // the dynobs core's frames, oldest first
+    VotingHistory history(config.classification.delta_s);  // the dynobs core's frames
+    const ClassifierFrame none;
     for (size_t i = 0; i < frames.size(); ++i) {
         const StereoFrame& frame = frames[i];
         CameraCloud cloud = pipeline.GenerateCloud(frame);
         const baseline::CoreFrame input{frame.T_world_camera.cast<float>(), frame.time_s,
                                         std::move(cloud.points), cloud.camera};
-        // The newest remembered frame at least delta old, as the pipeline's voting picks it.
-        while (history.size() >= 2 &&
-               frame.time_s - history[1].time_s >= config.classification.delta_s)
-            history.pop_front();
-        const bool compare = !history.empty() && i % static_cast<size_t>(stride) == 0 &&
-                             frame.time_s - history.front().time_s >= config.classification.delta_s;
+        // The voting frame as the pipeline picks it.
+        const ClassifierFrame* chosen = history.Select(frame.time_s);
+        const bool compare = chosen != nullptr && i % static_cast<size_t>(stride) == 0;
+        const ClassifierFrame& previous = compare ? *chosen : none;
         baseline::CoreResult ours, theirs;
-        const ClassifierFrame previous = compare ? history.front() : ClassifierFrame{};
         const double ours_ms = TimeMs([&] { ours = baseline::RunDynobsCore(input, previous, core); });
         if (compare) {
             const double pcl_ms = TimeMs([&] { theirs = baseline::RunPclCore(input, previous, core); });
@@ -64,7 +62,7 @@ void CompareCores(Pipeline& pipeline, const PipelineConfig& config,
             ++out.num_frames;
             out.num_identical += Same(ours, theirs) ? 1 : 0;
         }
-        history.push_back(baseline::VotingFrame(input, ours, core));
+        history.Remember(baseline::VotingFrame(input, ours, core));
     }
 }
 

@@ -6,8 +6,8 @@
 
 #include <unistd.h>
 
-#include "dynobs/io/detector_factory.hpp"
 #include "dynobs/pipeline/pipelined_runner.hpp"
+#include "front_end.hpp"
 
 namespace dynobs::cli {
 
@@ -31,8 +31,7 @@ RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& conf
                       int max_frames) {
     const StereoDataset dataset = StereoDataset::Open(dataset_dir, dataset_options);
     for (const std::string& m : dataset.messages()) std::fprintf(stderr, "dynobs: %s\n", m.c_str());
-    Pipeline pipeline(config, nullptr,
-                      config.detect_people ? MakePeopleDetector(config.people_detector) : nullptr);
+    const std::unique_ptr<Pipeline> pipeline = MakePipeline(config);
     RecorderOptions fitted = options;  // the bird's-eye view shows the whole of l_d
     fitted.birds_eye.fov_range_m = config.filter.max_depth_m;
     fitted.birds_eye.extent_m =
@@ -44,18 +43,18 @@ RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& conf
     const auto start = std::chrono::steady_clock::now();
     // Frame t+1 is read and matched while the core and the writers work on frame t.
     RunPipelined(
-        pipeline,
+        *pipeline,
         [&]() -> std::optional<StereoFrame> {
             if (read >= total) return std::nullopt;
             return dataset.Frame(static_cast<size_t>(read++));
         },
         [&](const StereoFrame& frame, const FrameResult& result, const FrameTiming& timing) {
-            recorder.Add(done++, frame, result, pipeline.cost_grid(), timing);
+            recorder.Add(done++, frame, result, pipeline->cost_grid(), timing);
             const double s =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             bar.Update(done, done / s);
         });
-    return recorder.Finish(pipeline.cost_grid());
+    return recorder.Finish(pipeline->cost_grid());
 }
 
 }  // namespace dynobs::cli

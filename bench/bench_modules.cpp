@@ -101,8 +101,8 @@ void BM_Dbscan(benchmark::State& state) {
 void BM_VoteClusters(benchmark::State& state) {
     const ModuleInputs& in = DemoInputs();
     for (auto _ : state) {
-        benchmark::DoNotOptimize(VoteClusters(in.current, in.clusters, in.track_ids, in.previous,
-                                              in.config.classification));
+        benchmark::DoNotOptimize(VoteClusters(in.current.filtered, in.current.time_s, in.clusters,
+                                              in.track_ids, in.previous, in.config.classification));
     }
     Size(state, "clusters", in.clusters.size());
     Size(state, "prev_dense", in.previous.dense.size());

@@ -145,12 +145,18 @@ void BM_Core_Dbscan_pcl(benchmark::State& s) {
 void BM_Core_Vote_dynobs(benchmark::State& s) {
     const ModuleInputs& in = DemoInputs();
     const ClassifierConfig c = CoreConfigOf(in.config).classifier;
-    Time(s, [&] { return VoteClusters(in.current, in.clusters, in.track_ids, in.previous, c); });
+    Time(s, [&] {
+        return VoteClusters(in.current.filtered, in.current.time_s, in.clusters, in.track_ids,
+                            in.previous, c);
+    });
 }
 void BM_Core_Vote_pcl(benchmark::State& s) {
     const ModuleInputs& in = DemoInputs();
     const ClassifierConfig c = CoreConfigOf(in.config).classifier;
-    Time(s, [&] { return baseline::PclVoteClusters(in.current, in.clusters, in.previous, c); });
+    Time(s, [&] {
+        return baseline::PclVoteClusters(in.current.filtered, in.current.time_s, in.clusters,
+                                         in.previous, c);
+    });
 }
 
 // The whole core on the module frame, and frame after frame over the sequence.

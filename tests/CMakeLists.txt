@@ -4,7 +4,8 @@ include(GoogleTest)
 # One test binary per module, test_<module>.cpp mirroring src/dynobs/.
 set(DYNOBS_TESTS
   test_types test_point_grid test_stereo test_wls_filter test_point_cloud test_filters test_dbscan test_box_association
-  test_tracker test_kalman test_motion test_motion_classifier test_cost_grid test_timing
+  test_tracker test_kalman test_motion test_motion_classifier test_class_history test_voting_history
+  test_track_states test_cost_grid test_timing
   test_pipeline test_sim test_calibration test_poses test_dataset test_config_yaml test_writers test_visualization
   test_cli test_end_to_end test_clear_mot test_mot_csv test_pipelined_runner
   test_people_detector test_detections_csv test_cloud_metrics test_disparity_metrics test_eval_io

@@ -1,12 +1,10 @@
-#include "dynobs/core/motion_classifier.hpp"
+#include <gtest/gtest.h>
 
 #include <functional>
 #include <limits>
 #include <random>
 
-#include <gtest/gtest.h>
-
-#include "dynobs/core/point_grid.hpp"
+#include "dynobs/core/motion_classifier.hpp"
 #include "test_utils.hpp"
 
 namespace dynobs {
@@ -60,6 +58,13 @@ ClassifierFrame Frame(double time_s, Cloud dense, Cloud filtered, std::vector<in
     f.camera = TestCamera();
     f.T_world_camera = CameraPose(0.f);
     return f;
+}
+
+/// VoteClusters for the h^s and time of `current` (a frame the test also keeps for later).
+std::vector<ClusterVotes> Votes(const ClassifierFrame& current,
+                                const std::vector<Cluster>& clusters, const std::vector<int>& ids,
+                                const ClassifierFrame& previous, const ClassifierConfig& config) {
+    return VoteClusters(current.filtered, current.time_s, clusters, ids, previous, config);
 }
 
 /// Cluster of the points [begin, end) of `points` (all of them by default).
@@ -142,7 +147,7 @@ TEST(MotionClassifier, StaticWallSeenTwiceVotesStatic) {
     const Cloud wall = Wall(3.f, -1.f, 1.f, 0.2f, 1.8f, 0.03f);
     const auto previous = Frame(0.0, Jitter(wall, 0.01f, 1), Jitter(wall, 0.01f, 2), {});
     const auto current = Frame(0.4, Jitter(wall, 0.01f, 3), Jitter(wall, 0.01f, 4), {});
-    const auto votes = VoteClusters(current, {Range(current.filtered)}, {0}, previous, {});
+    const auto votes = Votes(current, {Range(current.filtered)}, {0}, previous, {});
     ASSERT_EQ(votes.size(), 1u);
     EXPECT_EQ(votes[0].num_static, static_cast<int>(wall.size()));
     EXPECT_EQ(votes[0].num_dynamic + votes[0].num_outside_fov + votes[0].num_occluded, 0);
@@ -166,7 +171,7 @@ TEST(MotionClassifier, DepthNoiseRadiusKeepsAFarNoisyWallStaticButNotAMovingBox)
     noise_aware.disparity_noise_px = 0.5;  // radius at 4.5 m: 4.5^2 / 30 * 0.5 = 0.34 m
     const auto votes = [&](const ClassifierFrame& c, const ClassifierFrame& p,
                            const ClassifierConfig& config) {
-        return VoteClusters(c, {Range(c.filtered)}, {0}, p, config)[0];
+        return Votes(c, {Range(c.filtered)}, {0}, p, config)[0];
     };
     EXPECT_EQ(votes(current, previous, paper).num_dynamic, static_cast<int>(wall.size()));
     EXPECT_EQ(votes(current, previous, paper).frame_class, ObjectClass::kDynamic);
@@ -192,7 +197,7 @@ TEST(MotionClassifier, BoxMovedSidewaysVotesDynamicAtItsLeadingEdge) {
     const auto previous = Frame(0.0, Concat(before, background), before, {});
     const auto current = Frame(0.4, Concat(after, background), after, {});
     const Cluster box = Range(after);
-    const auto votes = VoteClusters(current, {box}, {0}, previous, {});
+    const auto votes = Votes(current, {box}, {0}, previous, {});
     const int expected = NaiveDynamicVotes(after, box, previous.dense, 0.45f * 0.4f);
     EXPECT_GT(expected, 300);
     EXPECT_EQ(votes[0].num_dynamic, expected);
@@ -208,11 +213,11 @@ TEST(MotionClassifier, SmallBoxIsDynamicOnlyWithALowerAbsoluteThreshold) {
     const auto previous = Frame(0.0, before, before, {});
     const auto current = Frame(0.4, after, after, {});
     ClassifierConfig config;
-    const auto votes = VoteClusters(current, {Range(after)}, {0}, previous, config);
+    const auto votes = Votes(current, {Range(after)}, {0}, previous, config);
     EXPECT_EQ(votes[0].num_dynamic, 4 * 21);
     EXPECT_EQ(votes[0].frame_class, ObjectClass::kStatic);
     config.min_dynamic_votes = 80;
-    EXPECT_EQ(VoteClusters(current, {Range(after)}, {0}, previous, config)[0].frame_class,
+    EXPECT_EQ(Votes(current, {Range(after)}, {0}, previous, config)[0].frame_class,
               ObjectClass::kDynamic);
 }
 
@@ -222,7 +227,7 @@ TEST(MotionClassifier, RadiusUsesTheActualTimeBetweenTheFrames) {
     for (auto& p : after) p.y() += 0.25f;
     const auto previous = Frame(0.0, before, before, {});
     const auto late = Frame(0.8, after, after, {});  // 0.25 m in 0.8 s is below l_NN
-    const auto votes = VoteClusters(late, {Range(after)}, {0}, previous, {});
+    const auto votes = Votes(late, {Range(after)}, {0}, previous, {});
     EXPECT_EQ(votes[0].num_dynamic, 0);
     EXPECT_EQ(votes[0].num_static, static_cast<int>(after.size()));
 }
@@ -235,12 +240,12 @@ TEST(MotionClassifier, PointsOutsideThePreviousFieldOfViewDoNotVote) {
     int outside = 0;
     for (const auto& p : wall) outside += p.y() > 1.6f || p.y() <= -1.6f;
     ASSERT_GT(outside, 0);
-    auto votes = VoteClusters(current, {Range(wall)}, {0}, previous, {});
+    auto votes = Votes(current, {Range(wall)}, {0}, previous, {});
     EXPECT_EQ(votes[0].num_outside_fov, outside);
     EXPECT_EQ(votes[0].num_static, static_cast<int>(wall.size()) - outside);
     // The previous camera looked 90 deg to the left: nothing of the wall was in view.
     previous.T_world_camera = CameraPose(static_cast<float>(EIGEN_PI / 2));
-    votes = VoteClusters(current, {Range(wall)}, {0}, previous, {});
+    votes = Votes(current, {Range(wall)}, {0}, previous, {});
     EXPECT_EQ(votes[0].num_outside_fov, static_cast<int>(wall.size()));
     EXPECT_EQ(votes[0].frame_class, ObjectClass::kUncertain);
 }
@@ -249,10 +254,10 @@ TEST(MotionClassifier, PointsBeyondThePreviousMaxDepthDoNotVote) {
     const Cloud far_wall = Wall(6.f, -1.f, 1.f, 0.5f, 1.5f, 0.05f);
     auto previous = Frame(0.0, far_wall, far_wall, {});
     const auto current = Frame(0.4, far_wall, far_wall, {});
-    EXPECT_EQ(VoteClusters(current, {Range(far_wall)}, {0}, previous, {})[0].num_outside_fov,
+    EXPECT_EQ(Votes(current, {Range(far_wall)}, {0}, previous, {})[0].num_outside_fov,
               static_cast<int>(far_wall.size()));  // max_depth_m 5 < 6
     previous.max_depth_m = 7.0;
-    const auto votes = VoteClusters(current, {Range(far_wall)}, {0}, previous, {});
+    const auto votes = Votes(current, {Range(far_wall)}, {0}, previous, {});
     EXPECT_EQ(votes[0].num_outside_fov, 0);
     EXPECT_EQ(votes[0].num_static, static_cast<int>(far_wall.size()));
 }
@@ -266,10 +271,10 @@ TEST(MotionClassifier, PointsWithinTheVotingRadiusOfThePreviousMaxDepthDoNotVote
     previous.dense = {Eigen::Vector3f(1.f, 0.5f, 1.f)};  // off to the side: the wall votes dynamic
     const auto current = Frame(0.4, wall, wall, {});
     previous.max_depth_m = 6.1;
-    EXPECT_EQ(VoteClusters(current, {Range(wall)}, {0}, previous, {})[0].num_outside_fov,
+    EXPECT_EQ(Votes(current, {Range(wall)}, {0}, previous, {})[0].num_outside_fov,
               static_cast<int>(wall.size()));
     previous.max_depth_m = 6.2;
-    const auto votes = VoteClusters(current, {Range(wall)}, {0}, previous, {});
+    const auto votes = Votes(current, {Range(wall)}, {0}, previous, {});
     EXPECT_EQ(votes[0].num_outside_fov, 0);
     EXPECT_EQ(votes[0].num_dynamic, static_cast<int>(wall.size()));
 }
@@ -294,17 +299,17 @@ TEST(MotionClassifier, ClusterEmergingFromBehindAnotherTrackIsExcluded) {
     PillarScene s;
     ClassifierConfig config;
     config.occlusion_samples = 1 << 30;  // the whole dense cloud as depth map
-    auto votes = VoteClusters(s.current, s.clusters, {7, 3}, s.previous, config);
+    auto votes = Votes(s.current, s.clusters, {7, 3}, s.previous, config);
     EXPECT_EQ(votes[0].num_static, static_cast<int>(s.pillar.size()));
     EXPECT_EQ(votes[0].num_occluded, 0);
     EXPECT_EQ(votes[1].num_occluded, static_cast<int>(s.person.size()));
     EXPECT_EQ(votes[1].frame_class, ObjectClass::kUncertain);
     // The paper's sample of 6000 points still excludes nearly all of it.
-    votes = VoteClusters(s.current, s.clusters, {7, 3}, s.previous, {});
+    votes = Votes(s.current, s.clusters, {7, 3}, s.previous, {});
     EXPECT_GT(votes[1].num_occluded, 0.9 * static_cast<double>(s.person.size()));
     // Without the occlusion test the unseen person would vote dynamic.
     config.occlusion_samples = 0;
-    votes = VoteClusters(s.current, s.clusters, {7, 3}, s.previous, config);
+    votes = Votes(s.current, s.clusters, {7, 3}, s.previous, config);
     EXPECT_EQ(votes[1].num_dynamic, static_cast<int>(s.person.size()));
 }
 
@@ -313,7 +318,7 @@ TEST(MotionClassifier, OccluderWithoutTrackCountsAsAnotherObject) {
     s.previous.point_track_ids.assign(s.pillar.size(), -1);
     ClassifierConfig config;
     config.occlusion_samples = 1 << 30;
-    const auto votes = VoteClusters(s.current, s.clusters, {-1, 3}, s.previous, config);
+    const auto votes = Votes(s.current, s.clusters, {-1, 3}, s.previous, config);
     EXPECT_EQ(votes[1].num_occluded, static_cast<int>(s.person.size()));
 }
 
@@ -326,13 +331,13 @@ TEST(MotionClassifier, PersonWalkingAwayIsNotExcludedBySelfOcclusion) {
     const auto current = Frame(0.4, after, after, {});
     ClassifierConfig config;
     config.occlusion_samples = 1 << 30;
-    auto votes = VoteClusters(current, {Range(after)}, {3}, previous, config);
+    auto votes = Votes(current, {Range(after)}, {3}, previous, config);
     EXPECT_EQ(votes[0].num_occluded, 0);
     EXPECT_EQ(votes[0].num_dynamic, static_cast<int>(after.size()));
     EXPECT_EQ(votes[0].frame_class, ObjectClass::kDynamic);
     // Had those front points belonged to another track, they would have hidden the person.
     previous.point_track_ids.assign(before.size(), 9);
-    votes = VoteClusters(current, {Range(after)}, {3}, previous, config);
+    votes = Votes(current, {Range(after)}, {3}, previous, config);
     EXPECT_EQ(votes[0].num_occluded, static_cast<int>(after.size()));
 }
 
@@ -362,17 +367,13 @@ TEST(MotionClassifier, VotesMatchNaiveNearestNeighbourReference) {
         std::vector<Cluster> clusters;
         const auto [previous, current] = RandomScene(seed, &clusters);
         const std::vector<int> ids = {0, 1, 2, 3, 4, 5};
-        const auto votes = VoteClusters(current, clusters, ids, previous, config);
-        const PointGrid coarse(previous.dense, 0.5f);  // prebuilt, any cell size
-        const auto again = VoteClusters(current, clusters, ids, previous, coarse, config);
+        const auto votes = Votes(current, clusters, ids, previous, config);
         for (size_t k = 0; k < clusters.size(); ++k) {
             const int naive = NaiveDynamicVotes(current.filtered, clusters[k], previous.dense,
                                                 0.18f);
             EXPECT_EQ(votes[k].num_dynamic, naive) << "seed " << seed << " cluster " << k;
             EXPECT_EQ(votes[k].num_static + votes[k].num_dynamic,
                       static_cast<int>(clusters[k].indices.size()));
-            EXPECT_EQ(again[k].num_dynamic, votes[k].num_dynamic);
-            EXPECT_EQ(again[k].num_static, votes[k].num_static);
         }
     }
 }
@@ -381,9 +382,9 @@ TEST(MotionClassifier, SameInputsGiveTheSameVotes) {
     std::vector<Cluster> clusters;
     const auto [previous, current] = RandomScene(5, &clusters);
     const std::vector<int> ids = {0, 1, 9, 3, 9, 5};
-    const auto a = VoteClusters(current, clusters, ids, previous, {});
+    const auto a = Votes(current, clusters, ids, previous, {});
     const ClassifierFrame previous_copy = previous;
-    const auto b = VoteClusters(current, clusters, ids, previous_copy, {});
+    const auto b = Votes(current, clusters, ids, previous_copy, {});
     int occluded = 0;
     for (size_t k = 0; k < a.size(); ++k) {
         EXPECT_EQ(a[k].num_static, b[k].num_static);
@@ -399,68 +400,13 @@ TEST(MotionClassifier, FramesThatCannotBeComparedGiveNoVotes) {
     const Cloud wall = Wall(3.f, -1.f, 1.f, 0.5f, 1.5f, 0.05f);
     const auto previous = Frame(0.4, wall, wall, {});
     const auto same_time = Frame(0.4, wall, wall, {});
-    auto votes = VoteClusters(same_time, {Range(wall)}, {0}, previous, {});
+    auto votes = Votes(same_time, {Range(wall)}, {0}, previous, {});
     EXPECT_EQ(votes[0].num_static + votes[0].num_dynamic + votes[0].num_outside_fov, 0);
     EXPECT_EQ(votes[0].frame_class, ObjectClass::kUncertain);
     const auto empty = Frame(0.0, {}, {}, {});
-    votes = VoteClusters(Frame(0.4, wall, wall, {}), {Range(wall)}, {0}, empty, {});
+    votes = Votes(Frame(0.4, wall, wall, {}), {Range(wall)}, {0}, empty, {});
     EXPECT_EQ(votes[0].num_dynamic, 0);
     EXPECT_EQ(votes[0].frame_class, ObjectClass::kUncertain);
-}
-
-TEST(ClassHistory, ConsistentDecisionsGiveThatClassAndUncertainAddsNone) {
-    ClassHistory h(0.4);
-    EXPECT_EQ(h.Update(1, 0.0, ObjectClass::kUncertain), ObjectClass::kUncertain);
-    EXPECT_EQ(h.Update(1, 0.1, ObjectClass::kDynamic), ObjectClass::kDynamic);
-    EXPECT_EQ(h.Update(1, 0.2, ObjectClass::kDynamic), ObjectClass::kDynamic);
-    EXPECT_EQ(h.Update(1, 0.3, ObjectClass::kUncertain), ObjectClass::kDynamic);
-    EXPECT_EQ(h.Update(2, 0.3, ObjectClass::kStatic), ObjectClass::kStatic);  // per track
-}
-
-TEST(ClassHistory, InconsistentDecisionsWithinTauAreUncertainUntilTheyExpire) {
-    ClassHistory h(0.5);
-    EXPECT_EQ(h.Update(1, 0.0, ObjectClass::kStatic), ObjectClass::kStatic);
-    EXPECT_EQ(h.Update(1, 0.25, ObjectClass::kDynamic), ObjectClass::kUncertain);
-    EXPECT_EQ(h.Update(1, 0.5, ObjectClass::kDynamic), ObjectClass::kUncertain);  // 0.0 kept
-    EXPECT_EQ(h.Update(1, 0.75, ObjectClass::kDynamic), ObjectClass::kDynamic);
-}
-
-TEST(ClassHistory, TooFewAgreeingDecisionsAreUncertain) {
-    ClassHistory h(0.4, 3);
-    EXPECT_EQ(h.Update(1, 0.00, ObjectClass::kDynamic), ObjectClass::kUncertain);
-    EXPECT_EQ(h.Update(1, 0.05, ObjectClass::kDynamic), ObjectClass::kUncertain);
-    EXPECT_EQ(h.Update(1, 0.10, ObjectClass::kDynamic), ObjectClass::kDynamic);
-    EXPECT_EQ(h.Update(1, 0.60, ObjectClass::kUncertain), ObjectClass::kUncertain);  // expired
-}
-
-TEST(ClassHistory, DecisionsExpireAfterTau) {
-    ClassHistory h(0.5);
-    h.Update(1, 0.0, ObjectClass::kStatic);
-    EXPECT_EQ(h.Update(1, 0.5, ObjectClass::kUncertain), ObjectClass::kStatic);
-    EXPECT_EQ(h.Update(1, 0.75, ObjectClass::kUncertain), ObjectClass::kUncertain);
-    EXPECT_EQ(h.Update(1, 0.75, ObjectClass::kUncertain), ObjectClass::kUncertain);
-}
-
-TEST(ClassHistory, RelabelMovesAndMergesTheHistory) {
-    ClassHistory h(0.5);
-    h.Update(5, 0.0, ObjectClass::kDynamic);
-    h.Relabel(5, 2);
-    EXPECT_EQ(h.Update(5, 0.25, ObjectClass::kUncertain), ObjectClass::kUncertain);
-    EXPECT_EQ(h.Update(2, 0.25, ObjectClass::kUncertain), ObjectClass::kDynamic);
-    h.Update(8, 0.25, ObjectClass::kStatic);
-    h.Relabel(8, 2);  // the merged history disagrees
-    EXPECT_EQ(h.Update(2, 0.5, ObjectClass::kUncertain), ObjectClass::kUncertain);
-    EXPECT_EQ(h.Update(2, 0.75, ObjectClass::kUncertain), ObjectClass::kStatic);  // 0.0 expired
-}
-
-TEST(ClassHistory, PruneForgetsStaleTracksOnly) {
-    ClassHistory h(0.5);
-    h.Update(1, 0.0, ObjectClass::kStatic);
-    h.Update(2, 1.0, ObjectClass::kDynamic);
-    h.Prune(1.0);
-    // Track 1 is gone: a decision at its old time no longer counts.
-    EXPECT_EQ(h.Update(1, 0.0, ObjectClass::kUncertain), ObjectClass::kUncertain);
-    EXPECT_EQ(h.Update(2, 1.0, ObjectClass::kUncertain), ObjectClass::kDynamic);
 }
 
 }  // namespace

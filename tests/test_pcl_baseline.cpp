@@ -199,10 +199,13 @@ TEST(PclBaseline, VoteNeedsANeighbourStrictlyCloserThanTheVotingDistance) {
     config.min_votes = 1;
     const std::vector<Cluster> clusters{MakeCluster(current.filtered, {0}),
                                         MakeCluster(current.filtered, {1})};
-    const auto ref = VoteClusters(current, clusters, {-1, -1}, previous, config);
+    const auto ref =
+        VoteClusters(current.filtered, current.time_s, clusters, {-1, -1}, previous, config);
     ASSERT_EQ(ref[0].num_dynamic, 1);
     ASSERT_EQ(ref[1].num_static, 1);
-    ExpectSameVotes(baseline::PclVoteClusters(current, clusters, previous, config), ref);
+    ExpectSameVotes(
+        baseline::PclVoteClusters(current.filtered, current.time_s, clusters, previous, config),
+        ref);
 }
 
 TEST(PclBaseline, FilterCloudGivesTheSameDenseAndFilteredClouds) {
@@ -252,8 +255,8 @@ TEST(PclBaseline, EveryPointVotesAlike) {
         singles.push_back(MakeCluster(current.filtered, {static_cast<int>(i)}));
     ClassifierConfig classifier = kConfig.classifier;
     classifier.occlusion_samples = 0;
-    const auto ref = VoteClusters(current, singles, std::vector<int>(singles.size(), -1),
-                                  previous, classifier);
+    const auto ref = VoteClusters(current.filtered, current.time_s, singles,
+                                  std::vector<int>(singles.size(), -1), previous, classifier);
     const auto count = [&](int ClusterVotes::*field) {
         int n = 0;
         for (const auto& v : ref) n += v.*field;
@@ -261,12 +264,16 @@ TEST(PclBaseline, EveryPointVotesAlike) {
     };
     ASSERT_GT(count(&ClusterVotes::num_static), 1000);  // the room
     ASSERT_GT(count(&ClusterVotes::num_dynamic), 50);   // the person, and what came into view
-    ExpectSameVotes(baseline::PclVoteClusters(current, singles, previous, classifier), ref);
+    ExpectSameVotes(
+        baseline::PclVoteClusters(current.filtered, current.time_s, singles, previous, classifier),
+        ref);
     // With the depth-noise radius (beyond the paper) too.
     classifier.disparity_noise_px = 0.5;
-    const auto noisy = VoteClusters(current, singles, std::vector<int>(singles.size(), -1),
-                                    previous, classifier);
-    ExpectSameVotes(baseline::PclVoteClusters(current, singles, previous, classifier), noisy);
+    const auto noisy = VoteClusters(current.filtered, current.time_s, singles,
+                                    std::vector<int>(singles.size(), -1), previous, classifier);
+    ExpectSameVotes(
+        baseline::PclVoteClusters(current.filtered, current.time_s, singles, previous, classifier),
+        noisy);
 }
 
 TEST(PclBaseline, WholeCoreGivesTheSameResult) {

@@ -1,9 +1,12 @@
 /// The pipeline's logic on perfect depth: the simulator's depth image replaces stereo matching,
 /// so any failure here is in filtering, clustering, tracking, voting or motion estimation.
-#include "dynobs/pipeline/pipeline.hpp"
-
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <opencv2/core/utility.hpp>
+
+#include "dynobs/core/config_error.hpp"
+#include "dynobs/pipeline/pipeline.hpp"
 #include "sim_harness.hpp"
 
 namespace dynobs {
@@ -21,6 +24,47 @@ TEST(Pipeline, ValidateNamesTheSectionOfABadField) {
     c = PipelineConfig{};
     c.num_threads = 0;
     EXPECT_NE(Validate(c).find("num_threads"), std::string::npos);
+}
+
+/// The message of the ConfigError that make() throws; "" when it throws none.
+template <typename Make>
+std::string ConfigErrorOf(Make&& make) {
+    try {
+        make();
+    } catch (const ConfigError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+// Validation is no assert: it holds in the Release build the tests run in (NDEBUG defined).
+TEST(Pipeline, ABadConfigThrowsConfigErrorNamingTheFieldInEveryBuild) {
+    PipelineConfig c;
+    c.cost_grid.resolution_m = -0.1;
+    const std::string message = ConfigErrorOf([&] { Pipeline pipeline(c); });
+    EXPECT_EQ(message.rfind("cost_grid.resolution_m", 0), 0u) << message;
+    c = PipelineConfig{};
+    c.classification.tau_s = std::nan("");
+    EXPECT_EQ(ConfigErrorOf([&] { Pipeline pipeline(c); }).rfind("classification.tau_s", 0), 0u);
+    EXPECT_EQ(ConfigErrorOf([] { Pipeline pipeline(PipelineConfig{}); }), "");
+}
+
+TEST(Pipeline, ModulesWithAConfigThrowConfigErrorToo) {
+    StereoConfig stereo;
+    stereo.num_disparities = 17;
+    EXPECT_EQ(ConfigErrorOf([&] { SgbmDisparity d(stereo); }).rfind("stereo.num_disparities", 0),
+              0u);
+    CostGridConfig grid;
+    grid.width_cells = 0;
+    EXPECT_EQ(ConfigErrorOf([&] { CostGrid g(grid); }).rfind("cost_grid.width_cells", 0), 0u);
+}
+
+TEST(Pipeline, LeavesOpenCvsProcessWideThreadPoolAlone) {
+    const int before = cv::getNumThreads();
+    PipelineConfig c;
+    c.num_threads = before == 1 ? 3 : 1;
+    const Pipeline pipeline(c);
+    EXPECT_EQ(cv::getNumThreads(), before);
 }
 
 TEST(Pipeline, MovingObjectIsOneDynamicTrackOnPerfectDepth) {

@@ -150,17 +150,6 @@ bool OutsidePreviousView(const ClassifierFrame& previous, const Eigen::Vector3f&
            static_cast<double>(p_camera.z() + radius) > previous.max_depth_m;
 }
 
-/// DBSCAN's clusters of at least min_points points, as the pipeline keeps them.
-std::vector<Cluster> LargeClusters(const Cloud& points, const std::vector<int>& labels,
-                                   int min_points) {
-    std::vector<Cluster> clusters = ClustersFromLabels(points, labels);
-    const auto min_size = static_cast<size_t>(min_points);
-    clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
-                                  [&](const Cluster& c) { return c.indices.size() < min_size; }),
-                   clusters.end());
-    return clusters;
-}
-
 /// Filter -> DBSCAN -> clusters of min_cluster_points -> vote, with the given step functions.
 template <typename Filter, typename Clusterer, typename Vote>
 CoreResult RunCore(const CoreFrame& frame, const CoreConfig& config, Filter filter,
@@ -168,12 +157,8 @@ CoreResult RunCore(const CoreFrame& frame, const CoreConfig& config, Filter filt
     CoreResult r;
     r.clouds = filter(frame.points_camera, frame.T_world_camera, config.filter);
     r.labels = cluster(r.clouds.filtered, config.dbscan);
-    r.clusters = LargeClusters(r.clouds.filtered, r.labels, config.dbscan.min_cluster_points);
-    ClassifierFrame current;  // as the classifier reads it: time and h^s (moved in and out)
-    current.time_s = frame.time_s;
-    current.filtered = std::move(r.clouds.filtered);
-    r.votes = vote(current, r.clusters);
-    r.clouds.filtered = std::move(current.filtered);
+    r.clusters = LargeClusters(r.clouds.filtered, r.labels, config.dbscan);
+    r.votes = vote(r.clouds.filtered, frame.time_s, r.clusters);
     return r;
 }
 
@@ -221,12 +206,12 @@ std::vector<int> PclDbscan(const Cloud& points, const DbscanConfig& config) {
     return DbscanLabelsFlann(ToPcl(points), config);
 }
 
-std::vector<ClusterVotes> PclVoteClusters(const ClassifierFrame& current,
+std::vector<ClusterVotes> PclVoteClusters(const Cloud& points, double time_s,
                                           const std::vector<Cluster>& clusters,
                                           const ClassifierFrame& previous,
                                           const ClassifierConfig& config) {
     std::vector<ClusterVotes> out(clusters.size());
-    const double dt = current.time_s - previous.time_s;
+    const double dt = time_s - previous.time_s;
     if (!(dt > 0.0) || previous.dense.empty() || clusters.empty()) return out;
     // Static iff d^2 < r * r with dynobs's float radius r = max(l_NN * dt, depth noise)
     // (Voter::Vote, the same float expressions).
@@ -244,7 +229,7 @@ std::vector<ClusterVotes> PclVoteClusters(const ClassifierFrame& current,
     for (size_t c = 0; c < clusters.size(); ++c) {
         ClusterVotes& v = out[c];
         for (const int i : clusters[c].indices) {
-            const Eigen::Vector3f& p = current.filtered[static_cast<size_t>(i)];
+            const Eigen::Vector3f& p = points[static_cast<size_t>(i)];
             const Eigen::Vector3f p_camera = T_camera_world * p;
             const float r = std::max(radius, noise_m_per_m2 * p_camera.z() * p_camera.z());
             if (OutsidePreviousView(previous, p_camera, r)) {
@@ -265,20 +250,21 @@ std::vector<ClusterVotes> PclVoteClusters(const ClassifierFrame& current,
 
 CoreResult RunPclCore(const CoreFrame& frame, const ClassifierFrame& previous,
                       const CoreConfig& config) {
-    return RunCore(frame, config, PclFilterCloud, PclDbscan, [&](const ClassifierFrame& current,
-                                                                 const std::vector<Cluster>& c) {
-        return PclVoteClusters(current, c, previous, config.classifier);
-    });
+    return RunCore(frame, config, PclFilterCloud, PclDbscan,
+                   [&](const Cloud& points, double time_s, const std::vector<Cluster>& c) {
+                       return PclVoteClusters(points, time_s, c, previous, config.classifier);
+                   });
 }
 
 CoreResult RunDynobsCore(const CoreFrame& frame, const ClassifierFrame& previous,
                          const CoreConfig& config) {
     ClassifierConfig classifier = config.classifier;
     classifier.occlusion_samples = 0;  // like for like: the PCL core has no occlusion test
-    return RunCore(frame, config, FilterCloud, Dbscan, [&](const ClassifierFrame& current,
-                                                           const std::vector<Cluster>& c) {
-        return VoteClusters(current, c, std::vector<int>(c.size(), -1), previous, classifier);
-    });
+    return RunCore(frame, config, FilterCloud, Dbscan,
+                   [&](const Cloud& points, double time_s, const std::vector<Cluster>& c) {
+                       return VoteClusters(points, time_s, c, std::vector<int>(c.size(), -1),
+                                           previous, classifier);
+                   });
 }
 
 ClassifierFrame VotingFrame(const CoreFrame& frame, const CoreResult& result,

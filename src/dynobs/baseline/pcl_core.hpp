@@ -58,7 +58,7 @@ FilteredClouds PclFilterCloud(const Cloud& points_camera, const Eigen::Isometry3
 /// Dbscan with neighbourhoods from pcl::KdTreeFLANN::radiusSearch. Points must be finite.
 std::vector<int> PclDbscan(const Cloud& points, const DbscanConfig& config);
 /// VoteClusters without the occlusion exclusion, nearest neighbours from pcl::KdTreeFLANN.
-std::vector<ClusterVotes> PclVoteClusters(const ClassifierFrame& current,
+std::vector<ClusterVotes> PclVoteClusters(const Cloud& points, double time_s,
                                           const std::vector<Cluster>& clusters,
                                           const ClassifierFrame& previous,
                                           const ClassifierConfig& config);

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "dynobs/core/config_error.hpp"
+
 namespace dynobs {
 namespace {
 
@@ -152,8 +154,9 @@ std::vector<Eigen::Vector2i> RaytraceCells(const GridLayer& layer, const Eigen::
 }
 
 CostGrid::CostGrid(const CostGridConfig& config)
-    : config_(config), static_(MakeLayer(config)), dynamic_(MakeLayer(config)) {
-    assert(Validate(config).empty());
+    : config_((ThrowIfInvalid("cost_grid", Validate(config)), config)),
+      static_(MakeLayer(config)),
+      dynamic_(MakeLayer(config)) {
     uncertain_stamp_s_.assign(static_.cost.size(), -std::numeric_limits<double>::infinity());
     frame_flags_.assign(static_.cost.size(), 0);
 }

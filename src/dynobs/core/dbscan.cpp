@@ -1,5 +1,6 @@
 #include "dynobs/core/dbscan.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "dynobs/core/point_grid.hpp"
@@ -26,6 +27,16 @@ std::vector<int> Dbscan(const Cloud& points, const DbscanConfig& config) {
             out.clear();
             grid.CollectWithin(points[static_cast<size_t>(i)], eps, out);
         });
+}
+
+std::vector<Cluster> LargeClusters(const Cloud& points, const std::vector<int>& labels,
+                                   const DbscanConfig& config) {
+    std::vector<Cluster> clusters = ClustersFromLabels(points, labels);
+    const auto min_size = static_cast<size_t>(config.min_cluster_points);
+    clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
+                                  [&](const Cluster& c) { return c.indices.size() < min_size; }),
+                   clusters.end());
+    return clusters;
 }
 
 }  // namespace dynobs

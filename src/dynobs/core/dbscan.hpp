@@ -26,6 +26,11 @@ std::string Validate(const DbscanConfig& config);
 /// to the textbook O(n^2) algorithm run in index order). Points must be finite, as h^s is.
 std::vector<int> Dbscan(const Cloud& points, const DbscanConfig& config);
 
+/// The clusters of `labels` (Dbscan's) with at least config.min_cluster_points points, in
+/// label order: the clusters the pipeline tracks.
+std::vector<Cluster> LargeClusters(const Cloud& points, const std::vector<int>& labels,
+                                   const DbscanConfig& config);
+
 /// DBSCAN's labelling over any neighbourhood search (Ester et al. 1996): Dbscan is this on a
 /// hash grid, the PCL baseline on pcl::KdTreeFLANN. is_core(i) tells whether point i has at
 /// least min_points neighbours within eps, itself included; neighbours(i, out) replaces `out`

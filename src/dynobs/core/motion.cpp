@@ -123,4 +123,11 @@ std::optional<MovingObject> MotionEstimator::Find(int track_id) const {
     return ToObject(it->first, it->second.filter, it->second.lost, it->second.num_updates);
 }
 
+std::optional<Eigen::Vector2d> MotionEstimator::Predicted(int track_id, double time_s) const {
+    const auto m = Find(track_id);
+    if (!m) return std::nullopt;
+    assert(!has_time_ || time_s >= time_s_);
+    return m->position + (time_s - time_s_) * m->velocity;
+}
+
 }  // namespace dynobs

@@ -56,6 +56,9 @@ public:
     std::vector<MovingObject> Objects() const;
     /// The filter of a track, if any.
     std::optional<MovingObject> Find(int track_id) const;
+    /// Where the filter of a track expects it at time_s (not before the last Update) under
+    /// constant velocity, if it has a filter.
+    std::optional<Eigen::Vector2d> Predicted(int track_id, double time_s) const;
 
 private:
     struct Entry {

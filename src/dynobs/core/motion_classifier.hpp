@@ -4,17 +4,12 @@
 /// h^d_{t-delta} is at least l_NN * delta away. Points outside the previous field of view (or
 /// whose search ball reaches beyond the previous l_d), and points previously occluded by a
 /// cluster of another track, do not vote.
-#include <deque>
-#include <map>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "dynobs/core/types.hpp"
 
 namespace dynobs {
-
-class PointGrid;
 
 struct ClassifierConfig {
     /// delta: the caller compares clouds about this far apart [s]; the votes use the actual dt.
@@ -67,43 +62,14 @@ struct ClusterVotes {
 /// Class of one cluster from its static and dynamic votes (l_dyn^abs or l_dyn^rel, min_votes).
 ObjectClass DecideClass(const ClusterVotes& votes, const ClassifierConfig& config);
 
-/// Votes of each cluster of `current` (indices into current.filtered, one track id each) against
-/// `previous`. Deterministic for given inputs (the occlusion sample is seeded). With dt <= 0 or
-/// an empty previous.dense nothing was observed twice: every cluster gets no vote (kUncertain).
-std::vector<ClusterVotes> VoteClusters(const ClassifierFrame& current,
+/// Votes of each cluster of the current frame (indices into `points`, its h^s at time_s, one
+/// track id each) against `previous`. Deterministic for given inputs (the occlusion sample is
+/// seeded). With time_s - previous.time_s <= 0 or an empty previous.dense nothing was observed
+/// twice: every cluster gets no vote (kUncertain).
+std::vector<ClusterVotes> VoteClusters(const Cloud& points, double time_s,
                                        const std::vector<Cluster>& clusters,
                                        const std::vector<int>& cluster_track_ids,
                                        const ClassifierFrame& previous,
                                        const ClassifierConfig& config);
-
-/// The same with a prebuilt grid over exactly previous.dense, so that a caller may build it once
-/// per frame. Any cell size is correct; a cell >= l_NN * dt (e.g. l_NN times the largest dt
-/// used) keeps each query to 3^3 cells, a cell even slightly smaller makes it 5^3.
-std::vector<ClusterVotes> VoteClusters(const ClassifierFrame& current,
-                                       const std::vector<Cluster>& clusters,
-                                       const std::vector<int>& cluster_track_ids,
-                                       const ClassifierFrame& previous,
-                                       const PointGrid& previous_dense_grid,
-                                       const ClassifierConfig& config);
-
-/// Per-track class over the horizon tau: the frame class when all decisions of the track within
-/// the last tau seconds agree and there are at least min_decisions of them, kUncertain when they
-/// disagree or are too few.
-class ClassHistory {
-public:
-    explicit ClassHistory(double tau_s, int min_decisions = 1)
-        : tau_s_(tau_s), min_decisions_(min_decisions) {}
-    /// Adds the frame decision (kUncertain adds none) and returns the track's class.
-    ObjectClass Update(int track_id, double time_s, ObjectClass frame_class);
-    /// Moves the history of `from_id` to `to_id` (track re-association), merged by time.
-    void Relabel(int from_id, int to_id);
-    /// Forgets decisions older than time_s - tau_s, and tracks left with none.
-    void Prune(double time_s);
-
-private:
-    double tau_s_;
-    int min_decisions_;
-    std::map<int, std::deque<std::pair<double, ObjectClass>>> history_;
-};
 
 }  // namespace dynobs

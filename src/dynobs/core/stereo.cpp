@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc/disparity_filter.hpp>
 
+#include "dynobs/core/config_error.hpp"
 #include "dynobs/core/wls_filter.hpp"
 
 namespace dynobs {
@@ -114,7 +115,7 @@ struct SgbmDisparity::Impl {
 };
 
 SgbmDisparity::SgbmDisparity(const StereoConfig& config) : impl_(std::make_unique<Impl>()) {
-    assert(Validate(config).empty());
+    ThrowIfInvalid("stereo", Validate(config));
     impl_->config = config;
     const int block = config.block_size;
     const int cn = 1;  // matching runs on grey images

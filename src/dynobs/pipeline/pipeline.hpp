@@ -41,7 +41,10 @@ struct PipelineConfig {
     /// Run the people detector (off: the paper's 13.5 Hz mode; boxes given in StereoFrame::people
     /// are used either way).
     bool detect_people{false};
-    /// Worker threads for OpenCV and the pipeline stages (explicit, never a hidden global).
+    /// Threads of OpenCV's process-wide pool (the stereo matcher's). The pipeline never sets it:
+    /// the front ends (CLI, ROS node) apply it once with cv::setNumThreads, so a library user
+    /// keeps control of the process's pool. The pipelined runner's stereo worker and the
+    /// detector thread are separate.
     int num_threads{2};
     /// Stride over the depth-cropped points used as clearing rays of the static layer.
     int clearing_stride{16};
@@ -94,8 +97,9 @@ struct CameraCloud {
 
 class Pipeline {
 public:
-    /// The config must be valid (see Validate); the disparity source defaults to SGBM + WLS.
-    /// With a detector, GenerateCloud runs it on its own thread beside the stereo matching.
+    /// Throws ConfigError naming the field when Validate(config) fails (in every build type).
+    /// The disparity source defaults to SGBM + WLS. With a detector, GenerateCloud runs it on
+    /// its own thread beside the stereo matching.
     explicit Pipeline(const PipelineConfig& config,
                       std::unique_ptr<DisparitySource> disparity = nullptr,
                       std::unique_ptr<PeopleDetector> detector = nullptr);

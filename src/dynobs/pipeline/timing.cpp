@@ -14,6 +14,10 @@ const char* ToString(Module m) {
         case Module::kClustering: return "Clustering and 3D Tracking";
         case Module::kClassification: return "Classification as Dynamic or Static";
         case Module::kMotion: return "Motion Estimation";
+        case Module::kFusion:
+            return "Fusion of 2D and 3D Tracks";
+        case Module::kOutput:
+            return "Objects and Voting History";
         case Module::kCostGrid: return "2D Cost Grid";
         case Module::kCount: break;
     }
@@ -54,7 +58,8 @@ PaperTiming SummarizePaperTiming(const std::vector<ModuleTimes>& frames) {
     };
     const auto ms = [](const ModuleTimes& f, Module m) { return f.ms[static_cast<size_t>(m)]; };
     const auto remaining = [&](const ModuleTimes& f) {
-        return ms(f, Module::kClustering) + ms(f, Module::kMotion) + ms(f, Module::kCostGrid);
+        return ms(f, Module::kClustering) + ms(f, Module::kMotion) + ms(f, Module::kFusion) +
+               ms(f, Module::kOutput) + ms(f, Module::kCostGrid);
     };
     const auto core = [&](const ModuleTimes& f) {
         return ms(f, Module::kFiltering) + ms(f, Module::kClassification) + remaining(f);

@@ -11,9 +11,11 @@ enum class Module : int {
     kPointCloudGeneration,  ///< matching + WLS + reprojection
     kPeopleDetector,
     kFiltering,
-    kClustering,  ///< clustering, box refinement and 3-D tracking
-    kClassification,
-    kMotion,      ///< Kalman filters and re-association
+    kClustering,      ///< clustering, box refinement and 3-D tracking
+    kClassification,  ///< per-point voting, the class over tau, the person rule
+    kMotion,          ///< Kalman filters and re-association
+    kFusion,          ///< people boxes to cluster tracks, association frequency (III-F)
+    kOutput,          ///< the frame's objects and labels, the voting history kept
     kCostGrid,
     kCount
 };
@@ -60,7 +62,8 @@ struct PaperTiming {
     double people_detector{0.0};
     double filtering{0.0};
     double classification{0.0};
-    double remaining{0.0};  ///< clustering + 3-D tracking, motion estimation, cost grid
+    /// clustering + 3-D tracking, motion estimation, fusion, output, cost grid
+    double remaining{0.0};
     double core{0.0};       ///< filtering + classification + remaining (paper: 21 ms)
     double total{0.0};      ///< every module
 };

@@ -3,13 +3,15 @@
 #include <cassert>
 #include <utility>
 
+#include "dynobs/core/config_error.hpp"
 #include "dynobs/sim/renderer.hpp"
 
 namespace dynobs::sim {
 
 Simulator::Simulator(Scene scene, std::uint64_t seed, RenderConfig config)
     : scene_(std::move(scene)), seed_(seed), config_(std::move(config)) {
-    assert(Validate(scene_).empty() && Validate(config_).empty());
+    ThrowIfInvalid("scene", Validate(scene_));
+    ThrowIfInvalid("render", Validate(config_));
 }
 
 int Simulator::num_frames() const { return scene_.num_frames(); }

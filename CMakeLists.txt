@@ -18,7 +18,7 @@ find_package(nanoflann REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
-# Core: algorithms over plain types. No file I/O, no YAML, no PCL.
+# Core: algorithms over plain types. No file I/O, no YAML, no PCL, no OpenCV dnn or objdetect.
 add_library(dynobs_core STATIC
   src/dynobs/core/types.cpp
   src/dynobs/core/point_grid.cpp
@@ -34,12 +34,18 @@ add_library(dynobs_core STATIC
   src/dynobs/core/motion_classifier.cpp
   src/dynobs/core/cost_grid.cpp
   src/dynobs/core/people_detector.cpp
-  src/dynobs/core/dnn_detectors.cpp
   src/dynobs/core/box_tracker.cpp
   src/dynobs/core/people_fusion.cpp)
 target_link_libraries(dynobs_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d
-                                         opencv_ximgproc opencv_dnn opencv_objdetect)
+                                         opencv_ximgproc)
 dynobs_target_options(dynobs_core)
+
+# Detectors: the concrete people detectors, on OpenCV dnn networks and OpenCV's HOG.
+add_library(dynobs_detectors STATIC
+  src/dynobs/detectors/dnn_detectors.cpp
+  src/dynobs/detectors/hog_detector.cpp)
+target_link_libraries(dynobs_detectors PUBLIC dynobs_core opencv_dnn opencv_objdetect)
+dynobs_target_options(dynobs_detectors)
 
 # Pipeline: composes the core modules.
 add_library(dynobs_pipeline STATIC
@@ -93,7 +99,7 @@ add_library(dynobs_io STATIC
   src/dynobs/io/detector_factory.cpp
   src/dynobs/io/scenario_yaml.cpp)
 target_link_libraries(dynobs_io PUBLIC dynobs_pipeline dynobs_sim dynobs_eval yaml-cpp opencv_imgcodecs
-                                       opencv_videoio)
+                                       opencv_videoio PRIVATE dynobs_detectors)
 dynobs_target_options(dynobs_io)
 
 # `dynobs demo` runs one scenario of the suite, embedded in the program.

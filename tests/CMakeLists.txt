@@ -20,6 +20,7 @@ foreach(name ${DYNOBS_TESTS})
   dynobs_target_options(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+target_link_libraries(test_people_detector PRIVATE dynobs_detectors)
 add_dependencies(test_cli dynobs)
 add_dependencies(test_cli_bench dynobs)
 

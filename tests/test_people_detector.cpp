@@ -5,12 +5,15 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <opencv2/dnn.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <random>
 #include <regex>
 
-#include "dynobs/core/dnn_detectors.hpp"
 #include "dynobs/core/people_detector.hpp"
+#include "dynobs/detectors/dnn_detectors.hpp"
+#include "dynobs/detectors/hog_detector.hpp"
 #include "dynobs/io/detector_factory.hpp"
 #include "dynobs/io/errors.hpp"
 #include "temp_dir.hpp"
@@ -85,6 +88,40 @@ TEST(PeopleDetector, NmsKeepsTheBestOfOverlappingBoxesAndAllSeparateOnes) {
     EXPECT_FLOAT_EQ(kept[1].x, 50.f);
     EXPECT_EQ(SuppressNonMaxima(boxes, 0.4, 1.0).size(), 3u);  // IoU limit 1: nothing suppressed
     EXPECT_TRUE(SuppressNonMaxima({}, 0.4, 0.45).empty());
+}
+
+TEST(PeopleDetector, NmsKeepsWhatOpenCvNmsBoxesKeeps) {
+    // The oracle is cv::dnn::NMSBoxes, which SuppressNonMaxima replaces so that the core needs no
+    // dnn module. Scores in tenths give ties and scores at the threshold; sizes include 0.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> position(0.f, 60.f), size(-10.f, 40.f);
+    std::uniform_int_distribution<int> tenths(0, 10);
+    for (int trial = 0; trial < 300; ++trial) {
+        std::vector<Box2D> boxes;
+        std::vector<cv::Rect2d> rects;
+        std::vector<float> scores;
+        for (int i = 0; i < 12; ++i) {
+            boxes.push_back(MakeBox(position(rng), position(rng), std::max(0.f, size(rng)),
+                                    std::max(0.f, size(rng)), 0.1f * tenths(rng)));
+            rects.emplace_back(boxes.back().x, boxes.back().y, boxes.back().w, boxes.back().h);
+            scores.push_back(boxes.back().score);
+        }
+        boxes.push_back(boxes.front());  // an identical box (IoU exactly 1)
+        rects.push_back(rects.front());
+        scores.push_back(scores.front());
+        for (const double iou : {0.0, 0.3, 0.45, 1.0}) {
+            std::vector<int> keep;
+            cv::dnn::NMSBoxes(rects, scores, 0.4f, static_cast<float>(iou), keep);
+            const std::vector<Box2D> kept = SuppressNonMaxima(boxes, 0.4, iou);
+            ASSERT_EQ(kept.size(), keep.size()) << "trial " << trial << ", IoU " << iou;
+            for (size_t k = 0; k < keep.size(); ++k) {
+                const Box2D& b = boxes[static_cast<size_t>(keep[k])];
+                EXPECT_TRUE(kept[k].x == b.x && kept[k].y == b.y && kept[k].w == b.w &&
+                            kept[k].h == b.h && kept[k].score == b.score)
+                    << "trial " << trial << ", IoU " << iou << ", box " << k;
+            }
+        }
+    }
 }
 
 TEST(PeopleDetector, MapToImageUndoesTheScaleAndClipsToTheImage) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/dnn.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace dynobs {
@@ -41,19 +40,28 @@ std::string Validate(const DetectorConfig& c) {
 
 std::vector<Box2D> SuppressNonMaxima(const std::vector<Box2D>& boxes, double score_threshold,
                                      double nms_iou) {
-    std::vector<cv::Rect2d> rects;
-    std::vector<float> scores;
-    for (const Box2D& b : boxes) {
-        rects.emplace_back(b.x, b.y, b.w, b.h);
-        scores.push_back(b.score);
-    }
-    std::vector<int> keep;
-    cv::dnn::NMSBoxes(rects, scores, static_cast<float>(score_threshold),
-                      static_cast<float>(nms_iou), keep);
+    // cv::dnn::NMSBoxes of OpenCV 4.6 (dnn/src/nms.inl.hpp, NMSFast_ with eta 1, no top_k) without
+    // the dnn module: scores and IoU in float as there, a candidate kept unless its IoU with an
+    // already kept box exceeds nms_iou (test_people_detector compares the two).
+    const auto threshold = static_cast<float>(score_threshold);
+    const auto max_iou = static_cast<float>(nms_iou);
+    std::vector<size_t> order;
+    for (size_t i = 0; i < boxes.size(); ++i)
+        if (boxes[i].score > threshold) order.push_back(i);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return boxes[a].score > boxes[b].score; });
     std::vector<Box2D> kept;
-    for (const int i : keep) kept.push_back(boxes[static_cast<size_t>(i)]);
-    std::stable_sort(kept.begin(), kept.end(),
-                     [](const Box2D& a, const Box2D& b) { return a.score > b.score; });
+    std::vector<cv::Rect2d> kept_rects;
+    for (const size_t i : order) {
+        const cv::Rect2d rect(boxes[i].x, boxes[i].y, boxes[i].w, boxes[i].h);
+        const auto overlaps = [&](const cv::Rect2d& k) {
+            const float iou = 1.f - static_cast<float>(cv::jaccardDistance(rect, k));
+            return !(iou <= max_iou);
+        };
+        if (std::any_of(kept_rects.begin(), kept_rects.end(), overlaps)) continue;
+        kept.push_back(boxes[i]);
+        kept_rects.push_back(rect);
+    }
     return kept;
 }
 
@@ -89,30 +97,6 @@ std::vector<Box2D> ImagePeopleDetector::Detect(const cv::Mat& image) {
     const std::vector<Box2D> kept =
         SuppressNonMaxima(Candidates(bgr), config_.confidence_threshold, config_.nms_iou);
     return MapToImage(kept, config_.image_scale, image.size());
-}
-
-HogPeopleDetector::HogPeopleDetector(DetectorConfig config)
-    : ImagePeopleDetector(std::move(config)) {
-    hog_.setSVMDetector(cv::HOGDescriptor::getDefaultPeopleDetector());
-}
-
-std::vector<Box2D> HogPeopleDetector::Candidates(const cv::Mat& bgr) {
-    std::vector<cv::Rect> rects;
-    std::vector<double> margins;
-    if (bgr.cols < hog_.winSize.width || bgr.rows < hog_.winSize.height) return {};
-    // No grouping here (finalThreshold 0): the common NMS of all backends does that.
-    hog_.detectMultiScale(bgr, rects, margins, 0.0, cv::Size(8, 8), cv::Size(), 1.05, 0.0);
-    std::vector<Box2D> boxes;
-    for (size_t i = 0; i < rects.size(); ++i) {
-        // The window has a margin around the person: shrink it as OpenCV's peopledetect sample.
-        const cv::Rect2f r(rects[i]);
-        Box2D b;
-        b.x = r.x + 0.1f * r.width, b.y = r.y + 0.07f * r.height;
-        b.w = 0.8f * r.width, b.h = 0.8f * r.height;
-        b.score = static_cast<float>(1.0 / (1.0 + std::exp(-margins[i])));
-        boxes.push_back(b);
-    }
-    return boxes;
 }
 
 }  // namespace dynobs

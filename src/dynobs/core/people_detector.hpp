@@ -1,10 +1,9 @@
 #pragma once
 /// Visual people detection on the left image (paper Section III-E): the configuration, the
 /// detector interface, and what every image backend shares (colour conversion, image scale,
-/// non-maximum suppression, mapping boxes back). The network backends are in dnn_detectors.hpp;
-/// loading model files is I/O and lives in io/detector_factory.hpp.
+/// non-maximum suppression, mapping boxes back). The backends are in detectors/; loading model
+/// files is I/O and lives in io/detector_factory.hpp.
 #include <opencv2/core.hpp>
-#include <opencv2/objdetect.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -51,7 +50,7 @@ public:
     }
 };
 
-/// The boxes kept by cv::dnn::NMSBoxes: score >= score_threshold, and no box overlapping a
+/// The boxes kept by cv::dnn::NMSBoxes: score > score_threshold, and no box overlapping a
 /// higher-scoring kept box by IoU > nms_iou. Ordered by decreasing score.
 std::vector<Box2D> SuppressNonMaxima(const std::vector<Box2D>& boxes, double score_threshold,
                                      double nms_iou);
@@ -71,19 +70,6 @@ protected:
     /// Person candidates in pixels of `bgr` (8-bit, 3 channels), before NMS.
     virtual std::vector<Box2D> Candidates(const cv::Mat& bgr) = 0;
     const DetectorConfig config_;
-};
-
-/// OpenCV's HOG + linear SVM people detector (Dalal & Triggs; 64x128 window, so people must be
-/// at least 128 px tall after image_scale). Score = logistic of the SVM margin.
-class HogPeopleDetector final : public ImagePeopleDetector {
-public:
-    explicit HogPeopleDetector(DetectorConfig config);
-
-protected:
-    std::vector<Box2D> Candidates(const cv::Mat& bgr) override;
-
-private:
-    cv::HOGDescriptor hog_;
 };
 
 }  // namespace dynobs

@@ -5,7 +5,8 @@
 #include <fstream>
 #include <opencv2/dnn.hpp>
 
-#include "dynobs/core/dnn_detectors.hpp"
+#include "dynobs/detectors/dnn_detectors.hpp"
+#include "dynobs/detectors/hog_detector.hpp"
 #include "dynobs/io/detections_csv.hpp"
 #include "dynobs/io/errors.hpp"
 

@@ -1,4 +1,4 @@
-#include "dynobs/core/dnn_detectors.hpp"
+#include "dynobs/detectors/dnn_detectors.hpp"
 
 #include <algorithm>
 #include <cmath>

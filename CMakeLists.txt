@@ -76,31 +76,56 @@ add_library(dynobs_sim STATIC
 target_link_libraries(dynobs_sim PUBLIC dynobs_core opencv_core)
 dynobs_target_options(dynobs_sim)
 
-# I/O: datasets, calibration, YAML <-> config, writers, pictures.
+# I/O: the file formats. Datasets (images, calib.yaml, poses), CSV (detections, MOT, the
+# ground-truth header), PLY, the result writers, and the detector factory that loads model files.
+# yaml-cpp here only for calib.yaml.
 add_library(dynobs_io STATIC
   src/dynobs/io/dataset.cpp
   src/dynobs/io/calibration.cpp
   src/dynobs/io/poses.cpp
-  src/dynobs/io/config_yaml.cpp
-  src/dynobs/io/config_keys.cpp
   src/dynobs/io/writers.cpp
-  src/dynobs/io/visualization.cpp
-  src/dynobs/io/birds_eye.cpp
-  src/dynobs/io/run_recorder.cpp
-  src/dynobs/io/sim_writer.cpp
-  src/dynobs/io/mot_csv.cpp
-  src/dynobs/io/eval_io.cpp
   src/dynobs/io/ply_reader.cpp
-  src/dynobs/io/eval_report.cpp
-  src/dynobs/io/run_evaluator.cpp
-  src/dynobs/io/suite_report.cpp
-  src/dynobs/io/track_plot.cpp
+  src/dynobs/io/mot_csv.cpp
   src/dynobs/io/detections_csv.cpp
-  src/dynobs/io/detector_factory.cpp
-  src/dynobs/io/scenario_yaml.cpp)
-target_link_libraries(dynobs_io PUBLIC dynobs_pipeline dynobs_sim dynobs_eval yaml-cpp opencv_imgcodecs
-                                       opencv_videoio PRIVATE dynobs_detectors)
+  src/dynobs/io/detector_factory.cpp)
+target_link_libraries(dynobs_io PUBLIC dynobs_pipeline dynobs_eval
+                                PRIVATE dynobs_detectors yaml-cpp opencv_imgcodecs)
 dynobs_target_options(dynobs_io)
+
+# Config: YAML <-> PipelineConfig and the table of keys.
+add_library(dynobs_config STATIC
+  src/dynobs/config/config_yaml.cpp
+  src/dynobs/config/config_keys.cpp)
+target_link_libraries(dynobs_config PUBLIC dynobs_pipeline PRIVATE dynobs_io yaml-cpp)
+dynobs_target_options(dynobs_config)
+
+# Pictures: the image overlay, the bird's-eye view, the track plot and the class palette.
+add_library(dynobs_viz STATIC
+  src/dynobs/viz/visualization.cpp
+  src/dynobs/viz/birds_eye.cpp
+  src/dynobs/viz/track_plot.cpp)
+target_link_libraries(dynobs_viz PUBLIC dynobs_pipeline dynobs_eval opencv_videoio
+                                 PRIVATE dynobs_io)
+dynobs_target_options(dynobs_viz)
+
+# Reports: what a run writes, the evaluation of a run folder and its reports, the scored suite.
+add_library(dynobs_report STATIC
+  src/dynobs/report/run_dataset.cpp
+  src/dynobs/report/run_recorder.cpp
+  src/dynobs/report/run_clouds.cpp
+  src/dynobs/report/eval_io.cpp
+  src/dynobs/report/eval_report.cpp
+  src/dynobs/report/run_evaluator.cpp
+  src/dynobs/report/suite_report.cpp)
+target_link_libraries(dynobs_report PUBLIC dynobs_io dynobs_viz PRIVATE opencv_imgcodecs)
+dynobs_target_options(dynobs_report)
+
+# Simulator files: the dataset writer with ground truth and the scenario loader (YAML).
+add_library(dynobs_sim_io STATIC
+  src/dynobs/sim_io/sim_writer.cpp
+  src/dynobs/sim_io/scenario_yaml.cpp)
+target_link_libraries(dynobs_sim_io PUBLIC dynobs_sim PRIVATE dynobs_io yaml-cpp opencv_imgcodecs)
+dynobs_target_options(dynobs_sim_io)
 
 # `dynobs demo` runs one scenario of the suite, embedded in the program.
 set(DYNOBS_DEMO_SCENARIO scenarios/02_corridor_approach_overtake.yaml)
@@ -115,11 +140,10 @@ add_executable(dynobs
   apps/eval_run_commands.cpp
   apps/detect_command.cpp
   apps/sim_command.cpp
-  apps/run_dataset.cpp
   apps/bench_command.cpp
   apps/bench_timing.cpp
   apps/core_comparison.cpp)
-target_link_libraries(dynobs PRIVATE dynobs_io)
+target_link_libraries(dynobs PRIVATE dynobs_report dynobs_config dynobs_sim_io dynobs_io)
 target_include_directories(dynobs PRIVATE ${CMAKE_BINARY_DIR}/generated)
 dynobs_target_options(dynobs)
 set_target_properties(dynobs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

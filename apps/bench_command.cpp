@@ -12,17 +12,18 @@
 
 #include "args.hpp"
 #include "bench_timing.hpp"
-#include "dynobs/io/config_yaml.hpp"
+#include "dynobs/config/config_yaml.hpp"
 #include "dynobs/io/errors.hpp"
-#include "dynobs/io/eval_io.hpp"
+#include "dynobs/io/ply_reader.hpp"
 #include "dynobs/io/poses.hpp"
-#include "dynobs/io/run_evaluator.hpp"
-#include "dynobs/io/scenario_yaml.hpp"
-#include "dynobs/io/sim_writer.hpp"
-#include "dynobs/io/suite_report.hpp"
-#include "dynobs/io/track_plot.hpp"
 #include "dynobs/io/writers.hpp"
-#include "run_dataset.hpp"
+#include "dynobs/report/eval_io.hpp"
+#include "dynobs/report/run_dataset.hpp"
+#include "dynobs/report/run_evaluator.hpp"
+#include "dynobs/report/suite_report.hpp"
+#include "dynobs/sim_io/scenario_yaml.hpp"
+#include "dynobs/sim_io/sim_writer.hpp"
+#include "dynobs/viz/track_plot.hpp"
 
 namespace dynobs::cli {
 namespace {

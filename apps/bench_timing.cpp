@@ -11,10 +11,10 @@
 #include "dynobs/io/detector_factory.hpp"
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/number_text.hpp"
-#include "dynobs/io/suite_report.hpp"
 #include "dynobs/io/writers.hpp"
 #include "dynobs/pipeline/pipelined_runner.hpp"
 #include "dynobs/pipeline/timing.hpp"
+#include "dynobs/report/suite_report.hpp"
 
 namespace dynobs::cli {
 namespace {

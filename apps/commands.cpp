@@ -5,13 +5,13 @@
 #include <filesystem>
 
 #include "args.hpp"
-#include "dynobs/io/config_yaml.hpp"
-#include "dynobs/io/dataset.hpp"
 #include "demo_scenario.hpp"
-#include "dynobs/io/run_recorder.hpp"
-#include "dynobs/io/scenario_yaml.hpp"
-#include "dynobs/io/sim_writer.hpp"
-#include "run_dataset.hpp"
+#include "dynobs/config/config_yaml.hpp"
+#include "dynobs/io/dataset.hpp"
+#include "dynobs/report/run_dataset.hpp"
+#include "dynobs/report/run_recorder.hpp"
+#include "dynobs/sim_io/scenario_yaml.hpp"
+#include "dynobs/sim_io/sim_writer.hpp"
 
 namespace dynobs::cli {
 

@@ -9,7 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "args.hpp"
-#include "dynobs/io/config_yaml.hpp"
+#include "dynobs/config/config_yaml.hpp"
 #include "dynobs/io/detections_csv.hpp"
 #include "dynobs/io/detector_factory.hpp"
 #include "dynobs/io/errors.hpp"

@@ -5,11 +5,11 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "args.hpp"
-#include "dynobs/io/config_yaml.hpp"
+#include "dynobs/config/config_yaml.hpp"
 #include "dynobs/io/errors.hpp"
-#include "dynobs/io/eval_io.hpp"
-#include "dynobs/io/eval_report.hpp"
-#include "dynobs/io/run_evaluator.hpp"
+#include "dynobs/report/eval_io.hpp"
+#include "dynobs/report/eval_report.hpp"
+#include "dynobs/report/run_evaluator.hpp"
 
 namespace dynobs::cli {
 

@@ -7,8 +7,8 @@
 
 #include "args.hpp"
 #include "dynobs/io/errors.hpp"
-#include "dynobs/io/scenario_yaml.hpp"
-#include "dynobs/io/sim_writer.hpp"
+#include "dynobs/sim_io/scenario_yaml.hpp"
+#include "dynobs/sim_io/sim_writer.hpp"
 
 namespace dynobs::cli {
 

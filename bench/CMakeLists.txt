@@ -7,7 +7,7 @@ add_executable(dynobs_bench
   bench_modules.cpp
   bench_stereo.cpp
   bench_pipeline.cpp)
-target_link_libraries(dynobs_bench PRIVATE dynobs_io benchmark::benchmark)
+target_link_libraries(dynobs_bench PRIVATE dynobs_pipeline dynobs_sim benchmark::benchmark)
 dynobs_target_options(dynobs_bench)
 set_target_properties(dynobs_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -1,26 +1,57 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test binary per module, test_<module>.cpp mirroring src/dynobs/.
-set(DYNOBS_TESTS
-  test_types test_point_grid test_stereo test_wls_filter test_point_cloud test_filters test_dbscan test_box_association
-  test_tracker test_kalman test_motion test_motion_classifier test_cost_grid test_timing
-  test_pipeline test_sim test_calibration test_poses test_dataset test_config_yaml test_writers test_visualization
-  test_cli test_end_to_end test_clear_mot test_mot_csv test_pipelined_runner
-  test_people_detector test_detections_csv test_cloud_metrics test_disparity_metrics test_eval_io
-  test_run_metrics test_scenario_yaml test_sim_writer test_simulated_detector test_box_tracker
-  test_people_fusion test_suite_report test_track_plot test_cli_bench
-  test_real_pipeline)
-foreach(name ${DYNOBS_TESTS})
+# One test binary per module, test_<module>.cpp mirroring src/dynobs/, linking only the
+# targets whose headers it includes: dynobs_test(NAME TARGET...).
+function(dynobs_test name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE dynobs_io GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     DYNOBS_CLI="$<TARGET_FILE:dynobs>"
     DYNOBS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
   dynobs_target_options(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# core/
+foreach(name test_types test_point_grid test_stereo test_point_cloud test_filters test_dbscan
+             test_box_association test_tracker test_kalman test_motion test_motion_classifier
+             test_cost_grid test_box_tracker test_people_fusion)
+  dynobs_test(${name} dynobs_core)
 endforeach()
-target_link_libraries(test_people_detector PRIVATE dynobs_detectors)
+dynobs_test(test_wls_filter dynobs_core dynobs_sim)
+# pipeline/, on simulated scenes
+dynobs_test(test_timing dynobs_pipeline)
+foreach(name test_pipeline test_pipelined_runner test_end_to_end)
+  dynobs_test(${name} dynobs_pipeline dynobs_sim)
+endforeach()
+# sim/, eval/, detectors/
+dynobs_test(test_sim dynobs_sim)
+dynobs_test(test_simulated_detector dynobs_sim)
+foreach(name test_clear_mot test_cloud_metrics test_run_metrics)
+  dynobs_test(${name} dynobs_eval)
+endforeach()
+dynobs_test(test_people_detector dynobs_detectors dynobs_io opencv_imgcodecs)
+# io/, config/, viz/
+foreach(name test_calibration test_poses test_mot_csv test_detections_csv)
+  dynobs_test(${name} dynobs_io)
+endforeach()
+dynobs_test(test_dataset dynobs_io opencv_imgcodecs)
+dynobs_test(test_writers dynobs_io yaml-cpp)
+dynobs_test(test_config_yaml dynobs_config dynobs_io)
+dynobs_test(test_real_pipeline dynobs_config dynobs_io)
+dynobs_test(test_visualization dynobs_viz)
+dynobs_test(test_track_plot dynobs_viz)
+# report/, sim_io/
+dynobs_test(test_eval_io dynobs_report opencv_imgcodecs)
+dynobs_test(test_disparity_metrics dynobs_eval dynobs_report opencv_imgcodecs)
+dynobs_test(test_run_clouds dynobs_report)
+dynobs_test(test_suite_report dynobs_report)
+dynobs_test(test_scenario_yaml dynobs_sim_io dynobs_io)
+dynobs_test(test_sim_writer dynobs_sim_io dynobs_io opencv_imgcodecs)
+# the program, run as a user does
+dynobs_test(test_cli dynobs_sim_io opencv_imgcodecs)
+dynobs_test(test_cli_bench)
 add_dependencies(test_cli dynobs)
 add_dependencies(test_cli_bench dynobs)
 

@@ -11,7 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "cli_runner.hpp"
-#include "dynobs/io/sim_writer.hpp"
+#include "dynobs/sim_io/sim_writer.hpp"
 
 namespace dynobs {
 namespace {

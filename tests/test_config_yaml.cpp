@@ -11,7 +11,7 @@
 #include <sstream>
 #include <utility>
 
-#include "dynobs/io/config_yaml.hpp"
+#include "dynobs/config/config_yaml.hpp"
 #include "dynobs/io/errors.hpp"
 
 namespace dynobs {

@@ -6,7 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "dynobs/eval/disparity_metrics.hpp"
-#include "dynobs/io/eval_io.hpp"
+#include "dynobs/report/eval_io.hpp"
 
 using namespace dynobs;
 

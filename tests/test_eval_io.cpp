@@ -6,8 +6,9 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "dynobs/io/errors.hpp"
-#include "dynobs/io/eval_io.hpp"
+#include "dynobs/io/ply_reader.hpp"
 #include "dynobs/io/writers.hpp"
+#include "dynobs/report/eval_io.hpp"
 
 using namespace dynobs;
 namespace fs = std::filesystem;
@@ -158,18 +159,4 @@ TEST(EvalIo, TracksAndGroundTruthRows) {
     const std::string wrong = Write(dir / "wrong.csv", "frame,id,x,y\n");
     EXPECT_NE(ErrorOf([&] { LoadGtAgents(wrong); }).find("wrong.csv:1: expected the header"),
               std::string::npos);
-}
-
-TEST(EvalIo, RunCloudsKeepStaticColouredPoints) {
-    const fs::path run = TempDir();
-    EXPECT_EQ(LoadRunClouds(run.string()).num_files, 0);
-    fs::create_directories(run / "clouds");
-    const auto s = ClassColour(ObjectClass::kStatic), d = ClassColour(ObjectClass::kDynamic);
-    WritePly((run / "clouds" / "cloud_000000.ply").string(), {{0, 0, 0}, {1, 0, 0}}, {s, d});
-    WritePly((run / "clouds" / "cloud_000010.ply").string(), {{2, 0, 0}}, {s});
-    const RunClouds c = LoadRunClouds(run.string());
-    EXPECT_EQ(c.num_files, 2);
-    EXPECT_EQ(c.all.size(), 3u);
-    ASSERT_EQ(c.static_points.size(), 2u);
-    EXPECT_EQ(c.static_points[1], Eigen::Vector3f(2, 0, 0));
 }

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "dynobs/io/config_yaml.hpp"
+#include "dynobs/config/config_yaml.hpp"
 #include "dynobs/io/dataset.hpp"
 #include "dynobs/io/detector_factory.hpp"
 #include "temp_dir.hpp"

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "dynobs/io/errors.hpp"
-#include "dynobs/io/scenario_yaml.hpp"
 #include "dynobs/sim/renderer.hpp"
+#include "dynobs/sim_io/scenario_yaml.hpp"
 
 namespace dynobs {
 namespace {

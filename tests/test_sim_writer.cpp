@@ -9,8 +9,9 @@
 
 #include "dynobs/io/dataset.hpp"
 #include "dynobs/io/detections_csv.hpp"
+#include "dynobs/io/ground_truth.hpp"
 #include "dynobs/io/poses.hpp"
-#include "dynobs/io/sim_writer.hpp"
+#include "dynobs/sim_io/sim_writer.hpp"
 #include "temp_dir.hpp"
 
 namespace dynobs {

@@ -1,5 +1,5 @@
 /// The suite report's totals are computed from summed counts, not as means of rates.
-#include "dynobs/io/suite_report.hpp"
+#include "dynobs/report/suite_report.hpp"
 
 #include <cmath>
 

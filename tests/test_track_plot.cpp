@@ -1,5 +1,5 @@
 /// The top-down plot draws ground truth and tracks where they are.
-#include "dynobs/io/track_plot.hpp"
+#include "dynobs/viz/track_plot.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-#include "dynobs/io/visualization.hpp"
-#include "dynobs/io/birds_eye.hpp"
+#include "dynobs/viz/birds_eye.hpp"
+#include "dynobs/viz/visualization.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,9 @@
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <set>
 
-#include "dynobs/io/writers.hpp"
+#include "dynobs/viz/palette.hpp"
 #include "test_utils.hpp"
 
 namespace dynobs {
@@ -100,6 +101,18 @@ TEST(Visualization, BirdsEyeDefaultsAndValidate) {
     expect_bad([](BirdsEyeConfig& b) { b.extent_m = 0.0; }, "extent_m");
     expect_bad([](BirdsEyeConfig& b) { b.fov_range_m = -1.0; }, "fov_range_m");
     expect_bad([](BirdsEyeConfig& b) { b.arrow_time_s = NAN; }, "arrow_time_s");
+}
+
+TEST(ClassColour, EachClassHasItsOwnColourAsInThePaperFigures) {
+    std::set<std::array<std::uint8_t, 3>> colours{kNoObjectColour};
+    for (const ObjectClass c : {ObjectClass::kStatic, ObjectClass::kDynamic,
+                                ObjectClass::kUncertain, ObjectClass::kPerson})
+        EXPECT_TRUE(colours.insert(ClassColour(c)).second) << ToString(c);
+    const auto red = ClassColour(ObjectClass::kStatic), yellow = ClassColour(ObjectClass::kDynamic);
+    const auto blue = ClassColour(ObjectClass::kPerson);
+    EXPECT_GT(red[0], 2 * red[1]);
+    EXPECT_GT(yellow[1], 2 * yellow[2]);
+    EXPECT_GT(blue[2], 2 * blue[0]);
 }
 
 TEST(Visualization, PaletteIsTheWritersPaletteInBgr) {

@@ -15,6 +15,7 @@
 
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/writers.hpp"
+#include "frame_fixtures.hpp"
 
 namespace dynobs {
 namespace {
@@ -65,45 +66,8 @@ std::string ErrorOf(const std::function<void()>& f) {
     EXPECT_NE(std::string(text).find(part), std::string::npos) \
         << "'" << (text) << "' lacks " << (part)
 
-/// Two objects: a static box and a dynamic one whose Kalman x-y differs from its centroid.
-FrameResult TwoObjectFrame() {
-    FrameResult r;
-    r.time_s = 12.25;
-    r.filtered = {{1.f, 2.f, 0.5f},
-                  {1.2f, 2.4f, 1.5f},
-                  {9.f, 9.f, 9.f},
-                  {-3.f, 0.5f, 0.2f},
-                  {-2.f, 0.7f, 1.8f}};
-    r.point_labels = {0, 0, -1, 1, 1};
-    TrackedObject wall;
-    wall.track_id = 7;
-    wall.object_class = ObjectClass::kStatic;
-    wall.cluster = MakeCluster(r.filtered, {0, 1});
-    wall.filtered_position = {100.0, 100.0};  // must not be used for a static object
-    TrackedObject walker;
-    walker.track_id = 12;
-    walker.object_class = ObjectClass::kDynamic;
-    walker.cluster = MakeCluster(r.filtered, {3, 4});
-    walker.filtered_position = {-2.4, 0.65};
-    walker.velocity = {1.25, -0.5};
-    r.objects = {wall, walker};
-    return r;
-}
-
-TEST(ClassColour, EachClassHasItsOwnColourAsInThePaperFigures) {
-    std::set<std::array<std::uint8_t, 3>> colours{kNoObjectColour};
-    for (const ObjectClass c : {ObjectClass::kStatic, ObjectClass::kDynamic,
-                                ObjectClass::kUncertain, ObjectClass::kPerson})
-        EXPECT_TRUE(colours.insert(ClassColour(c)).second) << ToString(c);
-    const auto red = ClassColour(ObjectClass::kStatic), yellow = ClassColour(ObjectClass::kDynamic);
-    const auto blue = ClassColour(ObjectClass::kPerson);
-    EXPECT_GT(red[0], 2 * red[1]);
-    EXPECT_GT(yellow[1], 2 * yellow[2]);
-    EXPECT_GT(blue[2], 2 * blue[0]);
-}
-
 TEST_F(Writers, TracksCsvHasTheHeaderAndOneRowPerObjectAndFrame) {
-    const FrameResult frame = TwoObjectFrame();
+    const FrameResult frame = test::TwoObjectFrame();
     {
         TracksCsvWriter writer(dir_.string());
         EXPECT_EQ(writer.path(), Path("tracks.csv"));
@@ -320,32 +284,6 @@ TEST_F(Writers, PlyWithoutColoursIsWhiteAndMismatchedColoursAreRejected) {
     EXPECT_THROW(WritePly(Path("x.ply"), {{1.f, 1.f, 1.f}}, {{1, 2, 3}, {4, 5, 6}}),
                  std::invalid_argument);
     EXPECT_CONTAINS(ErrorOf([&] { WritePly(Path("no/dir.ply"), {}, {}); }), Path("no/dir.ply"));
-}
-
-TEST_F(Writers, ClassifiedPlyColoursEachPointByTheClassOfItsObject) {
-    FrameResult frame = TwoObjectFrame();
-    frame.objects[1].object_class = ObjectClass::kPerson;
-    WriteClassifiedPly(Path("classes.ply"), frame);
-    const auto [header, body] = ParsePly(ReadAll(Path("classes.ply")));
-    EXPECT_EQ(header[3], "element vertex 5");
-    ASSERT_EQ(body.size(), 5u * 15u);
-    const std::array<std::uint8_t, 3> expected[] = {
-        ClassColour(ObjectClass::kStatic), ClassColour(ObjectClass::kStatic), kNoObjectColour,
-        ClassColour(ObjectClass::kPerson), ClassColour(ObjectClass::kPerson)};
-    for (size_t i = 0; i < 5; ++i) {
-        EXPECT_EQ(FloatAt(body, i * 15), frame.filtered[i].x());
-        for (size_t k = 0; k < 3; ++k)
-            EXPECT_EQ(static_cast<std::uint8_t>(body[i * 15 + 12 + k]), expected[i][k]) << i;
-    }
-}
-
-TEST_F(Writers, ClassifiedPlyRejectsLabelsThatDoNotMatchTheResult) {
-    FrameResult frame = TwoObjectFrame();
-    frame.point_labels.pop_back();
-    EXPECT_THROW(WriteClassifiedPly(Path("a.ply"), frame), std::invalid_argument);
-    frame = TwoObjectFrame();
-    frame.point_labels[2] = 2;  // only objects 0 and 1 exist
-    EXPECT_THROW(WriteClassifiedPly(Path("b.ply"), frame), std::invalid_argument);
 }
 
 }  // namespace

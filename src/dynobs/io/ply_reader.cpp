@@ -1,4 +1,5 @@
-/// ReadPly of eval_io.hpp: the PLY subset that dynobs and the simulator write.
+#include "dynobs/io/ply_reader.hpp"
+
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -6,7 +7,6 @@
 #include <sstream>
 
 #include "dynobs/io/errors.hpp"
-#include "dynobs/io/eval_io.hpp"
 
 namespace dynobs {
 namespace {

@@ -98,20 +98,6 @@ std::string ReadFile(const std::string& path) {
     return bytes.str();
 }
 
-std::array<std::uint8_t, 3> ClassColour(ObjectClass c) {
-    switch (c) {
-        case ObjectClass::kStatic:
-            return {220, 40, 40};
-        case ObjectClass::kDynamic:
-            return {255, 200, 0};
-        case ObjectClass::kUncertain:
-            return {180, 180, 180};
-        case ObjectClass::kPerson:
-            return {30, 110, 255};
-    }
-    return kNoObjectColour;
-}
-
 TracksCsvWriter::TracksCsvWriter(const std::string& dir)
     : path_((std::filesystem::path(dir) / "tracks.csv").string()), out_(path_, std::ios::trunc) {
     if (!out_) throw InputError("cannot create '" + path_ + "': " + std::strerror(errno));
@@ -225,24 +211,6 @@ void WritePly(const std::string& path, const Cloud& points,
         for (const std::uint8_t channel : rgb) bytes.push_back(static_cast<char>(channel));
     }
     WriteFile(path, bytes);
-}
-
-void WriteClassifiedPly(const std::string& path, const FrameResult& result) {
-    if (result.point_labels.size() != result.filtered.size())
-        throw std::invalid_argument(path + ": " + std::to_string(result.point_labels.size()) +
-                                    " labels for " + std::to_string(result.filtered.size()) +
-                                    " filtered points");
-    std::vector<std::array<std::uint8_t, 3>> colours(result.filtered.size(), kNoObjectColour);
-    for (size_t i = 0; i < colours.size(); ++i) {
-        const int label = result.point_labels[i];
-        if (label < 0) continue;
-        if (static_cast<size_t>(label) >= result.objects.size())
-            throw std::invalid_argument(path + ": point label " + std::to_string(label) +
-                                        " but only " + std::to_string(result.objects.size()) +
-                                        " objects");
-        colours[i] = ClassColour(result.objects[static_cast<size_t>(label)].object_class);
-    }
-    WritePly(path, result.filtered, colours);
 }
 
 }  // namespace dynobs

@@ -1,7 +1,7 @@
 #pragma once
 /// Result writers: per-frame tracks as CSV, cost-grid layers as ROS map_server maps and as a raw
-/// layer format, and point clouds as PLY. Every writer throws InputError naming the file when it
-/// cannot be created or written.
+/// layer format, and point clouds as PLY (read back by ply_reader.hpp). Every writer throws
+/// InputError naming the file when it cannot be created or written.
 #include <array>
 #include <cstdint>
 #include <fstream>
@@ -13,16 +13,10 @@
 
 namespace dynobs {
 
-/// Colour of a point of an object of class c (the paper's figures: static red, dynamic yellow,
-/// people blue; uncertain light grey). One palette for the PLY writer and the visualisation.
-std::array<std::uint8_t, 3> ClassColour(ObjectClass c);
-
 /// Writes `bytes` to `path` (replacing it); InputError naming the file when it cannot.
 void WriteFile(const std::string& path, const std::string& bytes);
 /// The whole content of `path`; InputError naming the file when it cannot be read.
 std::string ReadFile(const std::string& path);
-/// Colour of a filtered point that belongs to no object.
-inline constexpr std::array<std::uint8_t, 3> kNoObjectColour{90, 90, 90};
 
 /// DIR/tracks.csv with one row per TrackedObject and frame; values in the world frame [m, m/s].
 class TracksCsvWriter {
@@ -58,9 +52,5 @@ GridLayer ReadGridRaw(const std::string& path);
 /// one entry per point, or is empty for white points (else std::invalid_argument).
 void WritePly(const std::string& path, const Cloud& points,
               const std::vector<std::array<std::uint8_t, 3>>& colours);
-
-/// The filtered cloud of `result`, each point coloured by the class of its object (ClassColour),
-/// points of no object with kNoObjectColour.
-void WriteClassifiedPly(const std::string& path, const FrameResult& result);
 
 }  // namespace dynobs

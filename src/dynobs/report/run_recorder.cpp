@@ -1,4 +1,4 @@
-#include "dynobs/io/run_recorder.hpp"
+#include "dynobs/report/run_recorder.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -11,9 +11,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "dynobs/io/errors.hpp"
-#include "dynobs/io/birds_eye.hpp"
-#include "dynobs/io/visualization.hpp"
 #include "dynobs/io/writers.hpp"
+#include "dynobs/report/run_clouds.hpp"
+#include "dynobs/viz/birds_eye.hpp"
+#include "dynobs/viz/visualization.hpp"
 
 namespace dynobs {
 

@@ -1,4 +1,4 @@
-#include "dynobs/io/eval_report.hpp"
+#include "dynobs/report/eval_report.hpp"
 
 #include <algorithm>
 #include <cstdio>

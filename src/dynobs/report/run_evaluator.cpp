@@ -1,12 +1,14 @@
-#include "dynobs/io/run_evaluator.hpp"
+#include "dynobs/report/run_evaluator.hpp"
 
 #include <filesystem>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 
 #include "dynobs/io/errors.hpp"
-#include "dynobs/io/eval_io.hpp"
+#include "dynobs/io/ply_reader.hpp"
 #include "dynobs/io/poses.hpp"
+#include "dynobs/report/eval_io.hpp"
+#include "dynobs/report/run_clouds.hpp"
 
 namespace dynobs {
 namespace {

@@ -1,4 +1,4 @@
-#include "dynobs/io/eval_io.hpp"
+#include "dynobs/report/eval_io.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -13,7 +13,7 @@
 
 #include "dynobs/io/csv.hpp"
 #include "dynobs/io/errors.hpp"
-#include "dynobs/io/sim_writer.hpp"
+#include "dynobs/io/ground_truth.hpp"
 #include "dynobs/io/writers.hpp"
 
 namespace dynobs {
@@ -152,28 +152,6 @@ std::vector<GtAgentRow> LoadGtAgents(const std::string& path) {
         rows.push_back(r);
     });
     return rows;
-}
-
-RunClouds LoadRunClouds(const std::string& run_dir) {
-    RunClouds clouds;
-    const fs::path dir = fs::path(run_dir) / "clouds";
-    if (!fs::is_directory(dir)) return clouds;
-    std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-        const std::string name = entry.path().filename().string();
-        if (name.rfind("cloud_", 0) == 0 && entry.path().extension() == ".ply")
-            files.push_back(entry.path());
-    }
-    std::sort(files.begin(), files.end());
-    const auto static_colour = ClassColour(ObjectClass::kStatic);
-    for (const fs::path& file : files) {
-        const PlyCloud ply = ReadPly(file.string());
-        clouds.all.insert(clouds.all.end(), ply.points.begin(), ply.points.end());
-        for (size_t i = 0; i < ply.colours.size(); ++i)
-            if (ply.colours[i] == static_colour) clouds.static_points.push_back(ply.points[i]);
-        ++clouds.num_files;
-    }
-    return clouds;
 }
 
 }  // namespace dynobs

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "dynobs/io/eval_report.hpp"
-#include "dynobs/io/run_recorder.hpp"
 #include "dynobs/pipeline/timing.hpp"
+#include "dynobs/report/eval_report.hpp"
+#include "dynobs/report/run_recorder.hpp"
 
 namespace dynobs {
 

@@ -1,4 +1,4 @@
-#include "dynobs/io/track_plot.hpp"
+#include "dynobs/viz/track_plot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "dynobs/io/birds_eye.hpp"
-#include "dynobs/io/drawing.hpp"
+#include "dynobs/viz/birds_eye.hpp"
+#include "dynobs/viz/drawing.hpp"
 
 namespace dynobs {
 namespace {

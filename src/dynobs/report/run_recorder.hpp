@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "dynobs/io/birds_eye.hpp"
 #include "dynobs/pipeline/pipeline.hpp"
 #include "dynobs/pipeline/pipelined_runner.hpp"
+#include "dynobs/viz/birds_eye.hpp"
 
 namespace dynobs {
 

@@ -1,6 +1,6 @@
 #pragma once
 /// The bird's-eye view of a frame: the aggregated cost grid (paper Section III-H) with the
-/// points, tracks, velocities and trails, in the colours of ClassColour (writers.hpp).
+/// points, tracks, velocities and trails, in the colours of ClassColour (palette.hpp).
 #include <deque>
 #include <map>
 #include <string>

@@ -1,4 +1,4 @@
-#include "dynobs/io/sim_writer.hpp"
+#include "dynobs/sim_io/sim_writer.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -12,6 +12,7 @@
 #include "dynobs/io/dataset.hpp"
 #include "dynobs/io/detections_csv.hpp"
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/ground_truth.hpp"
 #include "dynobs/io/poses.hpp"
 #include "dynobs/sim/world.hpp"
 

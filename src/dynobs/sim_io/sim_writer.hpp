@@ -1,10 +1,11 @@
 #pragma once
 /// Renders a simulated sequence into a dataset folder (docs/dataset-format.md) with its ground
-/// truth in DIR/gt/ (docs/scenario-format.md): objects.csv (agent states per frame),
-/// poses_gt.txt (true camera poses), static_map.ply (the static world sampled on its surfaces)
-/// and per frame depth/NNNNNN.png (uint16, millimetres along the left camera z, 0 = none) and
-/// instance/NNNNNN.png (uint16, 0 = static world, 1 + agent index); and DIR/detections.csv,
-/// the simulated people detector's boxes in the detections-file format (io/detections_csv.hpp).
+/// truth in DIR/gt/ (docs/scenario-format.md; the formats' constants are in io/ground_truth.hpp):
+/// objects.csv (agent states per frame), poses_gt.txt (true camera poses), static_map.ply (the
+/// static world sampled on its surfaces) and per frame depth/NNNNNN.png (uint16, millimetres
+/// along the left camera z, 0 = none) and instance/NNNNNN.png (uint16, 0 = static world, 1 +
+/// agent index); and DIR/detections.csv, the simulated people detector's boxes in the
+/// detections-file format (io/detections_csv.hpp).
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -31,12 +32,6 @@ struct SimWriterOptions {
 };
 /// Empty string if valid, else a message naming the bad field (detector fields as "detector.x").
 std::string Validate(const SimWriterOptions& options);
-
-/// The columns of gt/objects.csv, in order (its first line).
-inline constexpr const char* kObjectsCsvHeader =
-    "frame,time,id,class,x,y,z,vx,vy,visible_fraction,in_fov";
-/// Depth PNG scale: a stored value v is v / kDepthPngScale metres (1 mm steps, up to 65.5 m).
-inline constexpr double kDepthPngScale = 1000.0;
 
 /// Writes every frame of `sim` to `dir`; returns the rendering rate [stereo frames / s].
 double WriteSimulation(const sim::Simulator& sim, const std::string& dir,

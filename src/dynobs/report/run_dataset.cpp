@@ -1,4 +1,4 @@
-#include "run_dataset.hpp"
+#include "dynobs/report/run_dataset.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -9,7 +9,7 @@
 #include "dynobs/io/detector_factory.hpp"
 #include "dynobs/pipeline/pipelined_runner.hpp"
 
-namespace dynobs::cli {
+namespace dynobs {
 
 ProgressBar::ProgressBar(const char* label, int total)
     : label_(label), total_(total), tty_(isatty(fileno(stderr)) != 0) {}
@@ -58,4 +58,4 @@ RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& conf
     return recorder.Finish(pipeline.cost_grid());
 }
 
-}  // namespace dynobs::cli
+}  // namespace dynobs

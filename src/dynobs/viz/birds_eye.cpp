@@ -1,4 +1,4 @@
-#include "dynobs/io/birds_eye.hpp"
+#include "dynobs/viz/birds_eye.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -7,9 +7,9 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "dynobs/io/drawing.hpp"
-#include "dynobs/io/visualization.hpp"
-#include "dynobs/io/writers.hpp"
+#include "dynobs/viz/drawing.hpp"
+#include "dynobs/viz/palette.hpp"
+#include "dynobs/viz/visualization.hpp"
 
 namespace dynobs {
 namespace {

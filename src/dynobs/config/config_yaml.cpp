@@ -1,4 +1,4 @@
-#include "dynobs/io/config_yaml.hpp"
+#include "dynobs/config/config_yaml.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,4 +1,4 @@
-#include "dynobs/io/visualization.hpp"
+#include "dynobs/viz/visualization.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "dynobs/io/drawing.hpp"
 #include "dynobs/io/errors.hpp"
-#include "dynobs/io/writers.hpp"
+#include "dynobs/viz/drawing.hpp"
+#include "dynobs/viz/palette.hpp"
 
 namespace dynobs {
 namespace {

@@ -1,7 +1,7 @@
 #pragma once
 /// Pictures of a frame: the left image with the classified objects, and an MP4 sink for the
 /// pictures (the bird's-eye view is in birds_eye.hpp). Every picture colours objects with
-/// ClassColour (writers.hpp), the project's one palette.
+/// ClassColour (palette.hpp), the project's one palette.
 #include <deque>
 #include <map>
 #include <opencv2/core.hpp>

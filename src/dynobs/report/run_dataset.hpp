@@ -3,9 +3,9 @@
 #include <string>
 
 #include "dynobs/io/dataset.hpp"
-#include "dynobs/io/run_recorder.hpp"
+#include "dynobs/report/run_recorder.hpp"
 
-namespace dynobs::cli {
+namespace dynobs {
 
 /// Frames done of total and the rate on stderr: one line redrawn in place on a terminal, a
 /// line every 10 % otherwise (logs of CI runs stay short).
@@ -27,4 +27,4 @@ RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& conf
                       const RecorderOptions& options, const DatasetOptions& dataset_options,
                       int max_frames);
 
-}  // namespace dynobs::cli
+}  // namespace dynobs

@@ -1,5 +1,5 @@
 #pragma once
-/// Small OpenCV drawing helpers shared by the image overlay and the bird's-eye view (io only).
+/// Small OpenCV drawing helpers shared by the image overlay and the bird's-eye view (viz only).
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -14,7 +14,7 @@ inline const cv::Scalar kTextColour(235, 235, 235);
 inline const cv::Scalar kBlack = cv::Scalar::all(0);
 inline constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
-/// An RGB triple (writers.hpp ClassColour) as an OpenCV BGR colour.
+/// An RGB triple (palette.hpp ClassColour) as an OpenCV BGR colour.
 inline cv::Scalar Bgr(const std::array<std::uint8_t, 3>& c) { return cv::Scalar(c[2], c[1], c[0]); }
 
 /// An 8-bit image as BGR (grey is expanded; BGR is shared, not copied).

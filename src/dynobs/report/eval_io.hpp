@@ -12,17 +12,6 @@
 
 namespace dynobs {
 
-/// Points of a PLY file with their colours (empty when the file has none).
-struct PlyCloud {
-    Cloud points;
-    std::vector<std::array<std::uint8_t, 3>> colours;
-};
-
-/// Reads a PLY as written by WritePly and WritePointsPly: `format binary_little_endian 1.0` or
-/// `ascii 1.0`, a first element `vertex` with scalar properties including x, y, z (any scalar
-/// type) and optionally uchar red, green, blue. Elements after `vertex` are ignored.
-PlyCloud ReadPly(const std::string& path);
-
 /// A PFM disparity image (cv::imread IMREAD_UNCHANGED, one channel float); non-finite and
 /// non-positive values are invalid, as in DisparityImage.
 DisparityImage LoadPfmDisparity(const std::string& path);
@@ -45,15 +34,5 @@ std::vector<TrackRow> LoadTrackRows(const std::string& path);
 /// A simulated dataset's gt/objects.csv with the header
 /// `frame,time,id,class,x,y,z,vx,vy,visible_fraction,in_fov`.
 std::vector<GtAgentRow> LoadGtAgents(const std::string& path);
-
-/// The classified clouds of a run, RUN_DIR/clouds/cloud_*.ply, accumulated (world frame).
-struct RunClouds {
-    int num_files{0};
-    Cloud all;            ///< every point
-    Cloud static_points;  ///< points coloured ClassColour(kStatic)
-};
-
-/// Reads every clouds/cloud_*.ply of `run_dir` in name order; no folder gives num_files = 0.
-RunClouds LoadRunClouds(const std::string& run_dir);
 
 }  // namespace dynobs

@@ -1,4 +1,4 @@
-#include "dynobs/io/scenario_yaml.hpp"
+#include "dynobs/sim_io/scenario_yaml.hpp"
 
 #include <yaml-cpp/yaml.h>
 

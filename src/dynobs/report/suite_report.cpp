@@ -1,4 +1,4 @@
-#include "dynobs/io/suite_report.hpp"
+#include "dynobs/report/suite_report.hpp"
 
 #include <algorithm>
 #include <cmath>

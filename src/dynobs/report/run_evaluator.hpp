@@ -4,7 +4,7 @@
 /// (CSV and PNG, the paper's Fig. 9) to RUN_DIR/eval/. `dynobs bench` calls it per scenario.
 #include <string>
 
-#include "dynobs/io/eval_report.hpp"
+#include "dynobs/report/eval_report.hpp"
 
 namespace dynobs {
 

@@ -3,7 +3,7 @@
 #include <type_traits>
 #include <utility>
 
-#include "dynobs/io/config_yaml.hpp"
+#include "dynobs/config/config_yaml.hpp"
 
 namespace dynobs {
 namespace {

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <string>
 
-#include "dynobs/io/sim_writer.hpp"
 #include "dynobs/sim/renderer.hpp"
 #include "dynobs/sim/scene.hpp"
+#include "dynobs/sim_io/sim_writer.hpp"
 
 namespace dynobs {
 

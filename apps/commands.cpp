@@ -5,21 +5,27 @@
 #include <filesystem>
 
 #include "args.hpp"
-#include "dynobs/io/config_yaml.hpp"
-#include "dynobs/io/dataset.hpp"
 #include "demo_scenario.hpp"
-#include "dynobs/io/run_recorder.hpp"
-#include "dynobs/io/scenario_yaml.hpp"
-#include "dynobs/io/sim_writer.hpp"
-#include "run_dataset.hpp"
+#include "front_end.hpp"
+#include "dynobs/config/config_yaml.hpp"
+#include "dynobs/io/dataset.hpp"
+#include "dynobs/report/run_dataset.hpp"
+#include "dynobs/report/run_recorder.hpp"
+#include "dynobs/sim_io/scenario_yaml.hpp"
+#include "dynobs/sim_io/sim_writer.hpp"
 
 namespace dynobs::cli {
 
 namespace {
 
+/// The --config file's config (the defaults without one), with its thread count applied to the
+/// process.
 PipelineConfig ConfigFrom(const Args& args) {
-    return args.options.count("config") ? LoadConfig(args.options.at("config"))
-                                        : PipelineConfig{};
+    const PipelineConfig config = args.options.count("config")
+                                      ? LoadConfig(args.options.at("config"))
+                                      : PipelineConfig{};
+    UseProcessThreads(config);
+    return config;
 }
 
 RecorderOptions RecorderFrom(const Args& args, const std::string& default_out) {

@@ -5,7 +5,8 @@
 #include <fstream>
 #include <opencv2/dnn.hpp>
 
-#include "dynobs/core/dnn_detectors.hpp"
+#include "dynobs/detectors/dnn_detectors.hpp"
+#include "dynobs/detectors/hog_detector.hpp"
 #include "dynobs/io/detections_csv.hpp"
 #include "dynobs/io/errors.hpp"
 
@@ -64,6 +65,12 @@ std::unique_ptr<PeopleDetector> MakePeopleDetector(const DetectorConfig& c) {
     return std::make_unique<CaffeSsdPeopleDetector>(
         LoadNet([&] { return cv::dnn::readNetFromCaffe(c.model, c.weights); }, files, "a Caffe"),
         c);
+}
+
+std::unique_ptr<Pipeline> MakePipeline(const PipelineConfig& config) {
+    return std::make_unique<Pipeline>(
+        config, nullptr,
+        config.detect_people ? MakePeopleDetector(config.people_detector) : nullptr);
 }
 
 }  // namespace dynobs

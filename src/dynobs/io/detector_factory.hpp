@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "dynobs/core/people_detector.hpp"
+#include "dynobs/pipeline/pipeline.hpp"
 
 namespace dynobs {
 
@@ -12,5 +13,10 @@ namespace dynobs {
 /// file the backend needs but the config does not name, and a file that is missing, unreadable
 /// or not a model of that kind (the message names the file).
 std::unique_ptr<PeopleDetector> MakePeopleDetector(const DetectorConfig& config);
+
+/// The pipeline of `config` with the default disparity source and, when detect_people, the
+/// configured people detector. Throws ConfigError for a bad config, InputError as above. Sets
+/// no process-wide state (OpenCV's thread pool is the front end's).
+std::unique_ptr<Pipeline> MakePipeline(const PipelineConfig& config);
 
 }  // namespace dynobs

@@ -97,10 +97,24 @@ target_link_libraries(dynobs_io PUBLIC dynobs_pipeline dynobs_eval
 dynobs_target_options(dynobs_io)
 
 # Config: YAML <-> PipelineConfig and the table of keys.
+# Each key's description and unit are its field's comment in the config struct's header,
+# extracted at build time (cmake/ConfigDocs.cmake): a field is documented once.
+file(GLOB DYNOBS_CONFIG_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/dynobs/core/*.hpp)
+list(APPEND DYNOBS_CONFIG_HEADERS ${PROJECT_SOURCE_DIR}/src/dynobs/pipeline/pipeline.hpp)
+set(DYNOBS_CONFIG_DOCS ${CMAKE_BINARY_DIR}/generated/config_docs.inc)
+add_custom_command(
+  OUTPUT ${DYNOBS_CONFIG_DOCS}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${DYNOBS_CONFIG_DOCS} "-DHEADERS=${DYNOBS_CONFIG_HEADERS}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/ConfigDocs.cmake
+  DEPENDS ${DYNOBS_CONFIG_HEADERS} ${PROJECT_SOURCE_DIR}/cmake/ConfigDocs.cmake
+  COMMENT "Config key documentation from the config structs' comments"
+  VERBATIM)
 add_library(dynobs_config STATIC
   src/dynobs/config/config_yaml.cpp
-  src/dynobs/config/config_keys.cpp)
+  src/dynobs/config/config_keys.cpp
+  ${DYNOBS_CONFIG_DOCS})
 target_link_libraries(dynobs_config PUBLIC dynobs_pipeline PRIVATE dynobs_io yaml-cpp)
+target_include_directories(dynobs_config PRIVATE ${CMAKE_BINARY_DIR}/generated)
 dynobs_target_options(dynobs_config)
 
 # Pictures: the image overlay, the bird's-eye view, the track plot and the class palette.

@@ -368,12 +368,32 @@ TEST(ConfigYaml, InvalidValueFailsValidateWithTheFileName) {
 
 TEST(ConfigYaml, ReferenceTableHasOneRowPerKeyWithTheDefault) {
     const std::string table = ConfigReferenceTable();
-    EXPECT_CONTAINS(table,
-                    "| `clustering.eps_m` | double | 0.15 | m | DBSCAN neighbourhood radius |");
+    EXPECT_CONTAINS(table, "| `clustering.eps_m` | double | 0.15 | m | Neighbourhood radius [m]: ");
     EXPECT_CONTAINS(table, "| `stereo.three_way` | bool | true |");
     EXPECT_CONTAINS(table, "N(c_j \\| c_i, C_i)");  // '|' escaped for Markdown
     EXPECT_EQ(static_cast<size_t>(std::count(table.begin(), table.end(), '\n')),
               ConfigKeys().size() + 2);
+}
+
+// The descriptions are the config structs' field comments (cmake/ConfigDocs.cmake), not a copy.
+TEST(ConfigYaml, EveryKeyIsDocumentedByItsFieldComment) {
+    for (const ConfigKey& key : ConfigKeys()) {
+        EXPECT_FALSE(std::string(key.description).empty()) << key.Path();
+        EXPECT_FALSE(std::string(key.unit).empty()) << key.Path();
+    }
+    const auto find = [](const std::string& path) {
+        for (const ConfigKey& key : ConfigKeys())
+            if (key.Path() == path) return key;
+        ADD_FAILURE() << path;
+        return ConfigKeys().front();
+    };
+    // Text and unit as cost_grid.hpp and motion.hpp (a nested section) write them.
+    EXPECT_CONTAINS(std::string(find("cost_grid.static_hit_increment").description),
+                    "once per frame, not per hit");
+    EXPECT_STREQ(find("cost_grid.static_hit_increment").unit, "cost");
+    EXPECT_STREQ(find("motion.kalman.process_noise").unit, "m^2/s^3");
+    EXPECT_STREQ(find("num_threads").unit, "threads");
+    EXPECT_STREQ(find("stereo.wls_lambda").unit, "-");
 }
 
 std::filesystem::path ConfigDir() {

@@ -18,8 +18,8 @@ struct ConfigKey {
     const char* section;      ///< PipelineConfig member path ("motion.kalman"), "" for top level
     const char* name;         ///< the field name, which is also the YAML key
     Field field;              ///< accessor of the field
-    const char* unit;         ///< unit as written in the docs ("m", "s", "px", "-" if none)
-    const char* description;  ///< one line: what the field does
+    const char* unit;         ///< the field comment's unit ("m", "s", "px"; "-" if none)
+    const char* description;  ///< the field's comment in its config struct, as written there
     /// "section.name", or "name" at the top level: the key as error messages name it.
     std::string Path() const;
     /// "int", "double", "bool" or "string".

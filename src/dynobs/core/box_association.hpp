@@ -13,9 +13,9 @@ struct BoxRefinementConfig {
     /// A cluster whose fraction of points inside its associated box is below this is separated
     /// into its in-box part and the rest (a person next to a wall or a table) [0..1].
     double min_inside_fraction{0.6};
-    /// Fewest points of a cluster inside a box for the box to be associated with it.
+    /// Fewest points of a cluster inside a box for the box to be associated with it [points].
     int min_points_in_box{10};
-    /// Parts smaller than this after a split are dropped to noise.
+    /// Parts smaller than this after a split are dropped to noise [points].
     int min_part_points{10};
 };
 

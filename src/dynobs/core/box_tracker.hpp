@@ -8,7 +8,7 @@
 namespace dynobs {
 
 struct BoxTrackerConfig {
-    double min_iou{0.3};    ///< a box continues a box track when their IoU is at least this
+    double min_iou{0.3};    ///< a box continues a box track from this IoU on [0..1]
     double max_age_s{0.5};  ///< a box track not seen for longer is dropped [s]
 };
 

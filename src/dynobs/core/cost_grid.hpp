@@ -12,8 +12,8 @@ namespace dynobs {
 
 struct CostGridConfig {
     double resolution_m{0.05};      ///< cell size [m]
-    int width_cells{400};           ///< cells along world x
-    int height_cells{400};          ///< cells along world y
+    int width_cells{400};           ///< cells along world x [cells]
+    int height_cells{400};          ///< cells along world y [cells]
     double origin_x_m{-10.0};       ///< world x of the lower-left corner of cell (0, 0) [m]
     double origin_y_m{-10.0};       ///< world y of that corner [m]
     double dynamic_horizon_s{1.5};  ///< dynamic costs are expanded over this prediction time [s]
@@ -21,8 +21,10 @@ struct CostGridConfig {
     /// max(DynamicObstacle::radius_m, object_radius_m) [m].
     double object_radius_m{0.3};
     double uncertain_lifetime_s{1.0};  ///< uncertain costs decay to zero over this time [s]
-    int static_hit_increment{60};    ///< cost added to a static cell per frame with a hit (max 254)
-    int static_clear_decrement{40};  ///< cost removed per frame from a cell a ray passes through
+    /// Cost added to a static cell in a frame with one or more hits in it (once per frame, not
+    /// per hit; the cost saturates at 254) [cost].
+    int static_hit_increment{60};
+    int static_clear_decrement{40};    ///< cost removed per frame from a cell a ray crosses [cost]
     double max_raytrace_range_m{5.0};  ///< rays are cleared up to this range [m]
 };
 

@@ -11,10 +11,10 @@ struct DbscanConfig {
     /// Neighbourhood radius [m]: three voxels of l_l = 0.05 m, so surfaces stay connected across
     /// one missing voxel while people 0.3 m apart stay separate.
     double eps_m{0.15};
-    /// Points within eps (the point itself included) that make a core point.
+    /// Points within eps (the point itself included) that make a core point [points].
     int min_points{10};
     /// Clusters with fewer points are dropped to noise before tracking: fragments (a foot, a
-    /// stereo streak) that would each become an object of their own.
+    /// stereo streak) that would each become an object of their own [points].
     int min_cluster_points{20};
 };
 

@@ -12,7 +12,7 @@ struct FilterConfig {
     double min_height_m{0.15};  ///< l_g: points at or below this world height are ground [m]
     double max_height_m{1.8};   ///< l_h: points above this world height are ceiling [m]
     double voxel_size_m{0.05};  ///< l_l: voxel-filter leaf size [m]
-    int min_neighbors{30};      ///< l_n: points with fewer neighbours within l_r are removed
+    int min_neighbors{30};      ///< l_n: fewer neighbours within l_r: removed [points]
     double radius_m{0.5};       ///< l_r: radius of the outlier test [m]
 };
 

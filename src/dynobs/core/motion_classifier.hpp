@@ -14,24 +14,28 @@ namespace dynobs {
 struct ClassifierConfig {
     /// delta: the caller compares clouds about this far apart [s]; the votes use the actual dt.
     double delta_s{0.4};
-    double velocity_threshold_mps{0.45}; ///< l_NN: a point votes dynamic when d / dt >= this
-    int min_dynamic_votes{100};          ///< l_dyn^abs: dynamic votes that make a cluster dynamic
-    double min_dynamic_fraction{0.8};    ///< l_dyn^rel: fraction of dynamic votes that does too
+    /// l_NN: a point votes dynamic when its distance d to the nearest point of h^d at the
+    /// voting frame, over the actual time dt between the two frames, is d / dt >= this [m/s].
+    double velocity_threshold_mps{0.45};
+    int min_dynamic_votes{100};  ///< l_dyn^abs: dynamic votes that make a cluster dynamic [votes]
+    double min_dynamic_fraction{0.8};    ///< l_dyn^rel: a dynamic fraction that does too [0..1]
     double tau_s{0.4};                   ///< tau: a class inconsistent within tau is uncertain [s]
-    int min_votes{5};                    ///< fewer voting points: no decision in this frame
-    /// A class needs this many agreeing decisions within tau (one noisy frame is no evidence).
+    int min_votes{5};  ///< with fewer voting points a frame makes no decision [votes]
+    /// A class needs this many agreeing decisions within tau (one noisy frame is no evidence)
+    /// [decisions].
     int min_consistent_decisions{3};
     /// Points of h^d_{t-delta} sampled (seeded) to approximate the previous depth map g_{t-delta};
-    /// 0 disables the occlusion test.
+    /// 0 disables the occlusion test [points].
     int occlusion_samples{6000};
-    /// 2-D nearest-neighbour search radius on the previous image plane [px of that camera].
+    /// 2-D nearest-neighbour search radius on the previous image plane, in pixels of that
+    /// camera [px].
     double occlusion_radius_px{3.0};
     /// The previous point occludes when it is nearer than the query by more than this [m].
     double occlusion_depth_margin_m{0.15};
     /// Beyond the paper: the voting radius is at least the stereo depth noise at the point,
     /// z^2 / (f * b) * this, with f and b of the previous frame's (disparity) camera; a wall at
     /// 5 m is otherwise seen to move by its depth noise alone. 0 = the paper's l_NN * dt only
-    /// (and for cameras without a baseline) [px of disparity].
+    /// (and for cameras without a baseline); in pixels of disparity [px].
     double disparity_noise_px{0.0};
 };
 

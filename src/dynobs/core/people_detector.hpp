@@ -16,15 +16,17 @@ struct DetectorConfig {
     /// "darknet" (Yolo-Fastest), "caffe" (MobileNet-SSD), "onnx" (NanoDet), "hog" (OpenCV's
     /// built-in people detector, no files) or "file" (boxes read from a detections CSV).
     std::string backend{"darknet"};
-    /// Darknet .cfg, Caffe .prototxt, ONNX .onnx, or the CSV of the file backend; hog: unused.
+    /// Darknet .cfg, Caffe .prototxt, ONNX .onnx, or the CSV of the file backend; hog: unused
+    /// [path].
     std::string model;
-    /// Darknet .weights or Caffe .caffemodel; unused by the other backends.
+    /// Darknet .weights or Caffe .caffemodel; unused by the other backends [path].
     std::string weights;
     double confidence_threshold{0.4};  ///< boxes scoring below this are dropped [0..1]
-    double nms_iou{0.45};  ///< a box overlapping a better one by more IoU is suppressed (0..1]
-    /// Network input [px]; 0 = the backend's native size (InputSize()).
-    int input_width{0}, input_height{0};
-    /// The image is resized by this factor before detection; boxes are mapped back (0..4].
+    /// A box overlapping a better one by more than this IoU is suppressed, in (0, 1] [0..1].
+    double nms_iou{0.45};
+    int input_width{0};   ///< network input width; 0 = the backend's (InputSize()) [px]
+    int input_height{0};  ///< network input height; 0 = the backend's (InputSize()) [px]
+    /// The image is resized by this factor, in (0, 4], before detection; boxes are mapped back.
     double image_scale{1.0};
     /// Class index of "person"; -1 = the backend's (PersonClass()).
     int person_class{-1};

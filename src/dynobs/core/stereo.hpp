@@ -23,18 +23,19 @@ struct StereoConfig {
     int downsample_factor{2};   ///< images are shrunk by this factor before matching (paper: 2)
     int num_disparities{64};    ///< disparity search range at the downsampled size [px], % 16 == 0
     int block_size{5};          ///< SGBM block size [px], odd
-    // The next three act only with wls_filter off: the WLS filter takes every raw match and
-    // does its own left-right check (as OpenCV's createDisparityWLSFilter sets the matcher).
-    int uniqueness_ratio{10};   ///< SGBM uniqueness margin [%]
-    int speckle_window{100};    ///< SGBM speckle filter window [px] (0 = off)
-    int speckle_range{2};       ///< SGBM speckle filter disparity range [px]
+    /// SGBM uniqueness margin, only with `wls_filter: false`: the WLS filter takes every raw
+    /// match and does its own left-right check (as OpenCV's createDisparityWLSFilter sets the
+    /// matcher) [%].
+    int uniqueness_ratio{10};
+    int speckle_window{100};  ///< SGBM speckle window, only with `wls_filter: false`; 0 = off [px]
+    int speckle_range{2};     ///< SGBM speckle disparity range, only with `wls_filter: false` [px]
     bool three_way{true};       ///< cv::StereoSGBM::MODE_SGBM_3WAY (about 2x faster on two threads)
     bool wls_filter{true};      ///< apply the WLS filter, wls_filter.hpp (needs the right matcher too)
     double wls_lambda{8000.0};  ///< WLS smoothness weight
     double wls_sigma{1.5};      ///< WLS colour sensitivity
     /// Pixels whose WLS confidence (0..255, low at depth edges and in occlusions) is below
     /// this are invalidated: the WLS fill-in there smears foreground into background, making
-    /// flying points that join people to walls (0 keeps all).
+    /// flying points that join people to walls (0 keeps all) [0..255].
     double min_wls_confidence{200.0};
     /// Pad both images on the left by num_disparities columns before matching, so that the left
     /// band u < num_disparities (17 % of a 376 px image) gets disparities too; without it an

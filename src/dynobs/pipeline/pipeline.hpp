@@ -44,7 +44,7 @@ struct PipelineConfig {
     /// Threads of OpenCV's process-wide pool (the stereo matcher's). The pipeline never sets it:
     /// the front ends (CLI, ROS node) apply it once with cv::setNumThreads, so a library user
     /// keeps control of the process's pool. The pipelined runner's stereo worker and the
-    /// detector thread are separate.
+    /// detector thread are separate [threads].
     int num_threads{2};
     /// Stride over the depth-cropped points used as clearing rays of the static layer.
     int clearing_stride{16};

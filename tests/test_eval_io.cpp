@@ -53,6 +53,17 @@ TEST(EvalIo, ReadsWhatWritePlyWrites) {
     EXPECT_EQ(c.colours[0], (std::array<std::uint8_t, 3>{220, 40, 40}));
 }
 
+TEST(EvalIo, ReadsTheClassPropertyOfWritePly) {
+    const std::string path = (TempDir() / "k.ply").string();
+    WritePly(path, {{1.f, 2.f, 3.f}, {4.f, 5.f, 6.f}}, {}, {3, 255});
+    const PlyCloud c = ReadPly(path);
+    ASSERT_EQ(c.points.size(), 2u);
+    EXPECT_EQ(c.classes, (std::vector<std::uint8_t>{3, 255}));
+    EXPECT_EQ(c.colours[1], (std::array<std::uint8_t, 3>{255, 255, 255}));
+    WritePly(path, {{1.f, 2.f, 3.f}}, {});
+    EXPECT_TRUE(ReadPly(path).classes.empty());  // no class property
+}
+
 TEST(EvalIo, ReadsTheSimulatorsStaticMapWithoutColours) {
     // The bytes of sim_writer.cpp WritePointsPly: no comment, float x y z only.
     std::string bytes =

@@ -286,5 +286,20 @@ TEST_F(Writers, PlyWithoutColoursIsWhiteAndMismatchedColoursAreRejected) {
     EXPECT_CONTAINS(ErrorOf([&] { WritePly(Path("no/dir.ply"), {}, {}); }), Path("no/dir.ply"));
 }
 
+TEST_F(Writers, PlyWithClassesHasAUcharClassAfterTheColours) {
+    WritePly(Path("k.ply"), {{1.f, 2.f, 3.f}, {4.f, 5.f, 6.f}}, {{1, 2, 3}, {4, 5, 6}}, {0, 255});
+    const auto [header, body] = ParsePly(ReadAll(Path("k.ply")));
+    ASSERT_EQ(header.size(), 12u);
+    EXPECT_EQ(header[9], "property uchar blue");
+    EXPECT_EQ(header[10], "property uchar class");
+    ASSERT_EQ(body.size(), 2u * 16u);
+    EXPECT_EQ(static_cast<unsigned char>(body[14]), 3);  // blue of the first vertex
+    EXPECT_EQ(static_cast<unsigned char>(body[15]), 0);
+    EXPECT_EQ(FloatAt(body, 16), 4.f);
+    EXPECT_EQ(static_cast<unsigned char>(body[31]), 255);
+    EXPECT_CONTAINS(ErrorOf([&] { WritePly(Path("y.ply"), {{1.f, 1.f, 1.f}}, {}, {1, 2}); }),
+                    "2 classes for 1 points");
+}
+
 }  // namespace
 }  // namespace dynobs

@@ -109,20 +109,34 @@ int IndexOf(const PlyHeader& h, const std::string& name) {
     return -1;
 }
 
+/// Where the properties that ReadPly keeps are among the vertex properties (-1: absent).
+struct VertexLayout {
+    int xyz[3]{-1, -1, -1};
+    int rgb[3]{-1, -1, -1};
+    int object_class{-1};
+    bool colours() const { return rgb[0] >= 0 && rgb[1] >= 0 && rgb[2] >= 0; }
+};
+
+/// A property value as a uchar; InputError naming `what` when it is outside 0..255.
+std::uint8_t Uchar(double value, const std::string& where, const char* what) {
+    if (!(value >= 0.0 && value <= 255.0))
+        throw InputError(where + ": " + what + " out of 0..255");
+    return static_cast<std::uint8_t>(value);
+}
+
 /// One vertex from its property values into the cloud.
-void AddVertex(const std::vector<double>& v, const int (&xyz)[3], const int (&rgb)[3], bool colours,
-               const std::string& where, PlyCloud& cloud) {
+void AddVertex(const std::vector<double>& v, const VertexLayout& layout, const std::string& where,
+               PlyCloud& cloud) {
     Eigen::Vector3f p;
-    for (int k = 0; k < 3; ++k) p[k] = static_cast<float>(v[static_cast<size_t>(xyz[k])]);
+    for (int k = 0; k < 3; ++k) p[k] = static_cast<float>(v[static_cast<size_t>(layout.xyz[k])]);
     if (!p.allFinite()) throw InputError(where + ": vertex with a non-finite coordinate");
     cloud.points.push_back(p);
-    if (!colours) return;
+    if (layout.object_class >= 0)
+        cloud.classes.push_back(Uchar(v[static_cast<size_t>(layout.object_class)], where, "class"));
+    if (!layout.colours()) return;
     std::array<std::uint8_t, 3> c{};
-    for (int k = 0; k < 3; ++k) {
-        const double value = v[static_cast<size_t>(rgb[k])];
-        if (!(value >= 0.0 && value <= 255.0)) throw InputError(where + ": colour out of 0..255");
-        c[static_cast<size_t>(k)] = static_cast<std::uint8_t>(value);
-    }
+    for (int k = 0; k < 3; ++k)
+        c[static_cast<size_t>(k)] = Uchar(v[static_cast<size_t>(layout.rgb[k])], where, "colour");
     cloud.colours.push_back(c);
 }
 
@@ -132,15 +146,15 @@ PlyCloud ReadPly(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
     const PlyHeader h = ReadHeader(in, path);
-    int xyz[3], rgb[3];
+    VertexLayout layout;
     for (int k = 0; k < 3; ++k) {
-        xyz[k] = IndexOf(h, std::string(1, "xyz"[k]));
-        rgb[k] = IndexOf(h, k == 0 ? "red" : k == 1 ? "green" : "blue");
-        if (xyz[k] < 0)
+        layout.xyz[k] = IndexOf(h, std::string(1, "xyz"[k]));
+        layout.rgb[k] = IndexOf(h, k == 0 ? "red" : k == 1 ? "green" : "blue");
+        if (layout.xyz[k] < 0)
             throw InputError(path + ": the vertex element has no property '" +
                              std::string(1, "xyz"[k]) + "'");
     }
-    const bool colours = rgb[0] >= 0 && rgb[1] >= 0 && rgb[2] >= 0;
+    layout.object_class = IndexOf(h, "class");
     PlyCloud cloud;
     std::vector<double> values(h.properties.size());
     std::vector<char> bytes(static_cast<size_t>(h.vertex_bytes));
@@ -164,7 +178,7 @@ PlyCloud ReadPly(const std::string& path) {
                     throw InputError(where + ": expected " + std::to_string(values.size()) +
                                      " numbers");
         }
-        AddVertex(values, xyz, rgb, colours, where, cloud);
+        AddVertex(values, layout, where, cloud);
     }
     return cloud;
 }

@@ -8,6 +8,7 @@
 #include <locale>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/number_text.hpp"
@@ -192,23 +193,27 @@ GridLayer ReadGridRaw(const std::string& path) {
 }
 
 void WritePly(const std::string& path, const Cloud& points,
-              const std::vector<std::array<std::uint8_t, 3>>& colours) {
-    if (!colours.empty() && colours.size() != points.size())
-        throw std::invalid_argument(path + ": " + std::to_string(colours.size()) + " colours for " +
-                                    std::to_string(points.size()) + " points");
+              const std::vector<std::array<std::uint8_t, 3>>& colours,
+              const std::vector<std::uint8_t>& classes) {
+    for (const auto& [name, size] : {std::pair<const char*, size_t>{"colours", colours.size()},
+                                     {"classes", classes.size()}})
+        if (size != 0 && size != points.size())
+            throw std::invalid_argument(path + ": " + std::to_string(size) + " " + name +
+                                        " for " + std::to_string(points.size()) + " points");
     std::string bytes =
         "ply\nformat binary_little_endian 1.0\ncomment dynobs, world frame [m]\n"
         "element vertex " +
         std::to_string(points.size()) +
         "\nproperty float x\nproperty float y\nproperty float z\n"
-        "property uchar red\nproperty uchar green\nproperty uchar blue\n"
-        "end_header\n";
-    bytes.reserve(bytes.size() + 15 * points.size());
+        "property uchar red\nproperty uchar green\nproperty uchar blue\n" +
+        (classes.empty() ? "" : "property uchar class\n") + "end_header\n";
+    bytes.reserve(bytes.size() + (classes.empty() ? 15 : 16) * points.size());
     for (size_t i = 0; i < points.size(); ++i) {
         for (int k = 0; k < 3; ++k) AppendFloat(bytes, points[i][k]);
         const std::array<std::uint8_t, 3> rgb =
             colours.empty() ? std::array<std::uint8_t, 3>{255, 255, 255} : colours[i];
         for (const std::uint8_t channel : rgb) bytes.push_back(static_cast<char>(channel));
+        if (!classes.empty()) bytes.push_back(static_cast<char>(classes[i]));
     }
     WriteFile(path, bytes);
 }

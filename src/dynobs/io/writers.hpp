@@ -48,9 +48,11 @@ void WriteGridRaw(const std::string& path, const GridLayer& layer);
 /// Reads a file of WriteGridRaw; throws InputError for a wrong magic, version or size.
 GridLayer ReadGridRaw(const std::string& path);
 
-/// Binary little-endian PLY of vertices (float x, y, z; uchar red, green, blue). `colours` has
-/// one entry per point, or is empty for white points (else std::invalid_argument).
+/// Binary little-endian PLY of vertices (float x, y, z; uchar red, green, blue; with `classes`
+/// also uchar class). `colours` has one entry per point, or is empty for white points;
+/// `classes` one per point, or is empty for no class property (else std::invalid_argument).
 void WritePly(const std::string& path, const Cloud& points,
-              const std::vector<std::array<std::uint8_t, 3>>& colours);
+              const std::vector<std::array<std::uint8_t, 3>>& colours,
+              const std::vector<std::uint8_t>& classes = {});
 
 }  // namespace dynobs

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "dynobs/io/errors.hpp"
 #include "dynobs/io/ply_reader.hpp"
 #include "dynobs/io/writers.hpp"
 #include "dynobs/viz/palette.hpp"
@@ -21,6 +22,7 @@ void WriteClassifiedPly(const std::string& path, const FrameResult& result) {
                                     " labels for " + std::to_string(result.filtered.size()) +
                                     " filtered points");
     std::vector<std::array<std::uint8_t, 3>> colours(result.filtered.size(), kNoObjectColour);
+    std::vector<std::uint8_t> classes(result.filtered.size(), kNoObjectCode);
     for (size_t i = 0; i < colours.size(); ++i) {
         const int label = result.point_labels[i];
         if (label < 0) continue;
@@ -28,9 +30,11 @@ void WriteClassifiedPly(const std::string& path, const FrameResult& result) {
             throw std::invalid_argument(path + ": point label " + std::to_string(label) +
                                         " but only " + std::to_string(result.objects.size()) +
                                         " objects");
-        colours[i] = ClassColour(result.objects[static_cast<size_t>(label)].object_class);
+        const ObjectClass c = result.objects[static_cast<size_t>(label)].object_class;
+        colours[i] = ClassColour(c);
+        classes[i] = ClassCode(c);
     }
-    WritePly(path, result.filtered, colours);
+    WritePly(path, result.filtered, colours, classes);
 }
 
 RunClouds LoadRunClouds(const std::string& run_dir) {
@@ -44,12 +48,16 @@ RunClouds LoadRunClouds(const std::string& run_dir) {
             files.push_back(entry.path());
     }
     std::sort(files.begin(), files.end());
-    const auto static_colour = ClassColour(ObjectClass::kStatic);
     for (const fs::path& file : files) {
         const PlyCloud ply = ReadPly(file.string());
+        if (ply.classes.size() != ply.points.size())
+            throw InputError(file.string() +
+                             ": the vertex element has no property 'class' (the object class of "
+                             "each point, which `dynobs run --ply-every N` writes)");
         clouds.all.insert(clouds.all.end(), ply.points.begin(), ply.points.end());
-        for (size_t i = 0; i < ply.colours.size(); ++i)
-            if (ply.colours[i] == static_colour) clouds.static_points.push_back(ply.points[i]);
+        for (size_t i = 0; i < ply.classes.size(); ++i)
+            if (ply.classes[i] == ClassCode(ObjectClass::kStatic))
+                clouds.static_points.push_back(ply.points[i]);
         ++clouds.num_files;
     }
     return clouds;

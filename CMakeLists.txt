@@ -116,14 +116,16 @@ add_library(dynobs_report STATIC
   src/dynobs/report/eval_io.cpp
   src/dynobs/report/eval_report.cpp
   src/dynobs/report/run_evaluator.cpp
-  src/dynobs/report/suite_report.cpp)
+  src/dynobs/report/suite_report.cpp
+  src/dynobs/report/suite_bench.cpp)
 target_link_libraries(dynobs_report PUBLIC dynobs_io dynobs_viz PRIVATE opencv_imgcodecs)
 dynobs_target_options(dynobs_report)
 
 # Simulator files: the dataset writer with ground truth and the scenario loader (YAML).
 add_library(dynobs_sim_io STATIC
   src/dynobs/sim_io/sim_writer.cpp
-  src/dynobs/sim_io/scenario_yaml.cpp)
+  src/dynobs/sim_io/scenario_yaml.cpp
+  src/dynobs/sim_io/scenario_suite.cpp)
 target_link_libraries(dynobs_sim_io PUBLIC dynobs_sim PRIVATE dynobs_io yaml-cpp opencv_imgcodecs)
 dynobs_target_options(dynobs_sim_io)
 

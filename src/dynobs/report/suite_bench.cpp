@@ -1,0 +1,116 @@
+#include "dynobs/report/suite_bench.hpp"
+
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <thread>
+
+#include "dynobs/io/errors.hpp"
+#include "dynobs/io/ply_reader.hpp"
+#include "dynobs/io/poses.hpp"
+#include "dynobs/io/writers.hpp"
+#include "dynobs/report/eval_io.hpp"
+#include "dynobs/report/run_dataset.hpp"
+#include "dynobs/report/run_evaluator.hpp"
+#include "dynobs/viz/track_plot.hpp"
+
+namespace dynobs {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The Fig. 7 plot of a scored run: counted ground truth, moving tracks, camera path, map.
+cv::Mat PlotRun(const std::string& name, const fs::path& dataset, const fs::path& run,
+                const RunEvaluation& e) {
+    TrackPlotInput in;
+    in.title = name;
+    in.ground_truth = e.selection.points;
+    in.tracks = MovingTracks(LoadTrackRows((run / "tracks.csv").string()));
+    for (const StampedPose& p : LoadPoses((dataset / "gt" / "poses_gt.txt").string()).poses)
+        in.camera.push_back(p.pose.translation().head<2>());
+    if (const fs::path map = dataset / "gt" / "static_map.ply"; fs::is_regular_file(map))
+        in.static_map = ReadPly(map.string()).points;
+    return PlotTracksTopDown(in);
+}
+
+std::string Today() {
+    const std::time_t now = std::time(nullptr);
+    char buffer[32];
+    std::strftime(buffer, sizeof(buffer), "%Y-%m-%d", std::gmtime(&now));
+    return buffer;
+}
+
+std::string Machine() {
+    std::ifstream cpuinfo("/proc/cpuinfo");
+    std::string line, model = "unknown CPU";
+    while (std::getline(cpuinfo, line))
+        if (line.rfind("model name", 0) == 0) {
+            model = line.substr(line.find(':') + 2);
+            break;
+        }
+    return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores";
+}
+
+/// One scenario in one variant: run, scored and, when `plot`, plotted into OUT_DIR/plots/.
+ScenarioResult RunScenario(const fs::path& dataset, const BenchVariant& variant, bool plot,
+                           const SuiteBenchOptions& o) {
+    const std::string name = dataset.filename().string();
+    const fs::path run = dataset / (!variant.detector  ? "run_as_configured"
+                                    : *variant.detector ? "run_detector_on"
+                                                        : "run_detector_off");
+    RecorderOptions recorder;
+    recorder.out_dir = run.string();
+    recorder.grid_every = 0;
+    recorder.pictures_every = 0;
+    recorder.ply_every = 10;
+    std::fprintf(stderr, "bench: %s, %s\n", name.c_str(), variant.label.c_str());
+    ScenarioResult r;
+    r.name = name;
+    r.run = RunDataset(dataset.string(), VariantConfig(o.base, variant.detector, dataset.string()),
+                       recorder, DatasetOptions{}, o.max_frames);
+    r.eval = EvaluateRunFolder(dataset.string(), run.string(), GtSelectionConfig{});
+    if (plot) {
+        r.plot = "plots/" + name + ".png";
+        const std::string png = (fs::path(o.out_dir) / r.plot).string();
+        if (!cv::imwrite(png, PlotRun(name, dataset, run, r.eval)))
+            throw InputError(png + ": cannot be written");
+    }
+    return r;
+}
+
+}  // namespace
+
+PipelineConfig VariantConfig(PipelineConfig config, std::optional<bool> detector,
+                             const std::string& dataset_dir) {
+    if (!detector) return config;
+    config.detect_people = *detector;
+    if (*detector) {
+        const fs::path detections = fs::path(dataset_dir) / "detections.csv";
+        if (!fs::is_regular_file(detections))
+            throw InputError(detections.string() +
+                             ": missing (the scenario's writer must write detections)");
+        config.people_detector.backend = "file";
+        config.people_detector.model = detections.string();
+    }
+    return config;
+}
+
+std::vector<SuiteVariant> RunSuiteBench(const SuiteBenchOptions& o) {
+    const fs::path out = o.out_dir;
+    fs::create_directories(out / "plots");
+    std::vector<SuiteVariant> report;
+    for (const BenchVariant& variant : o.variants) {
+        SuiteVariant& v = report.emplace_back();
+        v.label = variant.label;
+        for (const std::string& dataset : o.datasets)
+            v.scenarios.push_back(RunScenario(dataset, variant, report.size() == 1, o));
+    }
+    const SuiteReportHeader header{o.command, Machine(), Today()};
+    WriteFile((out / "RESULTS.md").string(), SuiteResultsMarkdown(report, header));
+    WriteFile((out / "results.json").string(), SuiteResultsJson(report));
+    return report;
+}
+
+}  // namespace dynobs

@@ -1,0 +1,42 @@
+#pragma once
+/// The scored suite of `dynobs bench SUITE_DIR --out DIR` (docs/evaluation.md): the pipeline on
+/// every rendered scenario in each variant (the simulated detector on, off or as configured),
+/// each run scored against its ground truth, the first variant's runs plotted (Fig. 7), and the
+/// suite report written.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dynobs/pipeline/pipeline.hpp"
+#include "dynobs/report/suite_report.hpp"
+
+namespace dynobs {
+
+/// One configuration of the suite, e.g. {"detector on", true}.
+struct BenchVariant {
+    std::string label;
+    std::optional<bool> detector;  ///< the simulated detector on / off; nullopt: as configured
+};
+
+/// What RunSuiteBench runs and where it writes.
+struct SuiteBenchOptions {
+    std::vector<std::string> datasets;  ///< rendered scenarios, each named by its folder's name
+    std::vector<BenchVariant> variants;
+    PipelineConfig base;
+    std::string out_dir;          ///< gets plots/, RESULTS.md and results.json; must exist
+    int max_frames{1 << 30};      ///< per scenario
+    std::string command;          ///< the command line, for the report's header
+};
+
+/// `config` with the simulated detector (DATASET_DIR/detections.csv, the file backend) on or
+/// off, or unchanged for nullopt. InputError when it is on and the dataset has no detections.
+PipelineConfig VariantConfig(PipelineConfig config, std::optional<bool> detector,
+                             const std::string& dataset_dir);
+
+/// Runs every dataset in every variant into DATASET/run_detector_{on,off} (or
+/// run_as_configured; classified clouds every 10 frames, no pictures or grids), scores each run
+/// (EvaluateRunFolder), writes OUT_DIR/plots/NAME.png of the first variant, RESULTS.md and
+/// results.json. Returns the variants' results, as the report has them.
+std::vector<SuiteVariant> RunSuiteBench(const SuiteBenchOptions& options);
+
+}  // namespace dynobs

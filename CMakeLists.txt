@@ -135,7 +135,8 @@ add_library(dynobs_report STATIC
   src/dynobs/report/eval_report.cpp
   src/dynobs/report/run_evaluator.cpp
   src/dynobs/report/suite_report.cpp
-  src/dynobs/report/suite_bench.cpp)
+  src/dynobs/report/suite_bench.cpp
+  src/dynobs/report/suite_timing.cpp)
 target_link_libraries(dynobs_report PUBLIC dynobs_io dynobs_viz PRIVATE opencv_imgcodecs)
 dynobs_target_options(dynobs_report)
 
@@ -161,8 +162,6 @@ add_executable(dynobs
   apps/detect_command.cpp
   apps/sim_command.cpp
   apps/bench_command.cpp
-  apps/bench_timing.cpp
-  apps/core_comparison.cpp
   apps/front_end.cpp)
 target_link_libraries(dynobs PRIVATE dynobs_report dynobs_config dynobs_sim_io dynobs_io)
 target_include_directories(dynobs PRIVATE ${CMAKE_BINARY_DIR}/generated)
@@ -175,8 +174,9 @@ set_target_properties(dynobs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_
 find_package(PCL 1.13 QUIET COMPONENTS common kdtree search filters)
 if(PCL_FOUND)
   set(DYNOBS_HAVE_PCL ON)
-  add_library(dynobs_pcl_baseline STATIC src/dynobs/baseline/pcl_core.cpp)
-  target_link_libraries(dynobs_pcl_baseline PUBLIC dynobs_core
+  add_library(dynobs_pcl_baseline STATIC src/dynobs/baseline/pcl_core.cpp
+                                         src/dynobs/baseline/core_comparison.cpp)
+  target_link_libraries(dynobs_pcl_baseline PUBLIC dynobs_core dynobs_report
                                             PRIVATE pcl_common pcl_kdtree pcl_search pcl_filters)
   dynobs_target_options(dynobs_pcl_baseline)
   # Debian's PCL is built for baseline x86-64. With AVX flags (-march=native, x86-64-v3...)

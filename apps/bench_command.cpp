@@ -5,11 +5,16 @@
 #include <optional>
 
 #include "args.hpp"
-#include "bench_timing.hpp"
-#include "front_end.hpp"
 #include "dynobs/config/config_yaml.hpp"
 #include "dynobs/report/suite_bench.hpp"
+#include "dynobs/report/suite_report.hpp"
+#include "dynobs/report/suite_timing.hpp"
 #include "dynobs/sim_io/scenario_suite.hpp"
+#include "front_end.hpp"
+
+#ifdef DYNOBS_HAVE_PCL
+#include "dynobs/baseline/core_comparison.hpp"
+#endif
 
 namespace dynobs::cli {
 namespace {
@@ -31,6 +36,41 @@ std::vector<BenchVariant> Variants(const std::string& detector) {
     if (variants.empty())
         throw UsageError("--detector expects on, off, both or config, got '" + detector + "'");
     return variants;
+}
+
+/// The PCL core beside ours where the program was built with PCL.
+CoreComparer CoreComparerOrNone() {
+#ifdef DYNOBS_HAVE_PCL
+    return baseline::CompareCores;
+#else
+    return {};
+#endif
+}
+
+/// `--timing`'s summary: timing.json on stdout with --json, else the paper's Table I layout.
+int PrintTiming(const SuiteTiming& s, const std::vector<TimingJob>& jobs, const std::string& path,
+                bool json) {
+    if (json) {
+        std::fputs(s.json.c_str(), stdout);
+        return 0;
+    }
+    const PipelineConfig& config = jobs.front().config;
+    std::printf("%zu frames of %zu scenarios, detector %s, %d threads\n", s.num_frames, jobs.size(),
+                config.detect_people ? "on" : "off", config.num_threads);
+    std::fputs(PaperTimingTable(s.timing).c_str(), stdout);
+    std::printf("throughput %.1f frames/s, median latency %.1f ms -> %s\n", s.throughput_hz,
+                s.latency_ms, path.c_str());
+    const CoreComparison& c = s.cores;
+    if (c.num_frames > 0) {
+        const double ours = Median(c.dynobs_ms), pcl = Median(c.other_ms);
+        std::printf(
+            "core (filter, DBSCAN, votes) on %d frames: dynobs %.2f ms, PCL %.2f ms, "
+            "ratio %.1f; identical outputs on %d of %d frames\n",
+            c.num_frames, ours, pcl, pcl / ours, c.num_identical, c.num_frames);
+    } else {
+        std::printf("PCL baseline not built (libpcl-dev missing): no PCL comparison\n");
+    }
+    return 0;
 }
 
 }  // namespace
@@ -63,7 +103,8 @@ int BenchCommand(int argc, char** argv) {
         for (const std::string& dataset : o.datasets)
             jobs.push_back({fs::path(dataset).filename().string(), dataset,
                             VariantConfig(o.base, o.variants[0].detector, dataset)});
-        return BenchTiming(jobs, o.max_frames, o.out_dir, args.Has("json"));
+        return PrintTiming(TimeSuite(jobs, o.max_frames, o.out_dir, CoreComparerOrNone()), jobs,
+                           (out / "timing.json").string(), args.Has("json"));
     }
     const std::vector<SuiteVariant> report = RunSuiteBench(o);
     if (args.Has("json")) {

@@ -125,7 +125,9 @@ std::string PaperTimingTable(const PaperTiming& t) {
         {"2D People Detector", t.people_detector},
         {"Point Cloud Filtering", t.filtering},
         {"Classification as Dynamic or Static", t.classification},
-        {"Remaining modules (clustering and 3-D tracking, Kalman filters, cost grid)", t.remaining}};
+        {"Remaining modules (clustering and 3-D tracking, Kalman filters, 2D-3D fusion, objects, "
+         "cost grid)",
+         t.remaining}};
     const std::pair<const char*, double> paper[] = {
         {"55.2", 46.4}, {"42.4", 35.6}, {"9.9", 8.3}, {"8.2", 6.9}, {"3.3", 2.8}};
     double sum = 0.0;

@@ -1,15 +1,11 @@
-#include "core_comparison.hpp"
+#include "dynobs/baseline/core_comparison.hpp"
 
 #include <chrono>
 
-#ifdef DYNOBS_HAVE_PCL
 #include "dynobs/baseline/pcl_core.hpp"
 #include "dynobs/core/voting_history.hpp"
-#endif
 
-namespace dynobs::cli {
-
-#ifdef DYNOBS_HAVE_PCL
+namespace dynobs::baseline {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -30,49 +26,40 @@ bool SameVotes(const std::vector<ClusterVotes>& a, const std::vector<ClusterVote
     return true;
 }
 
-bool Same(const baseline::CoreResult& a, const baseline::CoreResult& b) {
+bool Same(const CoreResult& a, const CoreResult& b) {
     return a.clouds.dense == b.clouds.dense && a.clouds.filtered == b.clouds.filtered &&
            a.labels == b.labels && SameVotes(a.votes, b.votes);
 }
 
 }  // namespace
 
-bool PclBaselineAvailable() { return true; }
-
-void CompareCores(Pipeline& pipeline, const PipelineConfig& config,
-                  const std::vector<StereoFrame>& frames, int stride, CoreComparison& out) {
-    const baseline::CoreConfig core{config.filter, config.clustering, config.classification};
+void CompareCores(const PipelineConfig& config, const std::vector<StereoFrame>& frames,
+                  CoreComparison& out) {
+    Pipeline pipeline(config);  // stereo only: GenerateCloud
+    const CoreConfig core{config.filter, config.clustering, config.classification};
     VotingHistory history(config.classification.delta_s);  // the dynobs core's frames
     const ClassifierFrame none;
     for (size_t i = 0; i < frames.size(); ++i) {
         const StereoFrame& frame = frames[i];
         CameraCloud cloud = pipeline.GenerateCloud(frame);
-        const baseline::CoreFrame input{frame.T_world_camera.cast<float>(), frame.time_s,
-                                        std::move(cloud.points), cloud.camera};
+        const CoreFrame input{frame.T_world_camera.cast<float>(), frame.time_s,
+                              std::move(cloud.points), cloud.camera};
         // The voting frame as the pipeline picks it.
         const ClassifierFrame* chosen = history.Select(frame.time_s);
-        const bool compare = chosen != nullptr && i % static_cast<size_t>(stride) == 0;
+        const bool compare =
+            chosen != nullptr && i % static_cast<size_t>(kCoreComparisonStride) == 0;
         const ClassifierFrame& previous = compare ? *chosen : none;
-        baseline::CoreResult ours, theirs;
-        const double ours_ms = TimeMs([&] { ours = baseline::RunDynobsCore(input, previous, core); });
+        CoreResult ours, theirs;
+        const double ours_ms = TimeMs([&] { ours = RunDynobsCore(input, previous, core); });
         if (compare) {
-            const double pcl_ms = TimeMs([&] { theirs = baseline::RunPclCore(input, previous, core); });
+            const double pcl_ms = TimeMs([&] { theirs = RunPclCore(input, previous, core); });
             out.dynobs_ms.push_back(ours_ms);
-            out.pcl_ms.push_back(pcl_ms);
+            out.other_ms.push_back(pcl_ms);
             ++out.num_frames;
             out.num_identical += Same(ours, theirs) ? 1 : 0;
         }
-        history.Remember(baseline::VotingFrame(input, ours, core));
+        history.Remember(VotingFrame(input, ours, core));
     }
 }
 
-#else
-
-bool PclBaselineAvailable() { return false; }
-
-void CompareCores(Pipeline&, const PipelineConfig&, const std::vector<StereoFrame>&, int,
-                  CoreComparison&) {}
-
-#endif
-
-}  // namespace dynobs::cli
+}  // namespace dynobs::baseline

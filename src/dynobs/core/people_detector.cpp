@@ -1,7 +1,6 @@
 #include "dynobs/core/people_detector.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 namespace dynobs {

@@ -56,6 +56,10 @@ dynobs_test(test_cli dynobs_sim_io opencv_imgcodecs)
 dynobs_test(test_cli_bench)
 add_dependencies(test_cli dynobs)
 add_dependencies(test_cli_bench dynobs)
+# The whole suite against tests/golden/results.json: refactors change no output (a few minutes).
+dynobs_test(test_suite_golden)
+target_compile_definitions(test_suite_golden PRIVATE DYNOBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_suite_golden dynobs)
 
 # PCL baseline (issue 6): dynobs vs PCL on the same frame. Without PCL the same test binary
 # holds one test that skips, saying so, so that the comparison never vanishes silently.

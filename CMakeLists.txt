@@ -82,7 +82,7 @@ dynobs_target_options(dynobs_sim)
 
 # I/O: the file formats. Datasets (images, calib.yaml, poses), CSV (detections, MOT, the
 # ground-truth header), PLY, the result writers, and the detector factory that loads model files.
-# yaml-cpp here only for calib.yaml.
+# yaml-cpp here for calib.yaml and the one YAML loader of every reader (io/yaml_file.*).
 add_library(dynobs_io STATIC
   src/dynobs/io/dataset.cpp
   src/dynobs/io/calibration.cpp
@@ -91,7 +91,8 @@ add_library(dynobs_io STATIC
   src/dynobs/io/ply_reader.cpp
   src/dynobs/io/mot_csv.cpp
   src/dynobs/io/detections_csv.cpp
-  src/dynobs/io/detector_factory.cpp)
+  src/dynobs/io/detector_factory.cpp
+  src/dynobs/io/yaml_file.cpp)
 target_link_libraries(dynobs_io PUBLIC dynobs_pipeline dynobs_eval
                                 PRIVATE dynobs_detectors yaml-cpp opencv_imgcodecs)
 dynobs_target_options(dynobs_io)

@@ -32,6 +32,8 @@ struct Timed {
 
 Timed TimeJob(const TimingJob& job, int max_frames, CoreComparison& cores) {
     const StereoDataset dataset = StereoDataset::Open(job.dataset_dir, DatasetOptions{});
+    RequireStereoFitsImages(job.config.stereo, dataset.camera().width, dataset.camera().height,
+                            job.dataset_dir);
     const size_t total = std::min(dataset.size(), static_cast<size_t>(max_frames));
     std::vector<StereoFrame> frames;
     frames.reserve(total);

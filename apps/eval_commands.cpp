@@ -28,10 +28,11 @@ int EvalMotCommand(int argc, char** argv) {
     const std::string& hyp = args.options.at("hyp");
     ClearMotResult result;
     if (boxes) {
-        const std::vector<MotBox> gt_boxes = LoadMotBoxes(gt);  // the ground truth is read first
+        const std::vector<MotBox> gt_boxes =
+            LoadMotGroundTruthBoxes(gt);  // the ground truth is read first
         result = EvaluateBoxes(gt_boxes, LoadMotBoxes(hyp), config);
     } else {
-        const std::vector<MotPoint> gt_points = LoadMotPoints(gt);
+        const std::vector<MotPoint> gt_points = LoadMotGroundTruthPoints(gt);
         result = EvaluateGroundPlane(gt_points, LoadMotPoints(hyp), config);
     }
     if (args.Has("json")) {

@@ -180,7 +180,7 @@ TEST(Calibration, MissingFileIsNamed) {
 }
 
 TEST(Calibration, YamlSyntaxErrorNamesTheLine) {
-    ExpectCalibError("fx: 500\nfy: [500\ncx: 320\n", "YAML syntax error at line");
+    ExpectCalibError("fx: 500\nfy: [500\ncx: 320\n", "calib.yaml:3:3: YAML syntax error: ");
     ExpectCalibError("fx: 500\n  fy: 1\n : :\n", "YAML syntax error");
     ExpectCalibError("- 1\n- 2\n", "expected a mapping");
     ExpectCalibError("", "expected a mapping");
@@ -232,13 +232,54 @@ TEST(Calibration, BadFocalLengthIsRejected) {
 TEST(Calibration, BadBaselineIsRejected) {
     for (const char* bad : {"0", "-0.1", ".inf", ".nan"})
         ExpectCalibError(Replace(kPinhole, "baseline_m: 0.12", std::string("baseline_m: ") + bad),
-                         "field 'baseline_m': must be a positive");
+                         "field 'baseline_m': baseline must be in [0.001, 10] metres");
     ExpectCalibError(Rig("[1, 0, 0, 0, 1, 0, 0, 0, 1]", "[0.1, 0, 0]"),
                      "field 'T': must be about (-baseline");
     ExpectCalibError(Rig("[1, 0, 0, 0, 1, 0, 0, 0, 1]", "[0, 0, 0]"), "field 'T'");
     ExpectCalibError(Rig("[1, 0, 0, 0, 1, 0, 0, 0, 1]", "[-0.01, 0.1, 0]"), "horizontal stereo");
     ExpectCalibError(Rig("[1, 0, 0, 0, 1, 0, 0, 0, 1]", "[-0.1, .nan, 0]"),
                      "field 'T': element 1 is not finite");
+}
+
+TEST(Calibration, PhysicallyImpossibleValuesNameTheFieldAndTheRange) {
+    ExpectCalibError(Replace(kPinhole, "fx: 500.5", "fx: 1e300"),
+                     "field 'fx': focal length must be in [1, 100000] pixels, got 1e+300");
+    ExpectCalibError(Replace(kPinhole, "baseline_m: 0.12", "baseline_m: 1e-9"),
+                     "field 'baseline_m': baseline must be in [0.001, 10] metres, got 1e-09");
+    ExpectCalibError(Replace(kPinhole, "baseline_m: 0.12", "baseline_m: 1e12"),
+                     "field 'baseline_m': baseline must be in [0.001, 10] metres");
+    ExpectCalibError(Replace(kPinhole, "cx: 320.25", "cx: 5000"),
+                     "field 'cx': principal point must be in [0, 640] pixels (inside the 640x480 "
+                     "image), got 5000");
+    ExpectCalibError(Replace(kPinhole, "cy: 240", "cy: -3000"),
+                     "field 'cy': principal point must be in [0, 480] pixels");
+    ExpectCalibError(Replace(kPinhole, "width: 640", "width: 2000000000"),
+                     "field 'width': must be in [1, 16384] pixels");
+    ExpectCalibError(Replace(Rig(), "D1: [-0.1,", "D1: [1e6,"),
+                     "field 'D1': element 0 (radial) must be in [-1000, 1000], got 1e+06");
+    ExpectCalibError(Replace(Rig(), "D2: [-0.1, 0.02, 0,", "D2: [-0.1, 0.02, 3,"),
+                     "field 'D2': element 2 (tangential) must be in [-1, 1]");
+    ExpectCalibError(Replace(Rig(), "K1: [400, 0, 320,", "K1: [400, 0, 5000,"),
+                     "field 'K1 cx (element 2)': principal point must be in [0, 640]");
+    ExpectCalibError(Rig("[1, 0, 0, 0, 1, 0, 0, 0, 1]", "[-1e12, 0, 0]"),
+                     "field 'T': baseline must be in [0.001, 10] metres");
+    // A pinhole file without a size is checked against the images (test_dataset.cpp).
+    PinholeCamera camera;
+    camera.cx = 5000;
+    camera.cy = 240;
+    camera.width = 640;
+    camera.height = 480;
+    EXPECT_THROW(CheckPrincipalPoint("calib.yaml", camera), InputError);
+}
+
+TEST(Calibration, DuplicateKeyIsAnErrorNamingFileKeyAndLine) {
+    ExpectCalibError(std::string(kPinhole) + "fx: 400\n", ": duplicate key 'fx' (first at line 1)");
+    ExpectCalibError(std::string(kPinhole) + "fx: 400\n", "calib.yaml:8:");
+}
+
+TEST(Calibration, FileOverTheYamlCapIsRefusedBeforeParsing) {
+    ExpectCalibError(std::string(kPinhole) + "# " + std::string(2 << 20, 'x') + "\n",
+                     "this file may have");
 }
 
 TEST(Calibration, RotationMustBeARotation) {

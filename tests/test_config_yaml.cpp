@@ -353,9 +353,9 @@ TEST(ConfigYaml, SectionsMustBeMapsAndTheFileAMap) {
 
 TEST(ConfigYaml, DuplicateKeyIsAnError) {
     EXPECT_CONTAINS(LoadError("stereo:\n  block_size: 5\n  block_size: 7\n"),
-                    "test.yaml:3: stereo.block_size: duplicate key");
+                    "test.yaml:3: duplicate key 'stereo.block_size' (first at line 2)");
     EXPECT_CONTAINS(LoadError("stereo:\n  block_size: 5\nstereo:\n  num_disparities: 32\n"),
-                    "test.yaml:3: stereo: duplicate key");
+                    "test.yaml:3: duplicate key 'stereo' (first at line 1)");
 }
 
 TEST(ConfigYaml, InvalidValueFailsValidateWithTheFileName) {

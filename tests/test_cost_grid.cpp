@@ -83,6 +83,11 @@ TEST(CostGrid, ValidateRejectsEachBadField) {
     };
     expect_bad([](CostGridConfig& c) { c.resolution_m = 0.0; }, "resolution_m");
     expect_bad([](CostGridConfig& c) { c.resolution_m = NAN; }, "resolution_m");
+    expect_bad([](CostGridConfig& c) { c.resolution_m = 1e-9; },
+               "resolution_m must be in [0.001, 10]");
+    expect_bad([](CostGridConfig& c) { c.resolution_m = 1e3; }, "resolution_m");
+    expect_bad([](CostGridConfig& c) { c.width_cells = c.height_cells = 20000; },
+               "width_cells x height_cells must be at most 16000000 cells");
     expect_bad([](CostGridConfig& c) { c.width_cells = 0; }, "width_cells");
     expect_bad([](CostGridConfig& c) { c.width_cells = 20001; }, "width_cells");
     expect_bad([](CostGridConfig& c) { c.height_cells = -1; }, "height_cells");

@@ -169,11 +169,38 @@ TEST(Dataset, MissingFoldersAndFilesAreNamed) {
     }
 }
 
-TEST(Dataset, UnequalImageCountsAreRejected) {
+TEST(Dataset, ALeftImageWithoutItsRightOneIsNamed) {
     const TempDir dir("dataset");
     WriteSmallDataset(dir, 3);
     fs::remove(dir.path / "right" / Frame(2));
-    ExpectOpenError(dir, {"3 images in left/ but 2 in right/"});
+    ExpectOpenError(dir, {(dir.path / "left" / Frame(2)).string() + ": has no right image",
+                          "paired by file name"});
+}
+
+TEST(Dataset, PairsAreMatchedByFileNameNotBySortedPosition) {
+    const TempDir dir("dataset");
+    WriteSmallDataset(dir, 3);
+    // One right image missing, one extra right file: the counts agree, the positions would not.
+    fs::remove(dir.path / "right" / Frame(1));
+    fs::copy_file(dir.path / "right" / Frame(2), dir.path / "right" / "000002b.png");
+    ExpectOpenError(dir, {(dir.path / "left" / Frame(1)).string() + ": has no right image"});
+    fs::copy_file(dir.path / "right" / Frame(0), dir.path / "right" / Frame(1));
+    ExpectOpenError(dir, {(dir.path / "right" / "000002b.png").string() + ": has no left image"});
+}
+
+TEST(Dataset, CameraTaggedNamesPairTheLeftTagWithTheRightOne) {
+    const TempDir dir("dataset");
+    WriteSmallDataset(dir, 2);
+    for (const char* side : {"left", "right"})
+        for (int i = 0; i < 2; ++i)
+            fs::rename(dir.path / side / Frame(i),
+                       dir.path / side /
+                           ("image_" + std::to_string(i) + (side[0] == 'l' ? "_0" : "_1") + ".png"));
+    const StereoDataset data = StereoDataset::Open(dir.dir());
+    ASSERT_EQ(data.size(), 2u);
+    EXPECT_EQ(data.Frame(1).image_name, "image_1_0.png");
+    fs::remove(dir.path / "right" / "image_1_1.png");
+    ExpectOpenError(dir, {"image_1_0.png: has no right image"});
 }
 
 TEST(Dataset, TimesMustMatchTheImagesAndIncrease) {
@@ -202,7 +229,8 @@ TEST(Dataset, FrameWithoutPoseIsAnErrorNamingFrameAndTime) {
     const TempDir dir("dataset");
     WriteSmallDataset(dir, 4);
     dir.Write("poses.txt", "0 0 0 0 0 0 0 1\n0.1 0 0 0 0 0 0 1\n");
-    ExpectOpenError(dir, {"poses.txt: no pose for frame", "left/000002.png", "t = 0.2"});
+    ExpectOpenError(dir, {"poses.txt: no pose for frame", "left/000002.png", "t = 0.2",
+                          "run with --skip-missing-poses"});  // the flag a user types
 }
 
 TEST(Dataset, FramesWithoutPoseCanBeSkipped) {

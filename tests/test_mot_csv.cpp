@@ -115,6 +115,17 @@ TEST(MotCsv, LoadsFilesAndNamesAMissingOne) {
     ExpectError(LoadMotBoxes, missing, {missing, "cannot open"});
 }
 
+TEST(MotCsv, EmptyOrHeaderOnlyGroundTruthIsAnErrorNamingTheFile) {
+    const test::TempDir dir("mot_csv_gt");
+    for (const char* text : {"", "frame,id,x,y\n"}) {
+        const std::string gt = dir.Write("gt.csv", text);
+        ExpectError(LoadMotGroundTruthPoints, gt, {gt + ": no ground-truth rows"});
+    }
+    const std::string boxes = dir.Write("gt.txt", "frame,id,x,y,w,h\n");
+    ExpectError(LoadMotGroundTruthBoxes, boxes, {boxes + ": no ground-truth rows"});
+    EXPECT_EQ(LoadMotGroundTruthPoints(dir.Write("gt.csv", "frame,id,x,y\n1,2,3,4\n")).size(), 1u);
+}
+
 TEST(MotCsv, JsonHasExactlyTheDocumentedKeysInOrder) {
     ClearMotResult r;
     r.num_gt = 4;

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/input_limits.hpp"
 #include "dynobs/io/poses.hpp"
 #include "temp_dir.hpp"
 
@@ -97,6 +98,45 @@ TEST(Poses, NanAndInfAreRejected) {
     ExpectPoseError("0 nan 0 0 0 0 0 1\n", "field 'tx' is not finite");
     ExpectPoseError("0 0 0 inf 0 0 0 1\n", "field 'tz' is not finite");
     ExpectPoseError("0 0 0 0 0 0 0 nan\n", "field 'qw' is not finite");
+}
+
+TEST(Poses, TranslationBeyondAThousandKilometresIsRejected) {
+    ExpectPoseError("0 1e30 0 0 0 0 0 1\n",
+                    ":1: field 'tx' must be in [-1e6, 1e6] metres, got 1e+30");
+    ExpectPoseError("0 0 0 0 0 0 0 1\n1 0 0 -2e6 0 0 0 1\n", ":2: field 'tz' must be in");
+}
+
+TEST(Poses, AHugeTokenIsQuotedCutToEightyCharacters) {
+    const test::TempDir dir("poses_long");
+    const std::string path =
+        dir.Write("poses.txt", "0 " + std::string(1 << 20, '7') + "x 0 0 0 0 0 1\n");
+    try {
+        LoadPoses(path);
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(
+            message.find(":1: field 'tx' is not a number: '" + std::string(80, '7') + "\u2026'"),
+            std::string::npos)
+            << message.substr(0, 300);
+        EXPECT_LT(message.size(), path.size() + 150);
+    }
+}
+
+TEST(Poses, FilesOverTheTextCapAreRefusedNamingTheirSize) {
+    const TempDir dir("poses_big");
+    for (const char* name : {"poses.txt", "times.txt"}) {
+        const std::string path = dir.Write(name, "0 0 0 0 0 0 0 1\n");
+        fs::resize_file(path, kMaxTextBytes + 1);  // sparse: refused before a byte is read
+        try {
+            name == std::string("poses.txt") ? (void)LoadPoses(path) : (void)LoadTimes(path);
+            ADD_FAILURE() << "no error for " << name;
+        } catch (const InputError& e) {
+            EXPECT_EQ(std::string(e.what()), path +
+                                                 ": 104857601 bytes (100.0 MiB) is more than the "
+                                                 "104857600 bytes (100.0 MiB) this file may have");
+        }
+    }
 }
 
 TEST(Poses, QuaternionNormFarFromOneIsRejected) {

@@ -117,6 +117,26 @@ TEST(ScenarioYaml, ErrorsNameFileLineAndKey) {
     EXPECT_THROW(LoadScenario("/nonexistent/x.yaml"), InputError);
 }
 
+TEST(ScenarioYaml, EndlessOrHugeScenariosAreErrorsNamingTheFieldAndRange) {
+    const std::string long_run = ErrorOf("duration_s: 1e6\n");
+    EXPECT_NE(long_run.find("s.yaml:"), std::string::npos) << long_run;
+    EXPECT_NE(long_run.find("duration_s must be in (0, 5000] s"), std::string::npos) << long_run;
+    EXPECT_NE(ErrorOf("duration_s: 1e300\n").find("at most 100000 frames"), std::string::npos);
+    EXPECT_NE(ErrorOf("rig: {frame_rate_hz: 1e9}\n")
+                  .find("key 'rig': frame_rate_hz must be in (0, 1000]"),
+              std::string::npos);
+    const std::string wide = ErrorOf("rig: {width: 2000000000}\n");
+    EXPECT_NE(wide.find("key 'rig': width must be in [16, 8192] pixels"), std::string::npos)
+        << wide;
+}
+
+TEST(ScenarioYaml, DuplicateKeyIsAnErrorNamingFileKeyAndLine) {
+    EXPECT_EQ(ErrorOf("duration_s: 4\nrig: {width: 640}\nduration_s: 8\n"),
+              "s.yaml:3: duplicate key 'duration_s' (first at line 1)");
+    EXPECT_EQ(ErrorOf("agents:\n  - path: {waypoints: [[0, 0]]}\n    path: {speed_mps: 1}\n"),
+              "s.yaml:3: duplicate key 'agents[0].path' (first at line 2)");
+}
+
 TEST(ScenarioYaml, DetectorSectionOverridesTheSimulatedDetector) {
     const Scenario s = ParseScenario(
         "writer: {write_detections: false}\n"

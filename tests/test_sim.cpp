@@ -102,10 +102,31 @@ TEST(Sim, SceneDefaultsAreValidAndDocumented) {
     EXPECT_STREQ(ToString(AgentKind::kObject), "object");
 }
 
+TEST(Sim, FramesAndImageSidesAreBoundedWithTheRangeInTheMessage) {
+    Scene s = CrossingScene(AgentKind::kPerson);
+    s.duration_s = 1e300;  // once overflowed lround into a single frame
+    EXPECT_EQ(Validate(s),
+              "duration_s must be in (0, 5000] s at rig.frame_rate_hz 20 (at most 100000 frames)");
+    EXPECT_EQ(s.num_frames(), kMaxFrames);
+    s.duration_s = kMaxFrames / s.rig.frame_rate_hz;  // the bound itself renders
+    EXPECT_EQ(Validate(s), "");
+    EXPECT_EQ(s.num_frames(), kMaxFrames);
+    s.rig.frame_rate_hz = 1e9;
+    EXPECT_EQ(Validate(s), "rig.frame_rate_hz must be in (0, 1000] Hz");
+    s.rig.frame_rate_hz = 20.0;
+    s.rig.width = 2000000000;
+    EXPECT_EQ(Validate(s), "rig.width must be in [16, 8192] pixels");
+}
+
 TEST(Sim, ValidateNamesEachBadSceneField) {
     Scene base = CrossingScene(AgentKind::kPerson);
     const std::vector<std::pair<std::string, std::function<void(Scene&)>>> cases = {
         {"rig.width", [](Scene& s) { s.rig.width = 0; }},
+        {"rig.width", [](Scene& s) { s.rig.width = 2000000000; }},
+        {"rig.height", [](Scene& s) { s.rig.height = kMaxImageSide + 1; }},
+        {"rig.frame_rate_hz", [](Scene& s) { s.rig.frame_rate_hz = 1e9; }},
+        {"duration_s", [](Scene& s) { s.duration_s = 1e6; }},
+        {"duration_s", [](Scene& s) { s.duration_s = 1e300; }},
         {"rig.hfov_deg", [](Scene& s) { s.rig.hfov_deg = 180.0; }},
         {"rig.baseline_m", [](Scene& s) { s.rig.baseline_m = 0.0; }},
         {"rig.frame_rate_hz", [](Scene& s) { s.rig.frame_rate_hz = -1.0; }},

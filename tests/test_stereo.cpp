@@ -141,6 +141,47 @@ TEST(Stereo, ValidateRejectsEachBadField) {
     expect_bad([](StereoConfig& c) { c.min_wls_confidence = 256.0; }, "min_wls_confidence");
 }
 
+TEST(Stereo, ValidateBoundsSizeLikeValuesAbsolutely) {
+    StereoConfig c;
+    c.num_disparities = 1600000;  // passed Validate once, then SGBM aborted after 12 GB
+    EXPECT_NE(Validate(c).find("num_disparities must be a multiple of 16 in [16, 1024]"),
+              std::string::npos)
+        << Validate(c);
+    c = StereoConfig{};
+    c.speckle_window = 1 << 30;
+    EXPECT_NE(Validate(c).find("speckle_window"), std::string::npos);
+    c = StereoConfig{};
+    c.wls_lambda = 1e300;
+    EXPECT_NE(Validate(c).find("wls_lambda"), std::string::npos);
+    c = StereoConfig{};
+    c.num_disparities = kMaxNumDisparities;
+    EXPECT_EQ(Validate(c), "");
+}
+
+TEST(Stereo, ValidateForImageNamesTheFieldAndTheRangeForThatImage) {
+    StereoConfig c;
+    EXPECT_EQ(ValidateForImage(c, kWidth, kHeight), "");
+    c.num_disparities = 384;  // the 752 px image is 376 px wide at downsample_factor 2
+    EXPECT_EQ(ValidateForImage(c, kWidth, kHeight),
+              "num_disparities must be a multiple of 16 in [16, 368] for 752x480 images "
+              "(376x240 at downsample_factor 2)");
+    c.num_disparities = 368;
+    EXPECT_EQ(ValidateForImage(c, kWidth, kHeight), "");
+    c = StereoConfig{};
+    c.block_size = 31;
+    c.num_disparities = 16;
+    EXPECT_NE(ValidateForImage(c, 64, 40).find("block_size must be odd and in [1, 19] for 64x40"),
+              std::string::npos)
+        << ValidateForImage(c, 64, 40);
+    c = StereoConfig{};
+    c.downsample_factor = 8;
+    c.num_disparities = 16;
+    EXPECT_NE(ValidateForImage(c, 100, 100).find("downsample_factor must be in [1, 6] for 100x100"),
+              std::string::npos)
+        << ValidateForImage(c, 100, 100);
+    EXPECT_NE(ValidateForImage(StereoConfig{}, 10, 480).find("too small"), std::string::npos);
+}
+
 TEST(Stereo, ValidateAcceptsTheRangeLimits) {
     StereoConfig c;
     c.downsample_factor = 8;

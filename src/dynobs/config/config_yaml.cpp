@@ -16,7 +16,9 @@
 #include <sstream>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/input_limits.hpp"
 #include "dynobs/io/number_text.hpp"
+#include "dynobs/io/yaml_file.hpp"
 
 namespace dynobs {
 namespace {
@@ -118,9 +120,9 @@ std::string Describe(const YAML::Node& node) {
     if (node.IsNull()) return "nothing (null)";
     if (node.IsSequence()) return "a list";
     if (node.IsMap()) return "a map";
-    if (node.Tag() == "!") return "the string \"" + node.Scalar() + "\"";
+    if (node.Tag() == "!") return "the string \"" + Excerpt(node.Scalar()) + "\"";
     if (node.Tag() != "?") return "a value tagged " + node.Tag();
-    return "'" + node.Scalar() + "'";
+    return "'" + Excerpt(node.Scalar()) + "'";
 }
 
 /// Walks the YAML maps, overriding the fields the file names.
@@ -135,7 +137,6 @@ public:
             const YAML::Node& value = entry.second;
             if (!name.IsScalar()) Fail(name, prefix, "keys must be plain names");
             const std::string path = prefix.empty() ? name.Scalar() : prefix + "." + name.Scalar();
-            if (!seen_.insert(path).second) Fail(name, path, "duplicate key");
             const auto key = std::find_if(ConfigKeys().begin(), ConfigKeys().end(),
                                           [&](const ConfigKey& k) { return k.Path() == path; });
             if (key != ConfigKeys().end()) {
@@ -197,7 +198,6 @@ private:
 
     const std::string& file_;
     PipelineConfig config_;  ///< defaults, overridden key by key
-    std::set<std::string> seen_;
 };
 
 }  // namespace
@@ -220,16 +220,10 @@ std::string FormatValue(const ConfigKey& key, const PipelineConfig& config) {
         key.field);
 }
 
-PipelineConfig LoadConfigFromString(const std::string& yaml, const std::string& name_for_errors) {
-    YAML::Node root;
-    try {
-        root = YAML::Load(yaml);
-    } catch (const YAML::Exception& e) {
-        std::ostringstream text;
-        text << name_for_errors << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
-             << ": YAML syntax error: " << e.msg;
-        throw InputError(text.str());
-    }
+namespace {
+
+/// The config of a parsed YAML file: the defaults with the file's keys applied, validated.
+PipelineConfig ConfigFromYaml(const YAML::Node& root, const std::string& name_for_errors) {
     Loader loader(name_for_errors);
     if (!root.IsNull()) {  // an empty file (or only comments) keeps every default
         if (!root.IsMap())
@@ -241,17 +235,14 @@ PipelineConfig LoadConfigFromString(const std::string& yaml, const std::string& 
     return loader.config();
 }
 
+}  // namespace
+
+PipelineConfig LoadConfigFromString(const std::string& yaml, const std::string& name_for_errors) {
+    return ConfigFromYaml(ParseYaml(yaml, name_for_errors), name_for_errors);
+}
+
 PipelineConfig LoadConfig(const std::string& yaml_path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(yaml_path, ec))
-        throw InputError("cannot read config file '" + yaml_path + "': it is a directory");
-    std::ifstream in(yaml_path, std::ios::binary);
-    if (!in)
-        throw InputError("cannot open config file '" + yaml_path + "': " + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw InputError("cannot read config file '" + yaml_path + "'");
-    return LoadConfigFromString(text.str(), yaml_path);
+    return ConfigFromYaml(LoadYamlFile(yaml_path), yaml_path);
 }
 
 std::string DumpConfig(const PipelineConfig& config) {

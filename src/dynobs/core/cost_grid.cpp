@@ -11,6 +11,12 @@ namespace dynobs {
 namespace {
 
 constexpr int kMaxCells = 20000;
+/// Cells of a layer at most: 16 M cells (4000 x 4000) take about 180 MB with the per-cell
+/// stamps and flags; more is no map a robot plans in, but a typo.
+constexpr long long kMaxTotalCells = 16000000;
+/// Cell sizes [m]: below a millimetre or above 10 m is no cost map.
+constexpr double kMinResolution_m = 0.001;
+constexpr double kMaxResolution_m = 10.0;
 constexpr std::uint8_t kHitFlag = 1;
 constexpr std::uint8_t kClearFlag = 2;
 
@@ -108,11 +114,14 @@ std::uint8_t UncertainCost(double age_s, double lifetime_s) {
 }  // namespace
 
 std::string Validate(const CostGridConfig& c) {
-    if (!(std::isfinite(c.resolution_m) && c.resolution_m > 0.0))
-        return "resolution_m must be a positive number of metres";
+    if (!(c.resolution_m >= kMinResolution_m && c.resolution_m <= kMaxResolution_m))
+        return "resolution_m must be in [0.001, 10] metres";
     if (c.width_cells <= 0 || c.width_cells > kMaxCells) return "width_cells must be in [1, 20000]";
     if (c.height_cells <= 0 || c.height_cells > kMaxCells)
         return "height_cells must be in [1, 20000]";
+    if (static_cast<long long>(c.width_cells) * c.height_cells > kMaxTotalCells)
+        return "width_cells x height_cells must be at most 16000000 cells (4000 x 4000), got " +
+               std::to_string(static_cast<long long>(c.width_cells) * c.height_cells);
     if (!std::isfinite(c.origin_x_m)) return "origin_x_m must be finite";
     if (!std::isfinite(c.origin_y_m)) return "origin_y_m must be finite";
     if (!(std::isfinite(c.dynamic_horizon_s) && c.dynamic_horizon_s >= 0.0))

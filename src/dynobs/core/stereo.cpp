@@ -1,5 +1,6 @@
 #include "dynobs/core/stereo.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
@@ -21,6 +22,12 @@ constexpr int kNoLeftRightCheck = 1000000;
 constexpr int kPreFilterCap = 63;
 /// SGBM and WLS return fixed-point disparities with 4 fractional bits.
 constexpr float kDispScale = 1.f / 16.f;
+/// Speckle filter bounds: a window beyond a megapixel or a range beyond the largest search
+/// range is no filter at all.
+constexpr int kMaxSpeckleWindow = 1 << 20;
+constexpr int kMaxSpeckleRange = kMaxNumDisparities;
+/// The smallest downsampled image side ValidateForImage accepts [px] (one SGBM search step).
+constexpr int kMinMatchSide = 16;
 
 /// 8-bit grey view of an 8-bit grey, BGR or BGRA image (a no-copy header for grey input).
 cv::Mat ToGrey(const cv::Mat& image) {
@@ -89,18 +96,48 @@ cv::Mat PadLeft(const cv::Mat& image, int columns) {
 std::string Validate(const StereoConfig& c) {
     if (c.downsample_factor < 1 || c.downsample_factor > 8)
         return "downsample_factor must be in [1, 8]";
-    if (c.num_disparities <= 0 || c.num_disparities % 16 != 0)
-        return "num_disparities must be a positive multiple of 16";
+    if (c.num_disparities <= 0 || c.num_disparities % 16 != 0 ||
+        c.num_disparities > kMaxNumDisparities)
+        return "num_disparities must be a multiple of 16 in [16, " +
+               std::to_string(kMaxNumDisparities) + "]";
     if (c.block_size < 1 || c.block_size > 31 || c.block_size % 2 == 0)
         return "block_size must be odd and in [1, 31]";
     if (c.uniqueness_ratio < 0 || c.uniqueness_ratio > 100)
         return "uniqueness_ratio must be in [0, 100]";
-    if (c.speckle_window < 0) return "speckle_window must be >= 0";
-    if (c.speckle_range < 0) return "speckle_range must be >= 0";
-    if (!(std::isfinite(c.wls_lambda) && c.wls_lambda > 0.0)) return "wls_lambda must be > 0";
-    if (!(std::isfinite(c.wls_sigma) && c.wls_sigma > 0.0)) return "wls_sigma must be > 0";
+    if (c.speckle_window < 0 || c.speckle_window > kMaxSpeckleWindow)
+        return "speckle_window must be in [0, " + std::to_string(kMaxSpeckleWindow) + "]";
+    if (c.speckle_range < 0 || c.speckle_range > kMaxSpeckleRange)
+        return "speckle_range must be in [0, " + std::to_string(kMaxSpeckleRange) + "]";
+    if (!(std::isfinite(c.wls_lambda) && c.wls_lambda > 0.0 && c.wls_lambda <= 1e7))
+        return "wls_lambda must be in (0, 1e7]";
+    if (!(std::isfinite(c.wls_sigma) && c.wls_sigma > 0.0 && c.wls_sigma <= 1e3))
+        return "wls_sigma must be in (0, 1000]";
     if (!(c.min_wls_confidence >= 0.0 && c.min_wls_confidence <= 255.0))
         return "min_wls_confidence must be in [0, 255]";
+    return {};
+}
+
+std::string ValidateForImage(const StereoConfig& c, int width, int height) {
+    const std::string size = std::to_string(width) + "x" + std::to_string(height);
+    const int max_factor = std::min({8, width / kMinMatchSide, height / kMinMatchSide});
+    if (max_factor < 1)
+        return "downsample_factor: " + size + " images are too small to match (at least " +
+               std::to_string(kMinMatchSide) + " px each way)";
+    if (c.downsample_factor > max_factor)
+        return "downsample_factor must be in [1, " + std::to_string(max_factor) + "] for " + size +
+               " images (at least " + std::to_string(kMinMatchSide) + " px left each way)";
+    const int w = width / c.downsample_factor, h = height / c.downsample_factor;
+    const std::string at = " for " + size + " images (" + std::to_string(w) + "x" +
+                           std::to_string(h) + " at downsample_factor " +
+                           std::to_string(c.downsample_factor) + ")";
+    // A search range wider than the image matches nothing; SGBM's buffers grow with it.
+    const int max_disparities = std::min(kMaxNumDisparities, w / 16 * 16);
+    if (c.num_disparities > max_disparities)
+        return "num_disparities must be a multiple of 16 in [16, " +
+               std::to_string(max_disparities) + "]" + at;
+    const int max_block = std::min(31, (std::min(w, h) - 1) / 2 * 2 + 1);  // largest odd fit
+    if (c.block_size > max_block)
+        return "block_size must be odd and in [1, " + std::to_string(max_block) + "]" + at;
     return {};
 }
 

@@ -43,8 +43,16 @@ struct StereoConfig {
     bool pad_left_border{true};
 };
 
+/// Largest num_disparities Validate accepts [px]: wider than any image side we match.
+inline constexpr int kMaxNumDisparities = 1024;
+
 /// Empty string if valid, else a message naming the bad field.
 std::string Validate(const StereoConfig& config);
+
+/// For a valid config: empty if it can match images of width x height [px], else a message
+/// naming the field (downsample_factor, num_disparities, block_size) and the range accepted for
+/// that size. Checked where the image size is first known, before SGBM allocates for it.
+std::string ValidateForImage(const StereoConfig& config, int width, int height);
 
 /// Anything that turns a rectified pair into a disparity image: block matching, a learned network,
 /// or a depth camera converted to disparity. `camera` is the full-resolution left camera.

@@ -1,7 +1,5 @@
 #include "dynobs/io/calibration.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -9,12 +7,22 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 #include <set>
+#include <tuple>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/input_limits.hpp"
 #include "dynobs/io/number_text.hpp"
+#include "dynobs/io/yaml_file.hpp"
 
 namespace dynobs {
 namespace {
+
+/// Physically possible ranges (docs/dataset-format.md): anything outside is a typo or a unit
+/// mistake, not a camera. Focal lengths [px], baseline [m], image side [px], |distortion|.
+constexpr double kMinFocal_px = 1.0, kMaxFocal_px = 100000.0;
+constexpr double kMinBaseline_m = 0.001, kMaxBaseline_m = 10.0;
+constexpr int kMaxImageSide_px = 16384;
+constexpr double kMaxRadialDistortion = 1000.0, kMaxTangentialDistortion = 1.0;
 
 const std::set<std::string> kPinholeKeys = {"fx",         "fy",    "cx",     "cy",
                                             "baseline_m", "width", "height", "T_body_camera"};
@@ -83,27 +91,13 @@ public:
 
 private:
     static std::string Describe(const YAML::Node& node) {
-        if (node.IsScalar()) return "'" + node.Scalar() + "'";
+        if (node.IsScalar()) return "'" + Excerpt(node.Scalar()) + "'";
         if (node.IsSequence()) return "a list of " + std::to_string(node.size());
         return node.IsMap() ? "a mapping" : "nothing";
     }
     std::string path_;
     YAML::Node root_;
 };
-
-YAML::Node LoadYaml(const std::string& path) {
-    if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": file not found");
-    try {
-        return YAML::LoadFile(path);
-    } catch (const YAML::ParserException& e) {
-        throw InputError(path + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
-                         ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
-    } catch (const YAML::BadFile&) {
-        throw InputError(path + ": cannot open file");
-    } catch (const YAML::Exception& e) {
-        throw InputError(path + ": YAML error: " + e.what());
-    }
-}
 
 /// max |M^T M - I| < 1e-4 and det > 0 (9-digit printed calibrations are far better than that).
 bool IsRotation(const Eigen::Matrix3d& m) {
@@ -119,9 +113,37 @@ Eigen::Matrix3d RowMajor3(const std::vector<double>& v) {
 }
 
 double FocalLength(const Reader& in, const std::string& key, double value) {
-    if (!(std::isfinite(value) && value > 0.0))
-        in.Fail(key, "focal length must be a positive, finite number of pixels");
+    if (!(value >= kMinFocal_px && value <= kMaxFocal_px))
+        in.Fail(key, "focal length must be in [1, 100000] pixels, got " + ShortestText(value));
     return value;
+}
+
+double Baseline(const Reader& in, const std::string& key, double value) {
+    if (!(value >= kMinBaseline_m && value <= kMaxBaseline_m))
+        in.Fail(key, "baseline must be in [0.001, 10] metres, got " + ShortestText(value));
+    return value;
+}
+
+int ImageSide(const Reader& in, const std::string& key) {
+    const int value = in.PositiveInt(key);
+    if (value > kMaxImageSide_px)
+        in.Fail(key, "must be in [1, 16384] pixels, got " + std::to_string(value));
+    return value;
+}
+
+/// k1 k2 p1 p2 [k3 [k4 k5 k6]]: radial |k| <= 1000, tangential |p| <= 1.
+std::vector<double> Distortion(const Reader& in, const std::string& key) {
+    const std::vector<double> d = in.Numbers(key, {4, 5, 8}, "4, 5 or 8");
+    for (size_t i = 0; i < d.size(); ++i) {
+        const bool tangential = i == 2 || i == 3;
+        const double bound = tangential ? kMaxTangentialDistortion : kMaxRadialDistortion;
+        if (!(std::abs(d[i]) <= bound))
+            in.Fail(key, "element " + std::to_string(i) + " (" +
+                             (tangential ? "tangential" : "radial") + ") must be in [-" +
+                             ShortestText(bound) + ", " + ShortestText(bound) + "], got " +
+                             ShortestText(d[i]));
+    }
+    return d;
 }
 
 Eigen::Matrix3d Intrinsics(const Reader& in, const std::string& key) {
@@ -148,6 +170,18 @@ Eigen::Isometry3d BodyCamera(const Reader& in) {
     return T;
 }
 
+/// InputError "path: field 'cx': must be in [0, W] pixels (inside the WxH image), got ..."
+void PrincipalPointInImage(const std::string& path, const std::string& cx_key,
+                           const std::string& cy_key, double cx, double cy, int width, int height) {
+    const std::string size = std::to_string(width) + "x" + std::to_string(height);
+    for (const auto& [key, value, side] :
+         {std::tuple{cx_key, cx, width}, std::tuple{cy_key, cy, height}})
+        if (!(value >= 0.0 && value <= side))
+            throw InputError(path + ": field '" + key + "': principal point must be in [0, " +
+                             std::to_string(side) + "] pixels (inside the " + size +
+                             " image), got " + ShortestText(value));
+}
+
 Calibration ParsePinhole(const Reader& in) {
     in.CheckKeys(kPinholeKeys, "pinhole");
     Calibration calib;
@@ -158,14 +192,13 @@ Calibration ParsePinhole(const Reader& in) {
     c.cy = in.Number("cy");
     if (!std::isfinite(c.cx)) in.Fail("cx", "must be finite");
     if (!std::isfinite(c.cy)) in.Fail("cy", "must be finite");
-    c.baseline_m = in.Number("baseline_m");
-    if (!(std::isfinite(c.baseline_m) && c.baseline_m > 0.0))
-        in.Fail("baseline_m", "must be a positive, finite number of metres");
+    c.baseline_m = Baseline(in, "baseline_m", in.Number("baseline_m"));
     if (in.Has("width") != in.Has("height"))
         throw InputError(in.path() + ": give both 'width' and 'height' or neither");
     if (in.Has("width")) {
-        c.width = in.PositiveInt("width");
-        c.height = in.PositiveInt("height");
+        c.width = ImageSide(in, "width");
+        c.height = ImageSide(in, "height");
+        CheckPrincipalPoint(in.path(), c);
     }
     return calib;
 }
@@ -175,8 +208,8 @@ StereoRig ParseRig(const Reader& in) {
     StereoRig rig;
     rig.K1 = Intrinsics(in, "K1");
     rig.K2 = Intrinsics(in, "K2");
-    rig.D1 = in.Numbers("D1", {4, 5, 8}, "4, 5 or 8");
-    rig.D2 = in.Numbers("D2", {4, 5, 8}, "4, 5 or 8");
+    rig.D1 = Distortion(in, "D1");
+    rig.D2 = Distortion(in, "D2");
     rig.R = RowMajor3(in.Numbers("R", {9}, "9 (row-major 3x3)"));
     if (!IsRotation(rig.R)) in.Fail("R", "is not a rotation matrix (needs R^T R = I, det R = +1)");
     const std::vector<double> t = in.Numbers("T", {3}, "3");
@@ -185,8 +218,13 @@ StereoRig ParseRig(const Reader& in) {
         in.Fail("T",
                 "must be about (-baseline, 0, 0) in metres: the right camera at +x of the "
                 "left one, horizontal stereo (are left/ and right/ swapped?)");
-    rig.width = in.PositiveInt("width");
-    rig.height = in.PositiveInt("height");
+    Baseline(in, "T", rig.T.norm());
+    rig.width = ImageSide(in, "width");
+    rig.height = ImageSide(in, "height");
+    for (const auto& [key, K] : {std::pair{"K1", &rig.K1}, std::pair{"K2", &rig.K2}})
+        PrincipalPointInImage(in.path(), std::string(key) + " cx (element 2)",
+                              std::string(key) + " cy (element 5)", (*K)(0, 2), (*K)(1, 2),
+                              rig.width, rig.height);
     return rig;
 }
 
@@ -198,8 +236,12 @@ cv::Mat ToCv(const Eigen::MatrixXd& m) {
 
 }  // namespace
 
+void CheckPrincipalPoint(const std::string& path, const PinholeCamera& camera) {
+    PrincipalPointInImage(path, "cx", "cy", camera.cx, camera.cy, camera.width, camera.height);
+}
+
 Calibration LoadCalibration(const std::string& path) {
-    const YAML::Node root = LoadYaml(path);
+    const YAML::Node root = LoadYamlFile(path);
     if (!root.IsMap())
         throw InputError(path + ": expected a mapping of calibration keys (fx: ..., or K1: ...)");
     const Reader in(path, root);

@@ -48,6 +48,10 @@ struct Calibration {
 /// Parses and checks calib.yaml; InputError "path: field 'x': ..." for any bad input.
 Calibration LoadCalibration(const std::string& path);
 
+/// InputError "path: field 'cx': principal point must be in [0, W] pixels ..." unless the
+/// principal point of `camera` (with its size) lies in the image.
+void CheckPrincipalPoint(const std::string& path, const PinholeCamera& camera);
+
 /// cv::stereoRectify(CALIB_ZERO_DISPARITY, alpha 0) of a checked rig.
 Rectification RectifyRig(const StereoRig& rig);
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/input_limits.hpp"
 
 namespace dynobs {
 
@@ -34,9 +35,10 @@ inline double ParseNumberField(const std::string& token, const std::string& wher
     char* end = nullptr;
     const double value = std::strtod(token.c_str(), &end);
     if (token.empty() || end != token.c_str() + token.size() || errno == ERANGE)
-        throw InputError(where + ": field '" + field + "' is not a number: '" + token + "'");
+        throw InputError(where + ": field '" + field + "' is not a number: '" + Excerpt(token) +
+                         "'");
     if (!std::isfinite(value))
-        throw InputError(where + ": field '" + field + "' is not finite: '" + token + "'");
+        throw InputError(where + ": field '" + field + "' is not finite: '" + Excerpt(token) + "'");
     return value;
 }
 
@@ -46,7 +48,8 @@ inline int ParseIntField(const std::string& token, const std::string& where,
     int value = 0;
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (token.empty() || ec != std::errc() || end != token.data() + token.size())
-        throw InputError(where + ": field '" + field + "' is not an integer: '" + token + "'");
+        throw InputError(where + ": field '" + field + "' is not an integer: '" + Excerpt(token) +
+                         "'");
     return value;
 }
 

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <cstring>
+#include <map>
 #include <sstream>
 
 #include "dynobs/io/errors.hpp"
@@ -54,14 +56,46 @@ struct ImagePairs {
     std::vector<std::string> left, right;
 };
 
-/// The sorted left/ and right/ PNG paths; InputError unless both exist with equal counts.
+/// The other name a left image may pair with: a trailing camera tag of its stem swapped for the
+/// right camera's (image_7_0.png -> image_7_1.png, a_left.png -> a_right.png, a_l.png -> a_r.png).
+std::string RightTagged(const std::string& left_name) {
+    const fs::path name(left_name);
+    const std::string stem = name.stem().string();
+    for (const auto& [left_tag, right_tag] :
+         {std::pair{"_0", "_1"}, std::pair{"_left", "_right"}, std::pair{"_l", "_r"}}) {
+        const size_t n = std::strlen(left_tag);
+        if (stem.size() > n && stem.compare(stem.size() - n, n, left_tag) == 0)
+            return stem.substr(0, stem.size() - n) + right_tag + name.extension().string();
+    }
+    return left_name;
+}
+
+/// The left/ and right/ PNG paths paired by file name (the same name, or the right camera's tag
+/// in place of the left one's), in left file-name order; InputError naming the first image
+/// without its partner.
 ImagePairs ListImagePairs(const fs::path& root) {
     if (!fs::is_directory(root)) throw InputError(root.string() + ": dataset folder not found");
-    ImagePairs pairs{ListPngs(root / "left"), ListPngs(root / "right")};
-    if (pairs.left.size() != pairs.right.size())
-        throw InputError(root.string() + ": " + std::to_string(pairs.left.size()) +
-                         " images in left/ but " + std::to_string(pairs.right.size()) +
-                         " in right/");
+    const std::vector<std::string> lefts = ListPngs(root / "left");
+    std::map<std::string, std::string> right;  // file name -> path, the unpaired ones
+    for (const std::string& path : ListPngs(root / "right"))
+        right.emplace(fs::path(path).filename().string(), path);
+    ImagePairs pairs;
+    for (const std::string& left : lefts) {
+        const std::string name = fs::path(left).filename().string();
+        auto partner = right.find(name);
+        if (partner == right.end()) partner = right.find(RightTagged(name));
+        if (partner == right.end())
+            throw InputError(left + ": has no right image of the same name (" +
+                             (root / "right" / name).string() +
+                             "); left and right images are paired by file name");
+        pairs.left.push_back(left);
+        pairs.right.push_back(partner->second);
+        right.erase(partner);
+    }
+    if (!right.empty())
+        throw InputError(right.begin()->second +
+                         ": has no left image of the same name; left and right images are paired "
+                         "by file name");
     return pairs;
 }
 
@@ -125,7 +159,7 @@ std::string NoPoseMessage(const std::string& poses_path, const std::string& imag
                           const DatasetOptions& options) {
     return poses_path + ": no pose for frame " + image + " at t = " + Seconds(t) + " (tolerance " +
            Seconds(options.pose_tolerance_s) + ", max gap " + Seconds(options.max_pose_gap_s) +
-           "; set skip_frames_without_pose to skip such frames)";
+           "; run with --skip-missing-poses to skip such frames)";
 }
 
 }  // namespace
@@ -136,6 +170,12 @@ std::string Validate(const DatasetOptions& o) {
     if (!(std::isfinite(o.max_pose_gap_s) && o.max_pose_gap_s > 0.0))
         return "max_pose_gap_s must be a positive number of seconds";
     return {};
+}
+
+void RequireStereoFitsImages(const StereoConfig& stereo, int width, int height,
+                             const std::string& where) {
+    if (const std::string error = ValidateForImage(stereo, width, height); !error.empty())
+        throw InputError(where + ": stereo." + error);
 }
 
 StereoDataset StereoDataset::Open(const std::string& dir, const DatasetOptions& options) {
@@ -150,6 +190,7 @@ StereoDataset StereoDataset::Open(const std::string& dir, const DatasetOptions& 
     StereoDataset data;
     data.camera_ = calib.camera;
     data.size_source_ = CheckImageSize(calib_path, images.left.front(), data.camera_);
+    if (!calib.rig) CheckPrincipalPoint(calib_path, data.camera_);  // a rig's K is checked
     if (calib.rig) {
         data.maps_ = MakeRectifyMaps(*calib.rig);
         data.messages_.push_back(RectificationNote(calib_path, data.camera_));

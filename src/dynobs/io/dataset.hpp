@@ -25,6 +25,11 @@ struct DatasetOptions {
 /// Empty string if valid, else a message naming the bad field.
 std::string Validate(const DatasetOptions& options);
 
+/// Throws InputError "where: stereo.FIELD must be in [..] for WxH images" unless `stereo` can
+/// match images of that size (ValidateForImage): before any frame is matched.
+void RequireStereoFitsImages(const StereoConfig& stereo, int width, int height,
+                             const std::string& where);
+
 class StereoDataset {
 public:
     /// Checks the folder layout, counts, times, calibration and poses; reads the first left

@@ -30,9 +30,10 @@ ImageBox ParseRow(const std::vector<std::string>& f, const std::string& where) {
     row.box.h = static_cast<float>(ParseNumberField(f[4], where, "h"));
     row.box.score = static_cast<float>(ParseNumberField(f[5], where, "score"));
     if (row.box.w <= 0.f || row.box.h <= 0.f)
-        throw InputError(where + ": w and h must be > 0, got " + f[3] + " x " + f[4]);
+        throw InputError(where + ": w and h must be > 0, got " + Excerpt(f[3]) + " x " +
+                         Excerpt(f[4]));
     if (row.box.score < 0.f || row.box.score > 1.f)
-        throw InputError(where + ": field 'score' must be in [0, 1], got " + f[5]);
+        throw InputError(where + ": field 'score' must be in [0, 1], got " + Excerpt(f[5]));
     return row;
 }
 
@@ -49,8 +50,8 @@ std::vector<ImageBox> ReadDetections(std::istream& in, const std::string& name) 
         const std::vector<std::string> fields = SplitFields(line);
         if (!header) {
             if (fields != SplitFields(kHeader))
-                throw InputError(where + ": expected the header '" + kHeader + "', got '" + line +
-                                 "'");
+                throw InputError(where + ": expected the header '" + kHeader + "', got '" +
+                                 Excerpt(line) + "'");
             header = true;
             continue;
         }
@@ -61,6 +62,7 @@ std::vector<ImageBox> ReadDetections(std::istream& in, const std::string& name) 
 }
 
 std::vector<ImageBox> LoadDetections(const std::string& path) {
+    CheckFileSize(path, kMaxTableBytes);
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open the detections file");
     return ReadDetections(in, path);

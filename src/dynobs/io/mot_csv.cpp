@@ -55,9 +55,19 @@ private:
 
 template <typename Reader>
 auto LoadFile(const std::string& path, Reader read) {
+    CheckFileSize(path, kMaxTableBytes);
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
     return read(in, path);
+}
+
+/// `rows` unless empty; InputError "path: no ground-truth rows ..." when it is.
+template <typename Row>
+std::vector<Row> RequireRows(std::vector<Row> rows, const std::string& path) {
+    if (rows.empty())
+        throw InputError(path + ": no ground-truth rows (the file is empty or holds only the " +
+                         "header): there is nothing to score against");
+    return rows;
 }
 
 /// One output value: its JSON key, its table label, and its value (nullopt = undefined).
@@ -97,8 +107,8 @@ std::vector<MotPoint> ReadMotPoints(std::istream& in, const std::string& name) {
     ForEachRow(in, name, [&](const Fields& f, const std::string& where) {
         if (!header_seen) {
             if (f != Fields{"frame", "id", "x", "y"})
-                throw InputError(where + ": expected the header 'frame,id,x,y', got '" + Join(f) +
-                                 "'");
+                throw InputError(where + ": expected the header 'frame,id,x,y', got '" +
+                                 Excerpt(Join(f)) + "'");
             header_seen = true;
             return;
         }
@@ -129,8 +139,8 @@ std::vector<MotBox> ReadMotBoxes(std::istream& in, const std::string& name) {
                        ParseNumberField(f[2], where, "x"),  ParseNumberField(f[3], where, "y"),
                        ParseNumberField(f[4], where, "w"),  ParseNumberField(f[5], where, "h")};
         if (!(b.w > 0.0 && b.h > 0.0))
-            throw InputError(where + ": box width and height must be positive, got " + f[4] +
-                             " x " + f[5]);
+            throw InputError(where + ": box width and height must be positive, got " +
+                             Excerpt(f[4]) + " x " + Excerpt(f[5]));
         ids.Check(b.frame, b.id, where);
         boxes.push_back(b);
     });
@@ -138,6 +148,14 @@ std::vector<MotBox> ReadMotBoxes(std::istream& in, const std::string& name) {
 }
 
 std::vector<MotBox> LoadMotBoxes(const std::string& path) { return LoadFile(path, ReadMotBoxes); }
+
+std::vector<MotPoint> LoadMotGroundTruthPoints(const std::string& path) {
+    return RequireRows(LoadMotPoints(path), path);
+}
+
+std::vector<MotBox> LoadMotGroundTruthBoxes(const std::string& path) {
+    return RequireRows(LoadMotBoxes(path), path);
+}
 
 std::string MotResultJson(const ClearMotResult& result) {
     std::string json = "{";

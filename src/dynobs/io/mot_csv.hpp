@@ -27,6 +27,12 @@ std::vector<MotBox> ReadMotBoxes(std::istream& in, const std::string& name);
 /// ReadMotBoxes of a file; InputError when it cannot be opened.
 std::vector<MotBox> LoadMotBoxes(const std::string& path);
 
+/// Ground truth of `dynobs eval-mot`: LoadMotPoints / LoadMotBoxes, but a file without a single
+/// row (empty, or the header only) is an InputError naming it: nothing to score against is a
+/// mistake, not "MOTA n/a".
+std::vector<MotPoint> LoadMotGroundTruthPoints(const std::string& path);
+std::vector<MotBox> LoadMotGroundTruthBoxes(const std::string& path);
+
 /// The result as one JSON object with exactly the documented keys, in the documented order;
 /// undefined ratios are null, numbers have round-trip precision.
 std::string MotResultJson(const ClearMotResult& result);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/input_limits.hpp"
 
 namespace dynobs {
 namespace {
@@ -143,6 +144,7 @@ void AddVertex(const std::vector<double>& v, const VertexLayout& layout, const s
 }  // namespace
 
 PlyCloud ReadPly(const std::string& path) {
+    CheckFileSize(path, kMaxTableBytes);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
     const PlyHeader h = ReadHeader(in, path);

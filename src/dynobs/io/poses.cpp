@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "dynobs/io/csv.hpp"
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/number_text.hpp"
 
@@ -14,6 +15,9 @@ namespace dynobs {
 namespace {
 
 const char* const kTumFields[] = {"time", "tx", "ty", "tz", "qx", "qy", "qz", "qw"};
+/// Largest |translation| of a pose [m]: 1000 km is beyond any map a robot builds; a larger
+/// value is a unit or column mistake (it once gave an empty result and exit 0).
+constexpr double kMaxTranslation_m = 1e6;
 
 /// The whitespace-separated tokens of a line, without a '#' comment.
 std::vector<std::string> Tokens(const std::string& line) {
@@ -23,21 +27,10 @@ std::vector<std::string> Tokens(const std::string& line) {
     return tokens;
 }
 
-/// A finite number parsed from the whole token, else InputError naming file, line and field.
-double ParseFinite(const std::string& token, const std::string& where, const char* field) {
-    errno = 0;
-    char* end = nullptr;
-    const double value = std::strtod(token.c_str(), &end);
-    if (end == token.c_str() || *end != '\0' || errno == ERANGE)
-        throw InputError(where + ": field '" + field + "' is not a number: '" + token + "'");
-    if (!std::isfinite(value))
-        throw InputError(where + ": field '" + field + "' is not finite: '" + token + "'");
-    return value;
-}
-
 /// Calls fn(tokens, "path:line") for each non-empty, non-comment line of the file.
 template <typename Fn>
 void ForEachDataLine(const std::string& path, Fn fn) {
+    CheckFileSize(path, kMaxTextBytes);
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
     std::string line;
@@ -61,7 +54,11 @@ StampedPose ParsePoseLine(const std::vector<std::string>& tokens, const std::str
                          std::to_string(tokens.size()));
     double v[8];
     for (int i = 0; i < 8; ++i)
-        v[i] = ParseFinite(tokens[static_cast<size_t>(i)], where, kTumFields[i]);
+        v[i] = ParseNumberField(tokens[static_cast<size_t>(i)], where, kTumFields[i]);
+    for (int i = 1; i <= 3; ++i)
+        if (!(std::abs(v[i]) <= kMaxTranslation_m))
+            throw InputError(where + ": field '" + kTumFields[i] +
+                             "' must be in [-1e6, 1e6] metres, got " + ShortestText(v[i]));
     Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);  // Eigen's constructor order is (w, x, y, z)
     const double norm = q.norm();
     if (!(norm >= 0.9 && norm <= 1.1))
@@ -147,7 +144,7 @@ std::vector<double> LoadTimes(const std::string& path) {
         if (tokens.size() != 1)
             throw InputError(where + ": expected 1 timestamp per line, got " +
                              std::to_string(tokens.size()) + " fields");
-        const double time = ParseFinite(tokens[0], where, "time");
+        const double time = ParseNumberField(tokens[0], where, "time");
         if (!times.empty()) CheckIncreasing(times.back(), time, where);
         times.push_back(time);
     });

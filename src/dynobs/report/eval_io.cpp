@@ -14,6 +14,7 @@
 #include "dynobs/io/csv.hpp"
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/ground_truth.hpp"
+#include "dynobs/io/input_limits.hpp"
 #include "dynobs/io/writers.hpp"
 
 namespace dynobs {
@@ -29,6 +30,7 @@ using Fields = std::vector<std::string>;
 /// `header`.
 template <typename Row>
 void ForEachCsvRow(const std::string& path, const std::string& header, Row row) {
+    CheckFileSize(path, kMaxTableBytes);
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
     std::string line;
@@ -39,8 +41,8 @@ void ForEachCsvRow(const std::string& path, const std::string& header, Row row) 
         const std::string where = path + ":" + std::to_string(number);
         if (!header_seen) {
             if (line != header)
-                throw InputError(where + ": expected the header '" + header + "', got '" + line +
-                                 "'");
+                throw InputError(where + ": expected the header '" + header + "', got '" +
+                                 Excerpt(line) + "'");
             header_seen = true;
             continue;
         }
@@ -74,6 +76,7 @@ DisparityImage LoadPfmDisparity(const std::string& path) {
 }
 
 MiddleburyCalib LoadMiddleburyCalib(const std::string& path) {
+    CheckFileSize(path, kMaxTextBytes);
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
     std::map<std::string, std::pair<std::string, std::string>> values;  // key -> value, where
@@ -147,7 +150,8 @@ std::vector<GtAgentRow> LoadGtAgents(const std::string& path) {
         r.visible_fraction = ParseNumberField(f[9], where, "visible_fraction");
         const int in_fov = ParseIntField(f[10], where, "in_fov");
         if (in_fov != 0 && in_fov != 1)
-            throw InputError(where + ": field 'in_fov' must be 0 or 1, got '" + f[10] + "'");
+            throw InputError(where + ": field 'in_fov' must be 0 or 1, got '" + Excerpt(f[10]) +
+                             "'");
         r.in_fov = in_fov == 1;
         rows.push_back(r);
     });

@@ -31,6 +31,8 @@ RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& conf
                       int max_frames) {
     const StereoDataset dataset = StereoDataset::Open(dataset_dir, dataset_options);
     for (const std::string& m : dataset.messages()) std::fprintf(stderr, "dynobs: %s\n", m.c_str());
+    RequireStereoFitsImages(config.stereo, dataset.camera().width, dataset.camera().height,
+                            dataset_dir);
     const std::unique_ptr<Pipeline> pipeline = MakePipeline(config);
     RecorderOptions fitted = options;  // the bird's-eye view shows the whole of l_d
     fitted.birds_eye.fov_range_m = config.filter.max_depth_m;

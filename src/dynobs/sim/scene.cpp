@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "dynobs/sim/body.hpp"
 
@@ -14,6 +15,13 @@ constexpr double kDegToRad = kPi / 180.0;
 /// Prefixes a non-empty sub-message with the field it came from.
 std::string Nested(const std::string& field, const std::string& message) {
     return message.empty() ? message : field + "." + message;
+}
+
+/// A bound for a message, e.g. "5000", "0.001", "1e+300" (6 significant digits).
+std::string FormatNumber(double value) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%g", value);
+    return text;
 }
 
 StaticBox Box(const Eigen::Vector3d& min, const Eigen::Vector3d& max, double albedo,
@@ -78,18 +86,25 @@ std::string Validate(const CameraTrajectory& c) {
 }
 
 std::string Validate(const StereoRig& r) {
-    if (r.width < 16 || r.height < 16) return "width and height must be at least 16 pixels";
+    const std::string side = "[16, " + std::to_string(kMaxImageSide) + "] pixels";
+    if (r.width < 16 || r.width > kMaxImageSide) return "width must be in " + side;
+    if (r.height < 16 || r.height > kMaxImageSide) return "height must be in " + side;
     if (!(r.hfov_deg > 1.0 && r.hfov_deg < 170.0)) return "hfov_deg must be in (1, 170)";
     if (!(std::isfinite(r.baseline_m) && r.baseline_m > 0.0)) return "baseline_m must be positive";
-    if (!(std::isfinite(r.frame_rate_hz) && r.frame_rate_hz > 0.0))
-        return "frame_rate_hz must be positive";
+    if (!(r.frame_rate_hz > 0.0 && r.frame_rate_hz <= kMaxFrameRateHz))
+        return "frame_rate_hz must be in (0, " + FormatNumber(kMaxFrameRateHz) + "] Hz";
     return {};
 }
 
 std::string Validate(const Scene& s) {
     if (auto m = Validate(s.rig); !m.empty()) return Nested("rig", m);
     if (auto m = Validate(s.camera); !m.empty()) return Nested("camera", m);
-    if (!(std::isfinite(s.duration_s) && s.duration_s > 0.0)) return "duration_s must be positive";
+    // Checked as doubles: duration_s * frame_rate_hz may be far beyond what lround can hold.
+    const double max_duration_s = kMaxFrames / s.rig.frame_rate_hz;
+    if (!(s.duration_s > 0.0 && s.duration_s <= max_duration_s))
+        return "duration_s must be in (0, " + FormatNumber(max_duration_s) + "] s at rig." +
+               "frame_rate_hz " + FormatNumber(s.rig.frame_rate_hz) + " (at most " +
+               std::to_string(kMaxFrames) + " frames)";
     if (auto m = Validate(s.floor_texture); !m.empty()) return Nested("floor_texture", m);
     for (size_t i = 0; i < s.boxes.size(); ++i)
         if (auto m = Validate(s.boxes[i]); !m.empty())
@@ -168,7 +183,8 @@ PinholeCamera StereoRig::LeftCamera() const {
 }
 
 int Scene::num_frames() const {
-    return std::max(1, static_cast<int>(std::lround(duration_s * rig.frame_rate_hz)));
+    const double frames = duration_s * rig.frame_rate_hz;  // Validate bounds it by kMaxFrames
+    return frames < kMaxFrames ? std::max(1, static_cast<int>(std::lround(frames))) : kMaxFrames;
 }
 
 SceneState EvaluateScene(const Scene& scene, double time_s) {

@@ -102,6 +102,12 @@ Eigen::Isometry3d CameraPose(const CameraTrajectory& camera, double time_s);
 
 /// Rectified grey stereo rig, rendered directly (no distortion). Defaults: the paper's 752x480
 /// camera; hfov 90 deg gives fx = fy = 376 px; the right camera is baseline_m along camera +x.
+/// Bounds a real scenario never reaches, so that a typo cannot render for ever or allocate
+/// gigabytes (docs/scenario-format.md): image side [px], frame rate [Hz], frames per scenario.
+inline constexpr int kMaxImageSide = 8192;
+inline constexpr double kMaxFrameRateHz = 1000.0;
+inline constexpr int kMaxFrames = 100000;
+
 struct StereoRig {
     int width{752};              ///< image width [px]
     int height{480};             ///< image height [px]

@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/input_limits.hpp"
+#include "dynobs/io/yaml_file.hpp"
 #include "dynobs/sim/world.hpp"
 
 namespace dynobs {
@@ -30,7 +32,7 @@ T Scalar(const YAML::Node& n, const char* what) {
     try {
         return n.as<T>();
     } catch (const YAML::Exception&) {
-        throw Bad{std::string("must be ") + what + ", got '" + n.Scalar() + "'"};
+        throw Bad{std::string("must be ") + what + ", got '" + Excerpt(n.Scalar()) + "'"};
     }
 }
 void Read(const YAML::Node& n, double* v) { *v = Scalar<double>(n, "a number"); }
@@ -324,15 +326,8 @@ void ReadTop(MapReader& r, Scenario* s) {
     });
 }
 
-}  // namespace
-
-Scenario ParseScenario(const std::string& text, const std::string& source) {
-    YAML::Node root;
-    try {
-        root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-        throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-    }
+/// The scenario of a parsed YAML file, checked.
+Scenario ScenarioFromYaml(const YAML::Node& root, const std::string& source) {
     Scenario s;
     s.name = std::filesystem::path(source).stem().string();
     if (!root || root.IsNull()) throw InputError(source + ": empty scenario file");
@@ -345,12 +340,14 @@ Scenario ParseScenario(const std::string& text, const std::string& source) {
     return s;
 }
 
+}  // namespace
+
+Scenario ParseScenario(const std::string& text, const std::string& source) {
+    return ScenarioFromYaml(ParseYaml(text, source), source);
+}
+
 Scenario LoadScenario(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open the scenario file");
-    std::stringstream text;
-    text << in.rdbuf();
-    return ParseScenario(text.str(), path);
+    return ScenarioFromYaml(LoadYamlFile(path), path);
 }
 
 }  // namespace dynobs

@@ -157,6 +157,7 @@ configure_file(cmake/demo_scenario.hpp.in ${CMAKE_BINARY_DIR}/generated/demo_sce
 add_executable(dynobs
   apps/dynobs.cpp
   apps/commands.cpp
+  apps/command_specs.cpp
   apps/eval_commands.cpp
   apps/eval_run_commands.cpp
   apps/detect_command.cpp

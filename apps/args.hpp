@@ -1,6 +1,8 @@
 #pragma once
-/// A small command-line parser: positional arguments, `--key value` options and `--switch`es.
-/// Unknown options are errors, so a typo never runs with defaults silently.
+/// A small command-line parser: positional arguments, `--key value` options and `--switch`es,
+/// by each command's one CommandSpec (which also gives its --help). Unknown options are errors,
+/// so a typo never runs with defaults silently.
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -55,24 +57,66 @@ struct Args {
     }
 };
 
-/// Parses argv[first..]; `valued` names options that take a value, `flags` those that do not.
-inline Args Parse(int argc, char** argv, int first, const std::set<std::string>& valued,
-                  const std::set<std::string>& flags) {
+/// One option of a command: `--name VALUE` (value_name set) or a `--switch` (value_name empty).
+struct OptionSpec {
+    std::string name;        ///< as typed, without the dashes
+    std::string value_name;  ///< "N", "FILE", ...; empty for a switch
+    std::string help;        ///< what it does, with its default
+};
+
+/// A command's usage: the one list of its options, read by both Parse and HelpText.
+struct CommandSpec {
+    std::string name;      ///< "run"
+    std::string operands;  ///< "DATASET"; empty when it takes none
+    std::string summary;   ///< what it does, one or two lines
+    std::vector<OptionSpec> options;
+};
+
+/// `--help` or `-h` was given: what() is the command's help text (print it, exit 0).
+struct HelpRequest : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// "dynobs run DATASET [options]".
+inline std::string Synopsis(const CommandSpec& c) {
+    return "dynobs " + c.name + (c.operands.empty() ? "" : " " + c.operands) +
+           (c.options.empty() ? "" : " [options]");
+}
+
+/// Usage, summary, and each option with its value and default.
+inline std::string HelpText(const CommandSpec& c) {
+    std::string text = "usage: " + Synopsis(c) + "\n\n" + c.summary + "\n\noptions:\n";
+    std::vector<OptionSpec> options = c.options;
+    options.push_back({"help", "", "print this help and exit (also -h)"});
+    for (const OptionSpec& o : options) {
+        std::string flag = "  --" + o.name + (o.value_name.empty() ? "" : " " + o.value_name);
+        flag.resize(std::max<size_t>(flag.size() + 2, 26), ' ');
+        text += flag + o.help + "\n";
+    }
+    return text;
+}
+
+/// Parses argv[first..] by the options of `spec`; HelpRequest on --help or -h.
+inline Args Parse(int argc, char** argv, int first, const CommandSpec& spec) {
     Args a;
     for (int i = first; i < argc; ++i) {
         const std::string s = argv[i];
+        if (s == "--help" || s == "-h") throw HelpRequest(HelpText(spec));
         if (s.rfind("--", 0) != 0 || s.size() == 2) {
             a.positional.push_back(s);
             continue;
         }
         const std::string name = s.substr(2);
-        if (flags.count(name)) {
+        const auto option = std::find_if(spec.options.begin(), spec.options.end(),
+                                         [&](const OptionSpec& o) { return o.name == name; });
+        if (option == spec.options.end())
+            throw UsageError("unknown option --" + name + " (dynobs " + spec.name +
+                             " --help lists the options)");
+        if (option->value_name.empty()) {
             a.switches.insert(name);
-        } else if (valued.count(name)) {
+        } else {
             if (i + 1 >= argc) throw UsageError("--" + name + " needs a value");
             a.options[name] = argv[++i];
-        } else {
-            throw UsageError("unknown option --" + name);
         }
     }
     return a;

@@ -6,10 +6,11 @@
 
 #include "args.hpp"
 #include "bench_timing.hpp"
-#include "front_end.hpp"
+#include "command_specs.hpp"
 #include "dynobs/config/config_yaml.hpp"
 #include "dynobs/report/suite_bench.hpp"
 #include "dynobs/sim_io/scenario_suite.hpp"
+#include "front_end.hpp"
 
 namespace dynobs::cli {
 namespace {
@@ -36,8 +37,7 @@ std::vector<BenchVariant> Variants(const std::string& detector) {
 }  // namespace
 
 int BenchCommand(int argc, char** argv) {
-    const Args args = Parse(argc, argv, 2, {"out", "data", "config", "detector", "max-frames"},
-                            {"json", "timing"});
+    const Args args = Parse(argc, argv, 2, BenchSpec());
     if (args.positional.size() != 1) throw UsageError("expects one SUITE_DIR folder of scenarios");
     if (!args.options.count("out")) throw UsageError("needs --out DIR");
     const fs::path out = args.options.at("out");

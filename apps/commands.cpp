@@ -5,14 +5,15 @@
 #include <filesystem>
 
 #include "args.hpp"
+#include "command_specs.hpp"
 #include "demo_scenario.hpp"
-#include "front_end.hpp"
 #include "dynobs/config/config_yaml.hpp"
 #include "dynobs/io/dataset.hpp"
 #include "dynobs/report/run_dataset.hpp"
 #include "dynobs/report/run_recorder.hpp"
 #include "dynobs/sim_io/scenario_yaml.hpp"
 #include "dynobs/sim_io/sim_writer.hpp"
+#include "front_end.hpp"
 
 namespace dynobs::cli {
 
@@ -41,10 +42,7 @@ RecorderOptions RecorderFrom(const Args& args, const std::string& default_out) {
 }  // namespace
 
 int RunCommand(int argc, char** argv) {
-    const Args args = Parse(argc, argv, 2,
-                            {"config", "out", "grid-every", "pictures-every", "ply-every",
-                             "max-frames"},
-                            {"video", "skip-missing-poses"});
+    const Args args = Parse(argc, argv, 2, RunSpec());
     if (args.positional.size() != 1) throw UsageError("expects one DATASET folder");
     DatasetOptions dataset_options;
     dataset_options.skip_frames_without_pose = args.Has("skip-missing-poses");
@@ -56,7 +54,7 @@ int RunCommand(int argc, char** argv) {
 }
 
 int DemoCommand(int argc, char** argv) {
-    const Args args = Parse(argc, argv, 2, {"config", "out", "seed"}, {"video"});
+    const Args args = Parse(argc, argv, 2, DemoSpec());
     if (!args.positional.empty()) throw UsageError("takes no positional arguments");
     const PipelineConfig config = ConfigFrom(args);
     const RecorderOptions options = RecorderFrom(args, "out/demo");
@@ -81,7 +79,7 @@ int DemoCommand(int argc, char** argv) {
 }
 
 int ConfigCommand(int argc, char** argv) {
-    const Args args = Parse(argc, argv, 2, {"check"}, {"dump", "reference"});
+    const Args args = Parse(argc, argv, 2, ConfigSpec());
     if (args.Has("dump")) {
         std::fputs(DumpConfig(PipelineConfig{}).c_str(), stdout);
     } else if (args.Has("reference")) {

@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "args.hpp"
+#include "command_specs.hpp"
 #include "dynobs/config/config_yaml.hpp"
 #include "dynobs/io/detections_csv.hpp"
 #include "dynobs/io/detector_factory.hpp"
@@ -53,7 +54,7 @@ DetectorConfig ConfigFrom(const Args& args) {
 }  // namespace
 
 int DetectCommand(int argc, char** argv) {
-    const Args args = Parse(argc, argv, 2, {"config", "backend", "model", "weights", "out"}, {});
+    const Args args = Parse(argc, argv, 2, DetectSpec());
     if (args.positional.size() != 1) throw UsageError("expects one IMAGE_DIR folder");
     if (!args.options.count("out")) throw UsageError("needs --out DETS.csv");
     const std::vector<std::filesystem::path> images = ImagesIn(args.positional[0]);

@@ -2,77 +2,70 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <string>
 
 #include "args.hpp"
 #include "bench_command.hpp"
+#include "command_specs.hpp"
 #include "commands.hpp"
 #include "detect_command.hpp"
+#include "dynobs/io/errors.hpp"
 #include "eval_commands.hpp"
 #include "eval_run_commands.hpp"
 #include "sim_command.hpp"
-#include "dynobs/io/errors.hpp"
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: dynobs <command> [options]
+using namespace dynobs::cli;
 
-commands:
-  run DATASET [--config FILE] [--out DIR] [--video] [--grid-every N] [--pictures-every N]
-              [--ply-every N] [--max-frames N] [--skip-missing-poses]
-      run the pipeline on a dataset folder (docs/dataset-format.md)
-  demo [--out DIR] [--config FILE] [--video]
-      render the built-in synthetic scene and run the pipeline on it (default out/demo)
-  sim SCENARIO.yaml --out DIR [--seed N] [--threads N] [--no-gt-images]
-              [--preview PNG [--preview-frame I]]
-      render a scenario (docs/scenario-format.md) into a dataset folder, ground truth in DIR/gt/
-  config --dump | --reference | --check FILE
-      print every key with its default and unit, the Markdown reference, or check a file
-  eval-mot --gt GT.csv --hyp HYP.csv [--threshold T] [--boxes] [--json]
-      CLEAR MOT metrics of tracks against ground truth; T = max distance [m] (default 0.4),
-      or min IoU with --boxes (default 0.5) (docs/evaluation.md)
-  eval DATASET RUN_DIR [--max-depth M] [--min-visible F] [--json]
-      score a run against a simulated dataset's ground truth: CLEAR MOT of the moving tracks,
-      velocity RMSE, static precision and cloud accuracy/completeness (docs/evaluation.md)
-  eval-disparity DIR | LEFT RIGHT GT.pfm [--calib FILE] [--config FILE] [--json]
-      bad-pixel rates, mean absolute error and density of the disparity against ground truth
-  detect IMAGE_DIR --out DETS.csv [--config FILE] [--backend darknet|caffe|onnx|hog|file]
-              [--model PATH] [--weights PATH]
-      run a people detector on every image of a folder (sorted by name) and write
-      image,x,y,w,h,score boxes in image pixels; the flags override the config's
-      people_detector section (docs/people-detector.md)
+/// A subcommand: its usage (the one list of its options) and what runs it.
+struct Command {
+    const CommandSpec& (*spec)();
+    int (*run)(int, char**);
+};
 
-  bench SUITE_DIR --out DIR [--data DIR] [--config FILE] [--detector on|off|both|config]
-              [--max-frames N] [--timing] [--json]
-      render what is missing of a folder of scenarios (into --data, default DIR/data), run and
-      score each with the simulated detector on and off (config: the --config's own detector
-      settings), and write DIR/RESULTS.md,
-      DIR/results.json and DIR/plots/; --timing times the pipeline alone instead
-      (DIR/timing.json; docs/PERFORMANCE.md)
+const Command kCommands[] = {{RunSpec, RunCommand},
+                             {DemoSpec, DemoCommand},
+                             {SimSpec, SimCommand},
+                             {ConfigSpec, ConfigCommand},
+                             {EvalMotSpec, EvalMotCommand},
+                             {EvalRunSpec, EvalRunCommand},
+                             {EvalDisparitySpec, EvalDisparityCommand},
+                             {DetectSpec, DetectCommand},
+                             {BenchSpec, BenchCommand}};
 
-exit codes: 0 ok, 1 bad input (the message names the file or field), 2 bad usage
-)";
+/// The program's usage: each command's synopsis and summary, from its CommandSpec.
+std::string Usage() {
+    std::string text = "usage: dynobs <command> [options]\n\ncommands:\n";
+    for (const Command& c : kCommands) {
+        std::string summary = c.spec().summary;
+        for (size_t at = summary.find('\n'); at != std::string::npos;
+             at = summary.find('\n', at + 1))
+            summary.replace(at, 1, "\n      ");
+        const std::string synopsis = Synopsis(c.spec()).substr(std::strlen("dynobs "));
+        text += "  " + synopsis + "\n      " + summary + "\n";
+    }
+    return text +
+           "\n`dynobs <command> --help` lists a command's options and their defaults.\n"
+           "exit codes: 0 ok, 1 bad input (the message names the file or field), 2 bad usage\n";
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    using namespace dynobs::cli;
     if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-        std::fputs(kUsage, argc < 2 ? stderr : stdout);
+        std::fputs(Usage().c_str(), argc < 2 ? stderr : stdout);
         return argc < 2 ? 2 : 0;
     }
     const char* command = argv[1];
     try {
-        if (!std::strcmp(command, "run")) return RunCommand(argc, argv);
-        if (!std::strcmp(command, "demo")) return DemoCommand(argc, argv);
-        if (!std::strcmp(command, "config")) return ConfigCommand(argc, argv);
-        if (!std::strcmp(command, "eval-mot")) return EvalMotCommand(argc, argv);
-        if (!std::strcmp(command, "eval")) return EvalRunCommand(argc, argv);
-        if (!std::strcmp(command, "eval-disparity")) return EvalDisparityCommand(argc, argv);
-        if (!std::strcmp(command, "detect")) return DetectCommand(argc, argv);
-        if (!std::strcmp(command, "sim")) return SimCommand(argc, argv);
-        if (!std::strcmp(command, "bench")) return BenchCommand(argc, argv);
-        std::fprintf(stderr, "dynobs: unknown command '%s'\n\n%s", command, kUsage);
+        for (const Command& c : kCommands)
+            if (c.spec().name == command) return c.run(argc, argv);
+        std::fprintf(stderr, "dynobs: unknown command '%s'\n\n%s", command, Usage().c_str());
         return 2;
+    } catch (const HelpRequest& help) {
+        std::fputs(help.what(), stdout);
+        return 0;
     } catch (const UsageError& e) {
         std::fprintf(stderr, "dynobs %s: %s\n", command, e.what());
         return 2;

@@ -8,13 +8,14 @@
 #include <vector>
 
 #include "args.hpp"
+#include "command_specs.hpp"
 #include "dynobs/eval/clear_mot.hpp"
 #include "dynobs/io/mot_csv.hpp"
 
 namespace dynobs::cli {
 
 int EvalMotCommand(int argc, char** argv) {
-    const Args args = Parse(argc, argv, 2, {"gt", "hyp", "threshold"}, {"boxes", "json"});
+    const Args args = Parse(argc, argv, 2, EvalMotSpec());
     if (!args.positional.empty()) throw UsageError("takes no positional arguments");
     if (!args.options.count("gt") || !args.options.count("hyp"))
         throw UsageError("expects --gt GT.csv and --hyp HYP.csv");

@@ -5,7 +5,9 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "args.hpp"
+#include "command_specs.hpp"
 #include "dynobs/config/config_yaml.hpp"
+#include "dynobs/io/dataset.hpp"
 #include "dynobs/io/errors.hpp"
 #include "dynobs/report/eval_io.hpp"
 #include "dynobs/report/eval_report.hpp"
@@ -16,7 +18,7 @@ namespace dynobs::cli {
 namespace fs = std::filesystem;
 
 int EvalRunCommand(int argc, char** argv) {
-    const Args args = Parse(argc, argv, 2, {"max-depth", "min-visible"}, {"json"});
+    const Args args = Parse(argc, argv, 2, EvalRunSpec());
     if (args.positional.size() != 2) throw UsageError("expects DATASET RUN_DIR");
     GtSelectionConfig selection;
     selection.max_depth_m = args.GetDouble("max-depth", selection.max_depth_m);
@@ -29,7 +31,7 @@ int EvalRunCommand(int argc, char** argv) {
 }
 
 int EvalDisparityCommand(int argc, char** argv) {
-    const Args args = Parse(argc, argv, 2, {"calib", "config"}, {"json"});
+    const Args args = Parse(argc, argv, 2, EvalDisparitySpec());
     const auto& p = args.positional;
     if (p.size() != 1 && p.size() != 3) throw UsageError("expects LEFT RIGHT GT.pfm, or DIR");
     const fs::path dir = p.size() == 1 ? fs::path(p[0]) : fs::path();
@@ -49,6 +51,7 @@ int EvalDisparityCommand(int argc, char** argv) {
         if (image->empty()) throw InputError(path + ": cannot read the image");
     if (left.size() != right.size())
         throw InputError(right_path + ": not the size of " + left_path);
+    RequireStereoFitsImages(config, left.cols, left.rows, left_path);
     const DisparityImage gt = LoadPfmDisparity(gt_path);
     if (gt.width != left.cols || gt.height != left.rows)
         throw InputError(gt_path + ": not the size of " + left_path);

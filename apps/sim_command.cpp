@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "args.hpp"
+#include "command_specs.hpp"
 #include "dynobs/io/errors.hpp"
 #include "dynobs/sim_io/scenario_yaml.hpp"
 #include "dynobs/sim_io/sim_writer.hpp"
@@ -13,8 +14,7 @@
 namespace dynobs::cli {
 
 int SimCommand(int argc, char** argv) {
-    const Args args = Parse(argc, argv, 2, {"out", "seed", "threads", "preview", "preview-frame"},
-                            {"no-gt-images"});
+    const Args args = Parse(argc, argv, 2, SimSpec());
     if (args.positional.size() != 1) throw UsageError("expects one SCENARIO.yaml file");
     if (!args.options.count("out") && !args.options.count("preview"))
         throw UsageError("needs --out DIR (or --preview PNG)");

@@ -1,14 +1,14 @@
 /// The dynobs program as a user runs it: exit codes, messages naming the bad file or field, and
 /// the files a run writes.
-#include <filesystem>
-#include <fstream>
-#include <string>
-
+#include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <gtest/gtest.h>
-
+#include <filesystem>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "cli_runner.hpp"
 #include "dynobs/sim_io/sim_writer.hpp"
@@ -161,6 +161,61 @@ TEST_F(Cli, BadUsageExitsWithTwo) {
     EXPECT_EQ(RunCli("run a --no-such-flag").exit_code, 2);
     EXPECT_EQ(RunCli("run a --max-frames zero").exit_code, 2);
     EXPECT_EQ(RunCli("--help").exit_code, 0);
+}
+
+TEST_F(Cli, SearchRangeBeyondTheImagesIsAnErrorNamingTheKeyAndRange) {
+    const fs::path config = root_ / "wide.yaml";
+    std::ofstream(config) << "stereo:\n  num_disparities: 1600000\n";
+    CliResult r = RunCli("run " + (root_ / "data").string() + " --config " + config.string() +
+                         " --out " + (root_ / "o_wide").string());
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("stereo.num_disparities must be a multiple of 16 in [16, 1024]"),
+              std::string::npos)
+        << r.output;
+    std::ofstream(config) << "stereo:\n  num_disparities: 1008\n";  // valid, but not here
+    r = RunCli("run " + (root_ / "data").string() + " --config " + config.string() + " --out " +
+               (root_ / "o_wide").string());
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("stereo.num_disparities must be a multiple of 16 in [16, "),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find(" images ("), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(root_ / "o_wide" / "tracks.csv"));
+}
+
+TEST_F(Cli, EverySubcommandPrintsItsOwnHelpWithOptionsAndDefaults) {
+    const std::vector<std::pair<std::string, std::string>> commands = {
+        {"run", "--skip-missing-poses"}, {"demo", "--seed N"},         {"sim", "--preview PNG"},
+        {"config", "--check FILE"},      {"eval-mot", "--boxes"},      {"eval", "--min-visible F"},
+        {"eval-disparity", "--calib"},   {"detect", "--backend NAME"}, {"bench", "--timing"}};
+    for (const auto& [command, option] : commands) {
+        for (const char* flag : {"--help", "-h"}) {
+            const CliResult r = RunCli(command + " " + flag);
+            EXPECT_EQ(r.exit_code, 0) << command << " " << flag << ": " << r.output;
+            EXPECT_EQ(r.output.rfind("usage: dynobs " + command, 0), 0u) << r.output;
+            EXPECT_NE(r.output.find(option), std::string::npos) << command << ": " << r.output;
+            EXPECT_NE(r.output.find("--help"), std::string::npos) << r.output;
+        }
+    }
+    const CliResult run = RunCli("run --help");
+    EXPECT_NE(run.output.find("--grid-every N"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("(default 10)"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("(default out/run)"), std::string::npos) << run.output;
+    EXPECT_NE(RunCli("eval-mot --help").output.find("(default 0.4)"), std::string::npos);
+}
+
+TEST_F(Cli, TopLevelUsageListsEveryCommandAndUnknownOptionsPointToHelp) {
+    const CliResult help = RunCli("--help");
+    EXPECT_EQ(help.exit_code, 0);
+    for (const char* command :
+         {"run DATASET", "demo", "sim SCENARIO.yaml", "config", "eval-mot", "eval DATASET RUN_DIR",
+          "eval-disparity", "detect IMAGE_DIR", "bench SUITE_DIR"})
+        EXPECT_NE(help.output.find(std::string("\n  ") + command), std::string::npos) << command;
+    const CliResult bad = RunCli("run --bogus");
+    EXPECT_EQ(bad.exit_code, 2);
+    EXPECT_NE(bad.output.find("unknown option --bogus (dynobs run --help lists the options)"),
+              std::string::npos)
+        << bad.output;
 }
 
 }  // namespace

@@ -252,7 +252,8 @@ TEST(DetectorFactory, MissingOrUnreadableModelFilesAreNamed) {
         return std::string("no error");
     };
     DetectorConfig c;
-    EXPECT_NE(error(c).find("detector.model"), std::string::npos) << error(c);
+    // The config key a user writes, not the C++ struct's name.
+    EXPECT_EQ(error(c).rfind("people_detector.model: ", 0), 0u) << error(c);
     c.model = dir.dir() + "/missing.cfg";
     c.weights = dir.Write("w.weights", "junk");
     EXPECT_NE(error(c).find("missing.cfg"), std::string::npos) << error(c);
@@ -263,10 +264,10 @@ TEST(DetectorFactory, MissingOrUnreadableModelFilesAreNamed) {
     EXPECT_NE(error(c).find("m.onnx"), std::string::npos) << error(c);
     c.backend = "caffe";
     c.weights.clear();
-    EXPECT_NE(error(c).find("detector.weights"), std::string::npos) << error(c);
+    EXPECT_EQ(error(c).rfind("people_detector.weights: ", 0), 0u) << error(c);
     c.backend = "hog";
     c.nms_iou = 2.0;
-    EXPECT_NE(error(c).find("nms_iou"), std::string::npos) << error(c);
+    EXPECT_EQ(error(c).rfind("people_detector.nms_iou", 0), 0u) << error(c);
     c.nms_iou = 0.45;
     EXPECT_NE(MakePeopleDetector(c), nullptr);
 }

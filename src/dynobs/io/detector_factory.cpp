@@ -13,14 +13,17 @@
 namespace dynobs {
 namespace {
 
+/// The config section of DetectorConfig, as a user writes it in a --config file.
+constexpr const char* kSection = "people_detector.";
+
 /// Throws InputError unless `path` is set and names a readable regular file.
 void RequireFile(const std::string& path, const std::string& field, const std::string& what) {
     if (path.empty())
-        throw InputError("detector." + field + ": the " + what + " is needed and not given");
+        throw InputError(kSection + field + ": the " + what + " is needed and not given");
     if (!std::filesystem::is_regular_file(path))
-        throw InputError(path + ": " + what + " not found (detector." + field + ")");
+        throw InputError(path + ": " + what + " not found (" + kSection + field + ")");
     if (!std::ifstream(path, std::ios::binary))
-        throw InputError(path + ": " + what + " cannot be read (detector." + field + ")");
+        throw InputError(path + ": " + what + " cannot be read (" + kSection + field + ")");
 }
 
 /// Runs an OpenCV loader, turning its exception into an InputError naming the files.
@@ -41,8 +44,7 @@ cv::dnn::Net LoadNet(Load load, const std::string& files, const char* kind) {
 }  // namespace
 
 std::unique_ptr<PeopleDetector> MakePeopleDetector(const DetectorConfig& c) {
-    if (const std::string error = Validate(c); !error.empty())
-        throw InputError("detector: " + error);
+    if (const std::string error = Validate(c); !error.empty()) throw InputError(kSection + error);
     if (c.backend == "hog") return std::make_unique<HogPeopleDetector>(c);
     if (c.backend == "file") {
         RequireFile(c.model, "model", "detections file");

@@ -1,0 +1,183 @@
+#include "command_specs.hpp"
+
+#include <cstdio>
+#include <string>
+
+#include "dynobs/core/people_detector.hpp"
+#include "dynobs/eval/clear_mot.hpp"
+#include "dynobs/eval/run_metrics.hpp"
+#include "dynobs/report/run_recorder.hpp"
+#include "dynobs/sim/renderer.hpp"
+
+namespace dynobs::cli {
+namespace {
+
+/// "(default 0.4)": a default as help text.
+std::string Default(double value) {
+    char text[48];
+    std::snprintf(text, sizeof(text), "(default %g)", value);
+    return text;
+}
+std::string Default(const std::string& value) { return "(default " + value + ")"; }
+
+const OptionSpec kConfig{"config", "FILE",
+                         "YAML overrides of the pipeline config (default: none; every key in "
+                         "`dynobs config --dump`)"};
+const OptionSpec kJson{"json", "", "print the result as one JSON object"};
+const OptionSpec kMaxFrames{"max-frames", "N", "stop after N frames (default: all)"};
+
+/// The result writers' options of run and demo, defaults from RecorderOptions.
+std::vector<OptionSpec> RecorderOptionSpecs(const std::string& default_out) {
+    const RecorderOptions d;
+    return {{"out", "DIR", "write the results here " + Default(default_out)},
+            {"video", "", "also write video.mp4: overlay and bird's-eye view side by side"},
+            {"grid-every", "N",
+             "write the cost-grid layers every N frames and at the last, 0 = last only " +
+                 Default(d.grid_every)},
+            {"pictures-every", "N",
+             "write the overlay and bird's-eye PNGs every N frames, 0 = never " +
+                 Default(d.pictures_every)},
+            {"ply-every", "N",
+             "write a classified PLY cloud every N frames, 0 = never " + Default(d.ply_every)}};
+}
+
+}  // namespace
+
+const CommandSpec& RunSpec() {
+    static const CommandSpec spec = [] {
+        CommandSpec s{"run",
+                      "DATASET",
+                      "Run the pipeline on a dataset folder (docs/dataset-format.md).",
+                      {kConfig}};
+        for (const OptionSpec& o : RecorderOptionSpecs(RecorderOptions{}.out_dir))
+            s.options.push_back(o);
+        s.options.push_back(kMaxFrames);
+        s.options.push_back({"skip-missing-poses", "",
+                             "skip frames without a pose in poses.txt (default: an error)"});
+        return s;
+    }();
+    return spec;
+}
+
+const CommandSpec& DemoSpec() {
+    static const CommandSpec spec = [] {
+        CommandSpec s{"demo",
+                      "",
+                      "Render the built-in synthetic scene into DIR/dataset and run the pipeline "
+                      "on it.",
+                      {kConfig}};
+        for (const OptionSpec& o : RecorderOptionSpecs("out/demo")) s.options.push_back(o);
+        s.options.push_back({"seed", "N", "simulator seed (default: the scenario's)"});
+        return s;
+    }();
+    return spec;
+}
+
+const CommandSpec& ConfigSpec() {
+    static const CommandSpec spec{
+        "config",
+        "",
+        "Print every config key with its default and unit, the Markdown reference, or check a "
+        "file.",
+        {{"dump", "", "every key with its default and unit, as YAML"},
+         {"reference", "", "the Markdown table of config/README.md"},
+         {"check", "FILE", "load FILE and report the first problem, or that it is valid"}}};
+    return spec;
+}
+
+const CommandSpec& EvalMotSpec() {
+    static const CommandSpec spec{
+        "eval-mot",
+        "",
+        "CLEAR MOT metrics of tracks against ground truth (docs/evaluation.md).",
+        {{"gt", "GT.csv", "ground truth (required; an empty one is an error)"},
+         {"hyp", "HYP.csv", "the tracks to score (required)"},
+         {"threshold", "T",
+          "max distance [m] " + Default(ClearMotConfig{}.max_distance_m) +
+              ", or min IoU with --boxes " + Default(ClearMotConfig{}.min_iou)},
+         {"boxes", "", "MOTChallenge 2-D boxes instead of ground-plane points"},
+         kJson}};
+    return spec;
+}
+
+const CommandSpec& EvalRunSpec() {
+    static const CommandSpec spec{
+        "eval",
+        "DATASET RUN_DIR",
+        "Score a run against a simulated dataset's ground truth: CLEAR MOT of the moving tracks,\n"
+        "velocity RMSE, static precision and cloud accuracy/completeness (docs/evaluation.md).",
+        {{"max-depth", "M",
+          "count ground truth up to this depth [m] " + Default(GtSelectionConfig{}.max_depth_m)},
+         {"min-visible", "F",
+          "count ground truth at least this visible, 0..1 " +
+              Default(GtSelectionConfig{}.min_visible_fraction)},
+         kJson}};
+    return spec;
+}
+
+const CommandSpec& EvalDisparitySpec() {
+    static const CommandSpec spec{
+        "eval-disparity",
+        "DIR | LEFT RIGHT GT.pfm",
+        "Bad-pixel rates, mean absolute error and density of the disparity against ground truth\n"
+        "(DIR: a Middlebury folder with im0.png, im1.png, disp0.pfm and calib.txt).",
+        {{"calib", "FILE",
+          "Middlebury calib.txt to check the size against (default DIR/calib.txt)"},
+         {"config", "FILE", "YAML whose stereo section is used (default: the built-in defaults)"},
+         kJson}};
+    return spec;
+}
+
+const CommandSpec& DetectSpec() {
+    static const CommandSpec spec{
+        "detect",
+        "IMAGE_DIR",
+        "Run a people detector on every image of a folder (sorted by name) and write\n"
+        "image,x,y,w,h,score boxes in image pixels (docs/people-detector.md).",
+        {{"out", "DETS.csv", "the boxes file to write (required)"},
+         {"config", "FILE", "YAML whose people_detector section is used (default: none)"},
+         {"backend", "NAME",
+          "darknet, caffe, onnx, hog or file; overrides people_detector.backend " +
+              Default(DetectorConfig{}.backend)},
+         {"model", "PATH", "overrides people_detector.model"},
+         {"weights", "PATH", "overrides people_detector.weights"}}};
+    return spec;
+}
+
+const CommandSpec& SimSpec() {
+    static const CommandSpec spec{
+        "sim",
+        "SCENARIO.yaml",
+        "Render a scenario (docs/scenario-format.md) into a dataset folder, ground truth in "
+        "DIR/gt/.",
+        {{"out", "DIR", "the dataset folder to write (required unless --preview)"},
+         {"seed", "N", "simulator seed (default: the scenario's)"},
+         {"threads", "N",
+          "render threads (default: the scenario's render.num_threads, else " +
+              std::to_string(sim::RenderConfig{}.num_threads) + ")"},
+         {"no-gt-images", "", "do not write the ground-truth depth and instance images"},
+         {"preview", "PNG", "write a picture of one frame with the ground truth drawn in"},
+         {"preview-frame", "I", "the frame of --preview (default: the middle one)"}}};
+    return spec;
+}
+
+const CommandSpec& BenchSpec() {
+    static const CommandSpec spec{
+        "bench",
+        "SUITE_DIR",
+        "Render what is missing of a folder of scenarios, run and score each with the simulated\n"
+        "detector on and off, and write DIR/RESULTS.md, DIR/results.json and DIR/plots/;\n"
+        "--timing times the pipeline alone instead (DIR/timing.json; docs/PERFORMANCE.md).",
+        {{"out", "DIR", "the report folder (required)"},
+         {"data", "DIR", "where the rendered datasets are kept (default OUT/data)"},
+         kConfig,
+         {"detector", "MODE",
+          "on, off, both or config (the --config's own detector settings) (default both; off "
+          "with --timing)"},
+         kMaxFrames,
+         {"timing", "", "time the pipeline per module instead, PCL side by side"},
+         kJson}};
+    return spec;
+}
+
+}  // namespace dynobs::cli

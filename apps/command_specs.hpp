@@ -1,0 +1,19 @@
+#pragma once
+/// The usage of every subcommand: its operands, summary and options with their defaults. Each
+/// list is the one definition of its command's options: Parse reads it, --help prints it, and
+/// the program's own usage lists the commands from it.
+#include "args.hpp"
+
+namespace dynobs::cli {
+
+const CommandSpec& RunSpec();
+const CommandSpec& DemoSpec();
+const CommandSpec& ConfigSpec();
+const CommandSpec& EvalMotSpec();
+const CommandSpec& EvalRunSpec();
+const CommandSpec& EvalDisparitySpec();
+const CommandSpec& DetectSpec();
+const CommandSpec& SimSpec();
+const CommandSpec& BenchSpec();
+
+}  // namespace dynobs::cli

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "args.hpp"
+#include "command_specs.hpp"
 #include "dynobs/config/config_yaml.hpp"
 #include "dynobs/report/suite_bench.hpp"
 #include "dynobs/report/suite_report.hpp"
@@ -76,8 +77,7 @@ int PrintTiming(const SuiteTiming& s, const std::vector<TimingJob>& jobs, const 
 }  // namespace
 
 int BenchCommand(int argc, char** argv) {
-    const Args args = Parse(argc, argv, 2, {"out", "data", "config", "detector", "max-frames"},
-                            {"json", "timing"});
+    const Args args = Parse(argc, argv, 2, BenchSpec());
     if (args.positional.size() != 1) throw UsageError("expects one SUITE_DIR folder of scenarios");
     if (!args.options.count("out")) throw UsageError("needs --out DIR");
     const fs::path out = args.options.at("out");

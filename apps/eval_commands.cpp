@@ -8,13 +8,14 @@
 #include <vector>
 
 #include "args.hpp"
+#include "command_specs.hpp"
 #include "dynobs/eval/clear_mot.hpp"
 #include "dynobs/io/mot_csv.hpp"
 
 namespace dynobs::cli {
 
 int EvalMotCommand(int argc, char** argv) {
-    const Args args = Parse(argc, argv, 2, {"gt", "hyp", "threshold"}, {"boxes", "json"});
+    const Args args = Parse(argc, argv, 2, EvalMotSpec());
     if (!args.positional.empty()) throw UsageError("takes no positional arguments");
     if (!args.options.count("gt") || !args.options.count("hyp"))
         throw UsageError("expects --gt GT.csv and --hyp HYP.csv");
@@ -28,10 +29,11 @@ int EvalMotCommand(int argc, char** argv) {
     const std::string& hyp = args.options.at("hyp");
     ClearMotResult result;
     if (boxes) {
-        const std::vector<MotBox> gt_boxes = LoadMotBoxes(gt);  // the ground truth is read first
+        const std::vector<MotBox> gt_boxes =
+            LoadMotGroundTruthBoxes(gt);  // the ground truth is read first
         result = EvaluateBoxes(gt_boxes, LoadMotBoxes(hyp), config);
     } else {
-        const std::vector<MotPoint> gt_points = LoadMotPoints(gt);
+        const std::vector<MotPoint> gt_points = LoadMotGroundTruthPoints(gt);
         result = EvaluateGroundPlane(gt_points, LoadMotPoints(hyp), config);
     }
     if (args.Has("json")) {

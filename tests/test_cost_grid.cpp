@@ -139,6 +139,27 @@ TEST(CostGrid, WallHitRepeatedlyBecomesLethal) {
     EXPECT_EQ(CostAt(grid.static_layer(), 4.05, 0.05), 0);  // behind the wall: unobserved
 }
 
+TEST(CostGrid, CellsAreUnobservedUntilARayAHitOrAPointReachesThem) {
+    CostGrid grid(SmallConfig());
+    const auto observed = [](const GridLayer& layer, double x, double y) {
+        const auto c = WorldToCell(layer, x, y);
+        return c && IsObserved(layer, static_cast<size_t>(c->y() * layer.width + c->x()));
+    };
+    EXPECT_FALSE(observed(grid.static_layer(), 1.05, 0.05));
+    grid.UpdateStatic({0.f, 0.f, 0.5f}, {{3.05f, 0.05f, 0.5f}}, {{2.05f, 1.05f, 0.f}});
+    grid.UpdateUncertain(0.0, {{6.05f, -2.05f, 0.5f}});
+    for (const GridLayer& layer : {grid.static_layer(), grid.dynamic_layer(),
+                                   grid.uncertain_layer(0.0), grid.Aggregate(0.0)}) {
+        EXPECT_TRUE(observed(layer, 1.05, 0.05));   // on the ray to the hit
+        EXPECT_TRUE(observed(layer, 3.05, 0.05));   // the hit
+        EXPECT_TRUE(observed(layer, 2.05, 1.05));   // a clearing endpoint
+        EXPECT_TRUE(observed(layer, 6.05, -2.05));  // an uncertain point
+        EXPECT_FALSE(observed(layer, 4.05, 0.05));  // behind the hit
+        EXPECT_FALSE(observed(layer, -0.55, 2.05));
+    }
+    EXPECT_EQ(CostAt(grid.static_layer(), 2.05, 1.05), 0);  // seen, not cleared below 0
+}
+
 TEST(CostGrid, RayThroughErroneousObstacleClearsIt) {
     CostGrid grid(SmallConfig());
     const Eigen::Vector3f sensor(0.f, 0.f, 0.5f);

@@ -162,6 +162,7 @@ TEST_F(Writers, GridMapYamlFollowsTheMapServerConvention) {
     EXPECT_EQ(yaml["origin"][0].as<double>(), -3.25);
     EXPECT_EQ(yaml["origin"][1].as<double>(), 1.0 / 3.0);
     EXPECT_EQ(yaml["origin"][2].as<double>(), 0.0);
+    EXPECT_EQ(yaml["mode"].as<std::string>(), "trinary");
     EXPECT_EQ(yaml["negate"].as<int>(), 0);
     EXPECT_EQ(yaml["occupied_thresh"].as<double>(), 0.65);
     EXPECT_EQ(yaml["free_thresh"].as<double>(), 0.196);
@@ -171,10 +172,45 @@ TEST_F(Writers, GridMapYamlFollowsTheMapServerConvention) {
     for (int r = 0; r < 30; ++r)
         for (int ix = 0; ix < 40; ++ix) {
             const int cost = layer.cost[static_cast<size_t>((29 - r) * 40 + ix)];
-            const int expected = static_cast<int>(255 - std::lround(cost * 255.0 / 254.0));
+            const int rounded = static_cast<int>(255 - std::lround(cost * 255.0 / 254.0));
+            const int expected = rounded == kUnknownPixel ? kUnknownPixel - 1 : rounded;
             ASSERT_EQ(static_cast<unsigned char>(pgm.pixels[static_cast<size_t>(r * 40 + ix)]),
                       expected);
         }
+}
+
+/// map_server's trinary rule on a pixel: +1 occupied, 0 free, -1 unknown.
+int MapServerReads(int pixel, const YAML::Node& yaml) {
+    const double p = yaml["negate"].as<int>() ? pixel / 255.0 : (255 - pixel) / 255.0;
+    if (p > yaml["occupied_thresh"].as<double>()) return 1;
+    if (p < yaml["free_thresh"].as<double>()) return 0;
+    return -1;
+}
+
+TEST_F(Writers, GridMapWritesNeverObservedCellsAsUnknownForMapServer) {
+    GridLayer layer = TestLayer(4, 1, 5);
+    layer.cost = {0, 0, 254, 30};
+    layer.observed = {0, 1, 1, 0};  // unknown, seen free, seen lethal, unseen but with a cost
+    WriteGridMap(Path("seen"), layer);
+    const YAML::Node yaml = YAML::LoadFile(Path("seen.yaml"));
+    const Pgm pgm = ParsePgm(ReadAll(Path("seen.pgm")));
+    ASSERT_EQ(pgm.pixels.size(), 4u);
+    const auto pixel = [&](size_t i) { return static_cast<unsigned char>(pgm.pixels[i]); };
+    EXPECT_EQ(pixel(0), 205);
+    EXPECT_EQ(MapServerReads(pixel(0), yaml), -1);
+    EXPECT_EQ(MapServerReads(pixel(1), yaml), 0);
+    EXPECT_EQ(MapServerReads(pixel(2), yaml), 1);
+    EXPECT_EQ(MapServerReads(pixel(3), yaml), 0);  // a predicted cost is written as that cost
+    // Known costs keep the classes they had before unknown existed; 205 means unknown only.
+    GridLayer ramp = TestLayer(255, 1, 6);
+    for (int c = 0; c <= 254; ++c) ramp.cost[static_cast<size_t>(c)] = static_cast<std::uint8_t>(c);
+    WriteGridMap(Path("ramp"), ramp);
+    const Pgm all = ParsePgm(ReadAll(Path("ramp.pgm")));
+    for (int c = 0; c <= 254; ++c) {
+        const int v = static_cast<unsigned char>(all.pixels[static_cast<size_t>(c)]);
+        EXPECT_NE(v, 205) << "cost " << c;
+        EXPECT_EQ(MapServerReads(v, yaml), c < 50 ? 0 : c < 165 ? -1 : 1) << "cost " << c;
+    }
 }
 
 TEST_F(Writers, GridWritersNameTheFileTheyCannotWriteAndRejectBadLayers) {

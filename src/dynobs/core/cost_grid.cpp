@@ -159,6 +159,8 @@ CostGrid::CostGrid(const CostGridConfig& config)
       dynamic_(MakeLayer(config)) {
     uncertain_stamp_s_.assign(static_.cost.size(), -std::numeric_limits<double>::infinity());
     frame_flags_.assign(static_.cost.size(), 0);
+    static_.observed.assign(static_.cost.size(), 0);
+    dynamic_.observed = static_.observed;
 }
 
 void CostGrid::UpdateStatic(const Eigen::Vector3f& sensor_world, const Cloud& obstacle_points,
@@ -179,7 +181,11 @@ void CostGrid::UpdateStatic(const Eigen::Vector3f& sensor_world, const Cloud& ob
                  kClearFlag);
         });
     };
-    for (const auto& p : clearing_points) clear_ray(p);
+    for (const auto& p : clearing_points) {
+        clear_ray(p);
+        // The endpoint's cell is seen (the point lies in it) but not cleared by its own ray.
+        if (const auto c = WorldToCell(static_, p.x(), p.y())) MarkObserved(Index(static_, *c));
+    }
     for (const auto& p : obstacle_points) {
         clear_ray(p);
         if (const auto c = WorldToCell(static_, p.x(), p.y())) flag(Index(static_, *c), kHitFlag);
@@ -192,6 +198,7 @@ void CostGrid::UpdateStatic(const Eigen::Vector3f& sensor_world, const Cloud& ob
                                 ? std::min<int>(kLethalCost, cost + config_.static_hit_increment)
                                 : std::max(0, cost - config_.static_clear_decrement);
         static_.cost[k] = static_cast<std::uint8_t>(updated);
+        MarkObserved(k);
         frame_flags_[k] = 0;
     }
     touched_.clear();
@@ -229,13 +236,15 @@ void CostGrid::SetDynamic(const std::vector<DynamicObstacle>& obstacles) {
 void CostGrid::UpdateUncertain(double time_s, const Cloud& points) {
     for (const auto& p : points)
         if (const auto c = WorldToCell(static_, p.x(), p.y())) {
-            double& stamp = uncertain_stamp_s_[Index(static_, *c)];
-            stamp = std::max(stamp, time_s);
+            const size_t i = Index(static_, *c);
+            uncertain_stamp_s_[i] = std::max(uncertain_stamp_s_[i], time_s);
+            MarkObserved(i);
         }
 }
 
 GridLayer CostGrid::uncertain_layer(double time_s) const {
     GridLayer layer = MakeLayer(config_);
+    layer.observed = static_.observed;
     for (size_t i = 0; i < layer.cost.size(); ++i)
         layer.cost[i] = UncertainCost(time_s - uncertain_stamp_s_[i], config_.uncertain_lifetime_s);
     return layer;

@@ -41,7 +41,15 @@ struct GridLayer {
     double resolution_m{0.05};
     double origin_x_m{0.0}, origin_y_m{0.0};
     std::vector<std::uint8_t> cost;  ///< row-major, iy * width + ix; 0 free .. 254 lethal
+    /// Per cell as `cost`: 1 once a ray, a hit or a point has reached it, 0 while never observed
+    /// (unknown space, not free). Empty: every cell counts as observed (a layer built by hand).
+    std::vector<std::uint8_t> observed;
 };
+
+/// True unless `layer` says cell i was never observed.
+inline bool IsObserved(const GridLayer& layer, size_t i) {
+    return layer.observed.empty() || layer.observed[i] != 0;
+}
 
 struct DynamicObstacle {
     Eigen::Vector2d position{Eigen::Vector2d::Zero()};  ///< world x-y [m]
@@ -56,15 +64,18 @@ public:
     /// Static layer: clears the cells on the rays from the sensor to each clearing endpoint
     /// (any observed point, ground included) and to each obstacle, then adds hits at obstacles.
     /// Per call a cell is decremented at most once and incremented at most once; a cell with a
-    /// hit in this call is not decremented in it (as costmap_2d marks after clearing).
+    /// hit in this call is not decremented in it (as costmap_2d marks after clearing). Every cell
+    /// a ray crosses, a hit or a clearing endpoint lies in becomes observed.
     void UpdateStatic(const Eigen::Vector3f& sensor_world, const Cloud& obstacle_points,
                       const Cloud& clearing_points);
     /// Dynamic layer, rebuilt each frame: lethal footprint at each object, and costs decaying
     /// linearly along position + velocity * t for t in [0, dynamic_horizon_s].
     void SetDynamic(const std::vector<DynamicObstacle>& obstacles);
-    /// Uncertain layer: stamps the points at time_s; costs fade over uncertain_lifetime_s.
+    /// Uncertain layer: stamps the points at time_s (their cells become observed); costs fade
+    /// over uncertain_lifetime_s.
     void UpdateUncertain(double time_s, const Cloud& points);
-    /// The cell-wise maximum of the three layers at time_s.
+    /// The cell-wise maximum of the three layers at time_s. Every layer returned carries the
+    /// grid's one `observed` mask: what the sensor has seen is the same for all layers.
     GridLayer Aggregate(double time_s) const;
 
     const GridLayer& static_layer() const { return static_; }
@@ -73,6 +84,9 @@ public:
     GridLayer uncertain_layer(double time_s) const;
 
 private:
+    /// Marks cell i observed in the static and dynamic layers (the others copy the mask).
+    void MarkObserved(size_t i) { static_.observed[i] = dynamic_.observed[i] = 1; }
+
     CostGridConfig config_;
     GridLayer static_, dynamic_;
     std::vector<double> uncertain_stamp_s_;  ///< last time each cell was seen uncertain

@@ -66,18 +66,29 @@ std::string FormatDouble(double v) {
 }
 
 void CheckLayer(const std::string& path, const GridLayer& layer) {
-    if (layer.width <= 0 || layer.height <= 0 ||
-        layer.cost.size() != static_cast<size_t>(layer.width) * static_cast<size_t>(layer.height))
+    const size_t cells = static_cast<size_t>(std::max(layer.width, 0)) *
+                         static_cast<size_t>(std::max(layer.height, 0));
+    if (layer.width <= 0 || layer.height <= 0 || layer.cost.size() != cells ||
+        (!layer.observed.empty() && layer.observed.size() != cells))
         throw std::invalid_argument(path + ": grid layer of " + std::to_string(layer.width) +
                                     " x " + std::to_string(layer.height) + " cells has " +
                                     std::to_string(layer.cost.size()) + " costs");
 }
 
 /// map_server reads occupancy p = (255 - pixel) / 255, so pixel = 255 - cost * 255 / 254 makes
-/// p = cost / 254: 0 free (white), 254 lethal (black).
+/// p = cost / 254: 0 free (white), 254 lethal (black). kUnknownPixel is kept for never-observed
+/// cells: the one cost that rounds to it (50) is written a level darker, 204, which
+/// map_server's trinary mode reads as unknown too (p = 0.2 lies between the thresholds).
 std::uint8_t CostToPixel(std::uint8_t cost) {
     const int c = std::min<int>(cost, kLethalCost);
-    return static_cast<std::uint8_t>(255 - (c * 255 + kLethalCost / 2) / kLethalCost);
+    const auto pixel = static_cast<std::uint8_t>(255 - (c * 255 + kLethalCost / 2) / kLethalCost);
+    return pixel == kUnknownPixel ? kUnknownPixel - 1 : pixel;
+}
+
+/// The pixel of cell i: unknown where it was never observed and has no cost (a dynamic or
+/// uncertain cost predicted into unseen space is a cost, not unknown).
+std::uint8_t CellPixel(const GridLayer& layer, size_t i) {
+    return layer.cost[i] == 0 && !IsObserved(layer, i) ? kUnknownPixel : CostToPixel(layer.cost[i]);
 }
 
 }  // namespace
@@ -138,7 +149,7 @@ void WriteGridMap(const std::string& stem, const GridLayer& layer) {
         const size_t iy = static_cast<size_t>(layer.height - 1 - row);
         for (size_t ix = 0; ix < width; ++ix)
             pgm[header + static_cast<size_t>(row) * width + ix] =
-                static_cast<char>(CostToPixel(layer.cost[iy * width + ix]));
+                static_cast<char>(CellPixel(layer, iy * width + ix));
     }
     WriteFile(pgm_path, pgm);
     // origin: the world pose of the lower-left pixel, which is the corner of cell (0, 0).
@@ -146,7 +157,8 @@ void WriteGridMap(const std::string& stem, const GridLayer& layer) {
                              "\nresolution: " + FormatDouble(layer.resolution_m) + "\norigin: [" +
                              FormatDouble(layer.origin_x_m) + ", " +
                              FormatDouble(layer.origin_y_m) +
-                             ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+                             ", 0.0]\nmode: trinary\nnegate: 0\noccupied_thresh: 0.65\n"
+                             "free_thresh: 0.196\n";
     WriteFile(stem + ".yaml", yaml);
 }
 

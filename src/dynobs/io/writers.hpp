@@ -36,9 +36,15 @@ private:
     std::ofstream out_;
 };
 
+/// The PGM pixel of a never-observed cell: map_server's (and map_saver's) unknown.
+inline constexpr std::uint8_t kUnknownPixel = 205;
+
 /// ROS map_server map: stem.pgm (P5, image row 0 = the highest y, pixel = 255 - cost * 255 / 254
-/// so free is white and lethal black) and stem.yaml (image, resolution, origin, negate: 0,
-/// occupied_thresh: 0.65, free_thresh: 0.196). Costs above 254 are written as lethal.
+/// so free is white and lethal black; a never-observed cell without cost is kUnknownPixel, and
+/// cost 50, which would round to 205, is written 204) and stem.yaml (image, resolution, origin,
+/// mode: trinary, negate: 0, occupied_thresh: 0.65, free_thresh: 0.196). map_server reads
+/// p = (255 - pixel) / 255: occupied if p > 0.65 (costs 165..254), free if p < 0.196 (costs
+/// 0..49), else unknown: 205 (p = 0.19608) and costs 50..164. Costs above 254 are written lethal.
 void WriteGridMap(const std::string& stem, const GridLayer& layer);
 
 /// Raw layer, little-endian: a 40-byte header, magic "DGRD", uint32 version (1), uint32 width,

@@ -88,6 +88,7 @@ add_library(dynobs_io STATIC
   src/dynobs/io/calibration.cpp
   src/dynobs/io/poses.cpp
   src/dynobs/io/writers.cpp
+  src/dynobs/io/output_folder.cpp
   src/dynobs/io/ply_reader.cpp
   src/dynobs/io/mot_csv.cpp
   src/dynobs/io/detections_csv.cpp

@@ -8,6 +8,7 @@
 #include "bench_timing.hpp"
 #include "front_end.hpp"
 #include "dynobs/config/config_yaml.hpp"
+#include "dynobs/io/output_folder.hpp"
 #include "dynobs/report/suite_bench.hpp"
 #include "dynobs/sim_io/scenario_suite.hpp"
 
@@ -37,7 +38,7 @@ std::vector<BenchVariant> Variants(const std::string& detector) {
 
 int BenchCommand(int argc, char** argv) {
     const Args args = Parse(argc, argv, 2, {"out", "data", "config", "detector", "max-frames"},
-                            {"json", "timing"});
+                            {"json", "timing", "force"});
     if (args.positional.size() != 1) throw UsageError("expects one SUITE_DIR folder of scenarios");
     if (!args.options.count("out")) throw UsageError("needs --out DIR");
     const fs::path out = args.options.at("out");
@@ -51,10 +52,11 @@ int BenchCommand(int argc, char** argv) {
     o.command = CommandLine(argc, argv);
     UseProcessThreads(o.base);
     const std::vector<std::string> scenarios = ScenarioFiles(args.positional[0]);
-    fs::create_directories(out);
+    const OutputFolder out_folder(out.string(), {"dynobs bench", args.Has("force"), false});
+    ReportMovedAside(out_folder, "dynobs bench");
     for (const std::string& file : scenarios) {
         o.datasets.push_back((data / fs::path(file).stem()).string());
-        EnsureRendered(file, o.datasets.back());
+        EnsureRendered(file, o.datasets.back(), args.Has("force"));
     }
     if (args.Has("timing")) {
         if (o.variants.size() != 1)

@@ -9,6 +9,7 @@
 #include "front_end.hpp"
 #include "dynobs/config/config_yaml.hpp"
 #include "dynobs/io/dataset.hpp"
+#include "dynobs/io/output_folder.hpp"
 #include "dynobs/report/run_dataset.hpp"
 #include "dynobs/report/run_recorder.hpp"
 #include "dynobs/sim_io/scenario_yaml.hpp"
@@ -28,14 +29,39 @@ PipelineConfig ConfigFrom(const Args& args) {
     return config;
 }
 
-RecorderOptions RecorderFrom(const Args& args, const std::string& default_out) {
+RecorderOptions RecorderFrom(const Args& args) {
     RecorderOptions o;
-    o.out_dir = args.Get("out", default_out);
     o.grid_every = args.GetInt("grid-every", o.grid_every, 0);
     o.pictures_every = args.GetInt("pictures-every", o.pictures_every, 0);
     o.ply_every = args.GetInt("ply-every", o.ply_every, 0);
     o.video = args.Has("video");
     return o;
+}
+
+/// How an output folder is claimed for `writer`: --force moves a foreign one aside; `clear`
+/// empties an earlier output of dynobs.
+OutputFolderOptions OutFolder(const Args& args, const char* writer, bool clear = false) {
+    OutputFolderOptions o;
+    o.writer = writer;
+    o.force = args.Has("force");
+    o.clear = clear;
+    return o;
+}
+
+/// Runs the dataset into `out` until its end or SIGINT/SIGTERM; prints the summary and returns
+/// the exit code (128 + the signal when one stopped the run).
+int RunAndReport(const std::string& dataset_dir, const PipelineConfig& config,
+                 const OutputFolder& out, const Args& args, const DatasetOptions& dataset_options,
+                 int max_frames) {
+    const RunLimits limits{max_frames, &StopOnInterrupt()};
+    const RunSummary summary =
+        RunDataset(dataset_dir, config, out, RecorderFrom(args), dataset_options, limits);
+    std::fputs(FormatSummary(summary).c_str(), stdout);
+    if (summary.stop_signal != 0)
+        std::fprintf(stderr, "dynobs: stopped by signal %d after %d frames; the summary is %s\n",
+                     summary.stop_signal, summary.num_frames,
+                     (std::filesystem::path(out.path()) / "summary.json").c_str());
+    return ExitCodeOfStop(summary.stop_signal);
 }
 
 }  // namespace
@@ -44,24 +70,29 @@ int RunCommand(int argc, char** argv) {
     const Args args = Parse(argc, argv, 2,
                             {"config", "out", "grid-every", "pictures-every", "ply-every",
                              "max-frames"},
-                            {"video", "skip-missing-poses"});
+                            {"video", "skip-missing-poses", "force"});
     if (args.positional.size() != 1) throw UsageError("expects one DATASET folder");
     DatasetOptions dataset_options;
     dataset_options.skip_frames_without_pose = args.Has("skip-missing-poses");
-    const RunSummary summary =
-        RunDataset(args.positional[0], ConfigFrom(args), RecorderFrom(args, "out/run"),
-                   dataset_options, args.GetInt("max-frames", 1 << 30, 1));
-    std::fputs(FormatSummary(summary).c_str(), stdout);
-    return 0;
+    const PipelineConfig config = ConfigFrom(args);
+    const int max_frames = args.GetInt("max-frames", 1 << 30, 1);
+    const OutputFolder out(args.Get("out", "out/run"), OutFolder(args, "dynobs run"));
+    ReportMovedAside(out, "dynobs run");
+    return RunAndReport(args.positional[0], config, out, args, dataset_options, max_frames);
 }
 
 int DemoCommand(int argc, char** argv) {
-    const Args args = Parse(argc, argv, 2, {"config", "out", "seed"}, {"video"});
+    const Args args = Parse(argc, argv, 2, {"config", "out", "seed"}, {"video", "force"});
     if (!args.positional.empty()) throw UsageError("takes no positional arguments");
     const PipelineConfig config = ConfigFrom(args);
-    const RecorderOptions options = RecorderFrom(args, "out/demo");
-    const std::string dataset_dir = (std::filesystem::path(options.out_dir) / "dataset").string();
-    std::filesystem::remove_all(dataset_dir);
+    const OutputFolder out(args.Get("out", "out/demo"), OutFolder(args, "dynobs demo"));
+    ReportMovedAside(out, "dynobs demo");
+    // An earlier demo's dataset is replaced; anything else there is refused or moved aside.
+    const OutputFolder dataset(
+        (std::filesystem::path(out.path()) / "dataset").string(),
+        OutFolder(args, "dynobs demo (the rendered dataset)", /*clear=*/true));
+    ReportMovedAside(dataset, "dynobs demo");
+    const std::string& dataset_dir = dataset.path();
     Scenario scenario = ParseScenario(kDemoScenarioYaml, kDemoScenarioSource);
     if (args.options.count("seed"))
         scenario.seed = static_cast<std::uint64_t>(args.GetInt("seed", 1, 0));
@@ -74,10 +105,7 @@ int DemoCommand(int argc, char** argv) {
     });
     std::printf("rendered the built-in scenario %s: %d stereo frames at %.1f frames/s into %s\n",
                 scenario.name.c_str(), sim.num_frames(), render_hz, dataset_dir.c_str());
-    std::fputs(FormatSummary(RunDataset(dataset_dir, config, options, DatasetOptions{}, 1 << 30))
-                   .c_str(),
-               stdout);
-    return 0;
+    return RunAndReport(dataset_dir, config, out, args, DatasetOptions{}, 1 << 30);
 }
 
 int ConfigCommand(int argc, char** argv) {

@@ -18,11 +18,12 @@ constexpr const char* kUsage = R"(usage: dynobs <command> [options]
 
 commands:
   run DATASET [--config FILE] [--out DIR] [--video] [--grid-every N] [--pictures-every N]
-              [--ply-every N] [--max-frames N] [--skip-missing-poses]
-      run the pipeline on a dataset folder (docs/dataset-format.md)
-  demo [--out DIR] [--config FILE] [--video]
+              [--ply-every N] [--max-frames N] [--skip-missing-poses] [--force]
+      run the pipeline on a dataset folder (docs/dataset-format.md); SIGINT or SIGTERM
+      finishes the frame, writes the summary and exits 130 (143)
+  demo [--out DIR] [--config FILE] [--video] [--force]
       render the built-in synthetic scene and run the pipeline on it (default out/demo)
-  sim SCENARIO.yaml --out DIR [--seed N] [--threads N] [--no-gt-images]
+  sim SCENARIO.yaml --out DIR [--seed N] [--threads N] [--no-gt-images] [--force]
               [--preview PNG [--preview-frame I]]
       render a scenario (docs/scenario-format.md) into a dataset folder, ground truth in DIR/gt/
   config --dump | --reference | --check FILE
@@ -42,14 +43,19 @@ commands:
       people_detector section (docs/people-detector.md)
 
   bench SUITE_DIR --out DIR [--data DIR] [--config FILE] [--detector on|off|both|config]
-              [--max-frames N] [--timing] [--json]
+              [--max-frames N] [--timing] [--json] [--force]
       render what is missing of a folder of scenarios (into --data, default DIR/data), run and
       score each with the simulated detector on and off (config: the --config's own detector
       settings), and write DIR/RESULTS.md,
       DIR/results.json and DIR/plots/; --timing times the pipeline alone instead
       (DIR/timing.json; docs/PERFORMANCE.md)
 
-exit codes: 0 ok, 1 bad input (the message names the file or field), 2 bad usage
+output folders: dynobs writes only into a new or empty folder or one it wrote before (it holds
+a .dynobs marker) and refuses any other; --force moves such a folder aside to DIR.old-<time>
+(nothing is deleted). A folder in use by another dynobs run is refused too.
+
+exit codes: 0 ok, 1 bad input (the message names the file or field), 2 bad usage,
+            128 + N stopped by signal N (130: SIGINT)
 )";
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "args.hpp"
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/output_folder.hpp"
 #include "dynobs/sim_io/scenario_yaml.hpp"
 #include "dynobs/sim_io/sim_writer.hpp"
 
@@ -14,7 +15,7 @@ namespace dynobs::cli {
 
 int SimCommand(int argc, char** argv) {
     const Args args = Parse(argc, argv, 2, {"out", "seed", "threads", "preview", "preview-frame"},
-                            {"no-gt-images"});
+                            {"no-gt-images", "force"});
     if (args.positional.size() != 1) throw UsageError("expects one SCENARIO.yaml file");
     if (!args.options.count("out") && !args.options.count("preview"))
         throw UsageError("needs --out DIR (or --preview PNG)");
@@ -32,7 +33,11 @@ int SimCommand(int argc, char** argv) {
         std::printf("%s: frame %d previewed in %s\n", scenario.name.c_str(), frame, png.c_str());
         if (!args.options.count("out")) return 0;
     }
-    const std::string out = args.options.at("out");
+    // An earlier dynobs dataset there is replaced; anything else is refused or moved aside.
+    const OutputFolder folder(args.options.at("out"),
+                              {"dynobs sim", args.Has("force"), /*clear=*/true});
+    ReportMovedAside(folder, "dynobs sim");
+    const std::string& out = folder.path();
     const auto start = std::chrono::steady_clock::now();
     int last_decile = -1;
     const double render_hz = WriteSimulation(sim, out, scenario.writer, [&](int done, int total) {

@@ -40,6 +40,7 @@ foreach(name test_calibration test_poses test_mot_csv test_detections_csv)
 endforeach()
 dynobs_test(test_dataset dynobs_io opencv_imgcodecs)
 dynobs_test(test_writers dynobs_io yaml-cpp)
+dynobs_test(test_output_folder dynobs_io)
 dynobs_test(test_config_yaml dynobs_config dynobs_io)
 dynobs_test(test_real_pipeline dynobs_config dynobs_io)
 dynobs_test(test_visualization dynobs_viz)
@@ -54,8 +55,10 @@ dynobs_test(test_sim_writer dynobs_sim_io dynobs_io opencv_imgcodecs)
 # the program, run as a user does
 dynobs_test(test_cli dynobs_sim_io opencv_imgcodecs)
 dynobs_test(test_cli_bench)
-add_dependencies(test_cli dynobs)
-add_dependencies(test_cli_bench dynobs)
+dynobs_test(test_cli_output dynobs_sim_io opencv_imgcodecs yaml-cpp)
+foreach(name test_cli test_cli_bench test_cli_output)
+  add_dependencies(${name} dynobs)
+endforeach()
 
 # PCL baseline (issue 6): dynobs vs PCL on the same frame. Without PCL the same test binary
 # holds one test that skips, saying so, so that the comparison never vanishes silently.

@@ -6,7 +6,9 @@
 #include <fstream>
 #include <string>
 
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace dynobs::test {
 
@@ -27,6 +29,25 @@ inline CliResult RunCli(const std::string& arguments) {
     const int status = pclose(pipe);
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
+}
+
+/// `dynobs ARGUMENTS` started in the background, its stdout and stderr into `log`; the pid.
+inline pid_t StartCli(const std::string& arguments, const std::filesystem::path& log) {
+    const std::string command =
+        "exec " + std::string(DYNOBS_CLI) + " " + arguments + " > " + log.string() + " 2>&1";
+    const pid_t pid = fork();
+    if (pid == 0) {
+        execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    return pid;
+}
+
+/// Waits for `pid`: its exit code, or 1000 + the signal that ended it.
+inline int WaitCli(pid_t pid) {
+    int status = 0;
+    if (waitpid(pid, &status, 0) != pid) return -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 1000 + WTERMSIG(status);
 }
 
 inline std::string ReadFile(const std::filesystem::path& p) {

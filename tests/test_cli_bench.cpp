@@ -66,6 +66,17 @@ TEST_F(CliBench, WritesTheReportJsonAndPlotsAndRendersOnlyWhatIsMissing) {
     EXPECT_NE(RunCli(Bench("--detector on")).output.find("bench: rendered"), std::string::npos);
 }
 
+TEST_F(CliBench, AStaleDataFolderItDidNotWriteIsRefusedAndKept) {
+    const fs::path stale = root_ / "data" / "tiny";  // where the scenario would be rendered
+    fs::create_directories(stale);
+    std::ofstream(stale / "mine.txt") << "precious";
+    const CliResult r = RunCli(Bench(""));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find(stale.string() + ": not empty"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
+    EXPECT_EQ(ReadFile(stale / "mine.txt"), "precious");
+}
+
 TEST_F(CliBench, TimingWritesTheModuleTimesAsJson) {
     const CliResult r = RunCli(Bench("--timing --json"));
     ASSERT_EQ(r.exit_code, 0) << r.output;

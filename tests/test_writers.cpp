@@ -97,6 +97,25 @@ TEST_F(Writers, TracksCsvNamesTheFileItCannotCreate) {
     EXPECT_THROW(TracksCsvWriter{missing}, InputError);
 }
 
+TEST_F(Writers, WriteFileReplacesTheFileWholeThroughAHiddenPartialFile) {
+    EXPECT_EQ(PartialPath(Path("a.json")), Path(".a.json.partial"));
+    WriteFile(Path("a.json"), "first");
+    WriteFile(Path("a.json"), "second, longer");
+    EXPECT_EQ(ReadAll(Path("a.json")), "second, longer");
+    EXPECT_FALSE(fs::exists(Path(".a.json.partial")));
+    EXPECT_CONTAINS(ErrorOf([&] { WriteFile(Path("nodir/a.json"), "x"); }), Path("nodir/a.json"));
+}
+
+TEST_F(Writers, TracksCsvAppendsEachFrameWhole) {
+    const FrameResult frame = test::TwoObjectFrame();
+    TracksCsvWriter writer(dir_.string());
+    writer.Write(0, frame);
+    // Read while the writer is open: every frame is on disk as whole lines, nothing buffered.
+    const std::string text = ReadAll(Path("tracks.csv"));
+    EXPECT_EQ(Split(text, '\n').size(), 3u);
+    EXPECT_EQ(text.back(), '\n');
+}
+
 GridLayer TestLayer(int width, int height, unsigned seed) {
     GridLayer layer;
     layer.width = width;

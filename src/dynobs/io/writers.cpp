@@ -10,6 +10,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/number_text.hpp"
 
@@ -93,12 +96,36 @@ std::uint8_t CellPixel(const GridLayer& layer, size_t i) {
 
 }  // namespace
 
+void WriteAll(int fd, const std::string& path, const std::string& bytes) {
+    for (size_t done = 0; done < bytes.size();) {
+        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) throw InputError(CannotWrite(path));
+        done += static_cast<size_t>(n);
+    }
+}
+
+std::string PartialPath(const std::string& path) {
+    const std::filesystem::path p(path);
+    return (p.parent_path() / ("." + p.filename().string() + ".partial")).string();
+}
+
 void WriteFile(const std::string& path, const std::string& bytes) {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(CannotWrite(path));
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) throw InputError(CannotWrite(path));
+    const std::string partial = PartialPath(path);
+    const int fd = ::open(partial.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) throw InputError(CannotWrite(path));
+    try {
+        WriteAll(fd, path, bytes);
+    } catch (...) {
+        ::close(fd);
+        ::unlink(partial.c_str());
+        throw;
+    }
+    if (::close(fd) != 0 || std::rename(partial.c_str(), path.c_str()) != 0) {
+        const std::string message = CannotWrite(path);
+        ::unlink(partial.c_str());
+        throw InputError(message);
+    }
 }
 
 std::string ReadFile(const std::string& path) {
@@ -111,29 +138,34 @@ std::string ReadFile(const std::string& path) {
 }
 
 TracksCsvWriter::TracksCsvWriter(const std::string& dir)
-    : path_((std::filesystem::path(dir) / "tracks.csv").string()), out_(path_, std::ios::trunc) {
-    if (!out_) throw InputError("cannot create '" + path_ + "': " + std::strerror(errno));
-    out_.imbue(std::locale::classic());  // '.' decimals whatever the global locale
-    out_ << kHeader << '\n' << std::fixed << std::setprecision(4);
-    out_.flush();
-    if (!out_) throw InputError(CannotWrite(path_));
+    : path_((std::filesystem::path(dir) / "tracks.csv").string()),
+      fd_(::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644)) {
+    if (fd_ < 0) throw InputError("cannot create '" + path_ + "': " + std::strerror(errno));
+    rows_.imbue(std::locale::classic());  // '.' decimals whatever the global locale
+    rows_ << std::fixed << std::setprecision(4);
+    WriteAll(fd_, path_, std::string(kHeader) + '\n');
+}
+
+TracksCsvWriter::~TracksCsvWriter() {
+    if (fd_ >= 0) ::close(fd_);
 }
 
 void TracksCsvWriter::Write(int frame_index, const FrameResult& result) {
+    if (result.objects.empty()) return;
+    rows_.str("");
     for (const TrackedObject& o : result.objects) {
         const Cluster& c = o.cluster;
         const bool moving = IsMoving(o.object_class);
         const double x = moving ? o.filtered_position.x() : c.centroid.x();
         const double y = moving ? o.filtered_position.y() : c.centroid.y();
-        out_ << frame_index << ',' << result.time_s << ',' << o.track_id << ','
-             << ToString(o.object_class) << ',' << x << ',' << y << ',' << c.centroid.z() << ','
-             << o.velocity.x() << ',' << o.velocity.y() << ',' << c.indices.size();
+        rows_ << frame_index << ',' << result.time_s << ',' << o.track_id << ','
+              << ToString(o.object_class) << ',' << x << ',' << y << ',' << c.centroid.z() << ','
+              << o.velocity.x() << ',' << o.velocity.y() << ',' << c.indices.size();
         for (const Eigen::Vector3f* corner : {&c.min, &c.max})
-            for (int i = 0; i < 3; ++i) out_ << ',' << (*corner)[i];
-        out_ << '\n';
+            for (int i = 0; i < 3; ++i) rows_ << ',' << (*corner)[i];
+        rows_ << '\n';
     }
-    out_.flush();
-    if (!out_) throw InputError(CannotWrite(path_));
+    WriteAll(fd_, path_, rows_.str());
 }
 
 void WriteGridMap(const std::string& stem, const GridLayer& layer) {

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -13,8 +14,15 @@
 
 namespace dynobs {
 
-/// Writes `bytes` to `path` (replacing it); InputError naming the file when it cannot.
+/// Writes `bytes` to `path` (replacing it) whole or not at all: into the hidden `.NAME.partial`
+/// in the same folder, renamed to `path` once complete, so that a process killed at any moment
+/// leaves the old file or the new one. InputError naming the file when it cannot.
 void WriteFile(const std::string& path, const std::string& bytes);
+/// Where WriteFile puts `path`'s bytes until they are complete.
+std::string PartialPath(const std::string& path);
+/// Writes all of `bytes` to the open file `fd` in as few write(2) calls as the kernel allows (one
+/// for a regular file); InputError naming `path` when it cannot.
+void WriteAll(int fd, const std::string& path, const std::string& bytes);
 /// The whole content of `path`; InputError naming the file when it cannot be read.
 std::string ReadFile(const std::string& path);
 
@@ -26,14 +34,19 @@ public:
         "frame,time,track_id,class,x,y,z,vx,vy,num_points,min_x,min_y,min_z,max_x,max_y,max_z";
     /// Creates (or truncates) DIR/tracks.csv and writes the header; DIR must exist.
     explicit TracksCsvWriter(const std::string& dir);
+    ~TracksCsvWriter();
+    TracksCsvWriter(const TracksCsvWriter&) = delete;
+    TracksCsvWriter& operator=(const TracksCsvWriter&) = delete;
     /// One row per object of `result`: x, y are the Kalman-filtered position for moving objects
-    /// (dynamic, person) and the centroid otherwise; z is the centroid height. Flushed per frame.
+    /// (dynamic, person) and the centroid otherwise; z is the centroid height. A frame's rows
+    /// are appended in one write(2), so a killed run leaves whole lines only.
     void Write(int frame_index, const FrameResult& result);
     const std::string& path() const { return path_; }
 
 private:
     std::string path_;
-    std::ofstream out_;
+    int fd_{-1};
+    std::ostringstream rows_;  ///< one frame's rows, '.' decimals, 4 digits
 };
 
 /// The PGM pixel of a never-observed cell: map_server's (and map_saver's) unknown.

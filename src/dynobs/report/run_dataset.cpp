@@ -27,8 +27,8 @@ void ProgressBar::Update(int done, double hz) {
 }
 
 RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& config,
-                      const RecorderOptions& options, const DatasetOptions& dataset_options,
-                      int max_frames) {
+                      const OutputFolder& out, const RecorderOptions& options,
+                      const DatasetOptions& dataset_options, const RunLimits& limits) {
     const StereoDataset dataset = StereoDataset::Open(dataset_dir, dataset_options);
     for (const std::string& m : dataset.messages()) std::fprintf(stderr, "dynobs: %s\n", m.c_str());
     const std::unique_ptr<Pipeline> pipeline = MakePipeline(config);
@@ -36,8 +36,9 @@ RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& conf
     fitted.birds_eye.fov_range_m = config.filter.max_depth_m;
     fitted.birds_eye.extent_m =
         std::max(fitted.birds_eye.extent_m, 2.0 * config.filter.max_depth_m + 2.0);
-    RunRecorder recorder(fitted);
-    const int total = std::min(static_cast<int>(dataset.size()), max_frames);
+    RunRecorder recorder(out, fitted);
+    const int total = std::min(static_cast<int>(dataset.size()), limits.max_frames);
+    const auto stop_signal = [&] { return limits.stop_signal ? limits.stop_signal->load() : 0; };
     ProgressBar bar("run", total);
     int read = 0, done = 0;
     const auto start = std::chrono::steady_clock::now();
@@ -45,7 +46,7 @@ RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& conf
     RunPipelined(
         *pipeline,
         [&]() -> std::optional<StereoFrame> {
-            if (read >= total) return std::nullopt;
+            if (read >= total || stop_signal() != 0) return std::nullopt;
             return dataset.Frame(static_cast<size_t>(read++));
         },
         [&](const StereoFrame& frame, const FrameResult& result, const FrameTiming& timing) {
@@ -54,7 +55,7 @@ RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& conf
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             bar.Update(done, done / s);
         });
-    return recorder.Finish(pipeline->cost_grid());
+    return recorder.Finish(pipeline->cost_grid(), done < total ? stop_signal() : 0);
 }
 
 }  // namespace dynobs

@@ -1,5 +1,6 @@
 #pragma once
 /// Running the pipeline over a dataset folder, shared by `dynobs run`, `demo` and `bench`.
+#include <atomic>
 #include <string>
 
 #include "dynobs/io/dataset.hpp"
@@ -21,10 +22,18 @@ private:
     int last_decile_{-1};
 };
 
-/// Runs the pipeline (pipelined, detector per config) over the first max_frames frames of
-/// dataset_dir, writing what `options` asks for; returns the run's summary.
+/// Where a run stops before the dataset's end.
+struct RunLimits {
+    int max_frames{1 << 30};  ///< the first max_frames frames only
+    /// Set (to a signal number) by the program's signal handler: no frame is read after it
+    /// turns non-zero; the frames already read are finished and the summary is written.
+    const std::atomic<int>* stop_signal{nullptr};
+};
+
+/// Runs the pipeline (pipelined, detector per config) over dataset_dir within `limits`, writing
+/// into `out` what `options` asks for; returns the run's summary.
 RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& config,
-                      const RecorderOptions& options, const DatasetOptions& dataset_options,
-                      int max_frames);
+                      const OutputFolder& out, const RecorderOptions& options,
+                      const DatasetOptions& dataset_options, const RunLimits& limits);
 
 }  // namespace dynobs

@@ -1,11 +1,13 @@
 #include "dynobs/report/run_recorder.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <optional>
+#include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -44,6 +46,37 @@ void WriteGridLayers(const std::string& dir, int index, double time_s, const Cos
     WriteGridRaw(Numbered(dir, "aggregate", index, ".raw"), aggregate);
 }
 
+/// Writes `image` as the PNG `path`, whole or not at all (WriteFile).
+void WritePng(const std::string& path, const cv::Mat& image) {
+    std::vector<unsigned char> png;
+    if (!cv::imencode(".png", image, png)) throw InputError(path + ": cannot encode the picture");
+    WriteFile(path, std::string(png.begin(), png.end()));
+}
+
+/// summary.json: the frame count, whether a signal stopped the run, rates, classes and timing.
+std::string SummaryJson(const RunSummary& summary) {
+    std::ostringstream out;
+    out << "{\n  \"num_frames\": " << summary.num_frames
+        << ",\n  \"interrupted\": " << (summary.stop_signal != 0 ? "true" : "false")
+        << ",\n  \"throughput_hz\": " << summary.throughput_hz
+        << ",\n  \"mean_process_hz\": " << summary.mean_process_hz
+        << ",\n  \"median_latency_ms\": " << summary.median_latency_ms
+        << ",\n  \"tracks_by_class\": {";
+    const char* sep = "";
+    for (const auto& [c, n] : summary.tracks_by_class) {
+        out << sep << "\"" << ToString(c) << "\": " << n;
+        sep = ", ";
+    }
+    out << "},\n  \"timing_median_ms\": {";
+    sep = "";
+    for (const TimingRow& r : summary.timing) {
+        out << sep << "\"" << r.module << "\": " << r.median_ms;
+        sep = ", ";
+    }
+    out << "}\n}\n";
+    return out.str();
+}
+
 /// `left` and `right` next to each other, `right` scaled to the height of `left`; BGR.
 cv::Mat SideBySide(const cv::Mat& left, const cv::Mat& right) {
     cv::Mat scaled;
@@ -57,6 +90,7 @@ cv::Mat SideBySide(const cv::Mat& left, const cv::Mat& right) {
 }  // namespace
 
 struct RunRecorder::Impl {
+    std::string out_dir;
     RecorderOptions options;
     TracksCsvWriter tracks;
     BirdsEyeTrails trails;
@@ -70,13 +104,23 @@ struct RunRecorder::Impl {
     int last_index{-1};
     double last_time_s{0.0};
 
-    explicit Impl(const RecorderOptions& o) : options(o), tracks(o.out_dir) {}
-    std::string Dir(const char* sub) const { return (fs::path(options.out_dir) / sub).string(); }
+    Impl(const std::string& dir, const RecorderOptions& o)
+        : out_dir(dir), options(o), tracks(dir) {}
+    std::string Dir(const char* sub) const { return (fs::path(out_dir) / sub).string(); }
+    /// The video's name until it is finished (VideoSink wants a name ending in .mp4).
+    std::string PartialVideo() const { return Dir(".video.partial.mp4"); }
+    /// Renames the finished video from its hidden name to video.mp4.
+    void FinishVideo() {
+        if (!video) return;
+        video.reset();
+        if (std::rename(PartialVideo().c_str(), Dir("video.mp4").c_str()) != 0)
+            throw InputError(Dir("video.mp4") + ": cannot be written: " + std::strerror(errno));
+    }
 };
 
-RunRecorder::RunRecorder(const RecorderOptions& options) {
-    for (const char* sub : {"", "grid", "images", "clouds"}) MakeDir(fs::path(options.out_dir) / sub);
-    impl_ = std::make_unique<Impl>(options);
+RunRecorder::RunRecorder(const OutputFolder& out, const RecorderOptions& options) {
+    for (const char* sub : {"grid", "images", "clouds"}) MakeDir(fs::path(out.path()) / sub);
+    impl_ = std::make_unique<Impl>(out.path(), options);
 }
 
 RunRecorder::~RunRecorder() = default;
@@ -106,21 +150,23 @@ void RunRecorder::Add(int index, const StereoFrame& frame, const FrameResult& re
                                            frame.T_world_camera, s.trails, frame.camera,
                                            s.options.birds_eye);
     if (pictures) {
-        cv::imwrite(Numbered(s.Dir("images"), "overlay", index, ".png"), overlay);
-        cv::imwrite(Numbered(s.Dir("images"), "birds_eye", index, ".png"), birds_eye);
+        WritePng(Numbered(s.Dir("images"), "overlay", index, ".png"), overlay);
+        WritePng(Numbered(s.Dir("images"), "birds_eye", index, ".png"), birds_eye);
     }
     if (s.options.video) {
         const cv::Mat both = SideBySide(overlay, birds_eye);
-        if (!s.video) s.video.emplace(s.Dir("video.mp4"), s.options.video_fps, both.size());
+        // Hidden until Finish: a killed run leaves no truncated video.mp4.
+        if (!s.video) s.video.emplace(s.PartialVideo(), s.options.video_fps, both.size());
         s.video->Write(both);
     }
 }
 
-RunSummary RunRecorder::Finish(const CostGrid& grid) {
+RunSummary RunRecorder::Finish(const CostGrid& grid, int stop_signal) {
     Impl& s = *impl_;
     if (s.last_index >= 0) WriteGridLayers(s.Dir("grid"), s.last_index, s.last_time_s, grid);
-    s.video.reset();
+    s.FinishVideo();
     RunSummary summary;
+    summary.stop_signal = stop_signal;
     summary.num_frames = static_cast<int>(s.times.size());
     summary.mean_process_hz =
         s.process_ms_sum > 0.0 ? 1000.0 * summary.num_frames / s.process_ms_sum : 0.0;
@@ -132,33 +178,14 @@ RunSummary RunRecorder::Finish(const CostGrid& grid) {
     summary.timing = SummarizeTimes(s.times);
     summary.frame_times = s.times;
     summary.latencies_ms = s.latencies_ms;
-    summary.out_dir = s.options.out_dir;
+    summary.out_dir = s.out_dir;
     for (const auto& [id, counts] : s.class_counts) {
         auto best = counts.begin();
         for (auto it = counts.begin(); it != counts.end(); ++it)
             if (it->second > best->second) best = it;
         ++summary.tracks_by_class[best->first];
     }
-    const std::string path = s.Dir("summary.json");
-    std::ofstream out(path);
-    if (!out) throw InputError(path + ": cannot write the run summary");
-    out << "{\n  \"num_frames\": " << summary.num_frames
-        << ",\n  \"throughput_hz\": " << summary.throughput_hz
-        << ",\n  \"mean_process_hz\": " << summary.mean_process_hz
-        << ",\n  \"median_latency_ms\": " << summary.median_latency_ms
-        << ",\n  \"tracks_by_class\": {";
-    const char* sep = "";
-    for (const auto& [c, n] : summary.tracks_by_class) {
-        out << sep << "\"" << ToString(c) << "\": " << n;
-        sep = ", ";
-    }
-    out << "},\n  \"timing_median_ms\": {";
-    sep = "";
-    for (const TimingRow& r : summary.timing) {
-        out << sep << "\"" << r.module << "\": " << r.median_ms;
-        sep = ", ";
-    }
-    out << "}\n}\n";
+    WriteFile(s.Dir("summary.json"), SummaryJson(summary));
     return summary;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "dynobs/io/output_folder.hpp"
 #include "dynobs/pipeline/pipeline.hpp"
 #include "dynobs/pipeline/pipelined_runner.hpp"
 #include "dynobs/viz/birds_eye.hpp"
@@ -13,7 +14,6 @@
 namespace dynobs {
 
 struct RecorderOptions {
-    std::string out_dir{"out/run"};
     int grid_every{10};      ///< write the cost-grid layers every N frames (and the last frame)
     int pictures_every{10};  ///< write the overlay and bird's-eye PNGs every N frames
     int ply_every{0};        ///< write a classified PLY every N frames (0 = never)
@@ -34,18 +34,21 @@ struct RunSummary {
     std::vector<ModuleTimes> frame_times;  ///< per frame, for medians over several runs
     std::vector<double> latencies_ms;      ///< per frame
     std::string out_dir;
+    int stop_signal{0};  ///< the signal that ended the run before its last frame, 0 if none
 };
 
 class RunRecorder {
 public:
-    /// Creates out_dir and its sub-folders; throws InputError when it cannot.
-    explicit RunRecorder(const RecorderOptions& options);
+    /// Writes into `out` (held by the caller for the recorder's life) and creates its
+    /// sub-folders; throws InputError when it cannot. Every file is written whole or not at all
+    /// (WriteFile), tracks.csv a frame at a time, video.mp4 under a hidden name until finished.
+    RunRecorder(const OutputFolder& out, const RecorderOptions& options);
     ~RunRecorder();
     /// Records frame `index` with its wall-clock timing.
     void Add(int index, const StereoFrame& frame, const FrameResult& result, const CostGrid& grid,
              const FrameTiming& timing);
-    /// Writes the last grid and summary.json; returns the summary.
-    RunSummary Finish(const CostGrid& grid);
+    /// Writes the last grid and summary.json (`stop_signal`: see RunSummary); returns the summary.
+    RunSummary Finish(const CostGrid& grid, int stop_signal = 0);
 
 private:
     struct Impl;

@@ -60,8 +60,9 @@ ScenarioResult RunScenario(const fs::path& dataset, const BenchVariant& variant,
     const fs::path run = dataset / (!variant.detector  ? "run_as_configured"
                                     : *variant.detector ? "run_detector_on"
                                                         : "run_detector_off");
+    // Inside the dataset's own (marked) folder: an earlier bench's run folder or a new one.
+    const OutputFolder out(run.string(), {"dynobs bench", false, false});
     RecorderOptions recorder;
-    recorder.out_dir = run.string();
     recorder.grid_every = 0;
     recorder.pictures_every = 0;
     recorder.ply_every = 10;
@@ -69,13 +70,15 @@ ScenarioResult RunScenario(const fs::path& dataset, const BenchVariant& variant,
     ScenarioResult r;
     r.name = name;
     r.run = RunDataset(dataset.string(), VariantConfig(o.base, variant.detector, dataset.string()),
-                       recorder, DatasetOptions{}, o.max_frames);
+                       out, recorder, DatasetOptions{}, RunLimits{o.max_frames, nullptr});
     r.eval = EvaluateRunFolder(dataset.string(), run.string(), GtSelectionConfig{});
     if (plot) {
         r.plot = "plots/" + name + ".png";
+        std::vector<unsigned char> bytes;
         const std::string png = (fs::path(o.out_dir) / r.plot).string();
-        if (!cv::imwrite(png, PlotRun(name, dataset, run, r.eval)))
+        if (!cv::imencode(".png", PlotRun(name, dataset, run, r.eval), bytes))
             throw InputError(png + ": cannot be written");
+        WriteFile(png, std::string(bytes.begin(), bytes.end()));
     }
     return r;
 }

@@ -23,7 +23,8 @@ struct SuiteBenchOptions {
     std::vector<std::string> datasets;  ///< rendered scenarios, each named by its folder's name
     std::vector<BenchVariant> variants;
     PipelineConfig base;
-    std::string out_dir;          ///< gets plots/, RESULTS.md and results.json; must exist
+    /// gets plots/, RESULTS.md and results.json; must exist, held by the caller (OutputFolder)
+    std::string out_dir;
     int max_frames{1 << 30};      ///< per scenario
     std::string command;          ///< the command line, for the report's header
 };

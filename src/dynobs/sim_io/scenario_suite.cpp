@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/output_folder.hpp"
 #include "dynobs/io/writers.hpp"
 #include "dynobs/sim_io/scenario_yaml.hpp"
 #include "dynobs/sim_io/sim_writer.hpp"
@@ -24,14 +25,17 @@ std::vector<std::string> ScenarioFiles(const std::string& suite_dir) {
     return files;
 }
 
-void EnsureRendered(const std::string& scenario_file, const std::string& dataset_dir) {
+void EnsureRendered(const std::string& scenario_file, const std::string& dataset_dir,
+                    bool force) {
     const fs::path dataset = dataset_dir;
     const std::string yaml = ReadFile(scenario_file);
+    const OutputFolder folder(dataset_dir, {"dynobs bench (a rendered scenario)", force, false});
+    ReportMovedAside(folder, "bench");
     const fs::path stamp = dataset / "scenario.yaml";
     if (fs::is_regular_file(stamp) && fs::is_regular_file(dataset / "gt" / "objects.csv") &&
         ReadFile(stamp.string()) == yaml)
         return;
-    fs::remove_all(dataset);
+    folder.Clear();  // a stale rendering of ours (the folder has the marker, or was empty)
     const Scenario s = ParseScenario(yaml, scenario_file);
     const sim::Simulator sim(s.scene, s.seed, s.render);
     const double hz = WriteSimulation(sim, dataset.string(), s.writer, [](int, int) {});

@@ -12,6 +12,9 @@ std::vector<std::string> ScenarioFiles(const std::string& suite_dir);
 
 /// Renders `scenario_file` into `dataset_dir` unless a rendering of the same YAML text is there:
 /// the YAML is kept as DATASET_DIR/scenario.yaml to tell. A rendering is reported on stderr.
-void EnsureRendered(const std::string& scenario_file, const std::string& dataset_dir);
+/// A stale rendering is replaced only in an output folder of dynobs (OutputFolder); another
+/// non-empty folder is an InputError, or with `force` moved aside.
+void EnsureRendered(const std::string& scenario_file, const std::string& dataset_dir,
+                    bool force);
 
 }  // namespace dynobs

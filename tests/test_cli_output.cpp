@@ -1,0 +1,200 @@
+/// What `dynobs run`, `demo` and `sim` do to their output folders (issue 12): nothing they did
+/// not write is deleted, one run at a time holds a folder, SIGINT ends a run cleanly with its
+/// summary, and a run killed at any moment leaves only files that read back whole.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/file.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "cli_runner.hpp"
+#include "dynobs/sim_io/sim_writer.hpp"
+
+namespace dynobs {
+namespace {
+
+namespace fs = std::filesystem;
+
+using test::ReadFile;
+using test::RunCli;
+
+/// A 4 s dataset (80 frames of 376x240, an object crossing) shared by the tests of this file.
+class CliOutput : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        root_ = fs::temp_directory_path() / ("dynobs_cli_output_" + std::to_string(::getpid()));
+        sim::Scene scene = sim::EndToEndScene();
+        scene.rig.width = 376;
+        scene.rig.height = 240;
+        WriteSimulation(sim::Simulator(scene, 5), (root_ / "data").string());
+    }
+    static void TearDownTestSuite() { fs::remove_all(root_); }
+    static std::string Run(const fs::path& out, const std::string& more) {
+        return "run " + (root_ / "data").string() + " --out " + out.string() + " " + more;
+    }
+    static fs::path root_;
+};
+fs::path CliOutput::root_;
+
+bool WaitFor(const fs::path& path, double timeout_s = 60.0) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (!fs::exists(path)) {
+        if (std::chrono::steady_clock::now() > end) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return true;
+}
+
+/// Every line of tracks.csv is whole: it ends in a newline and has the header's 16 fields.
+void ExpectWholeLines(const fs::path& tracks) {
+    const std::string text = ReadFile(tracks);
+    ASSERT_FALSE(text.empty()) << tracks;
+    EXPECT_EQ(text.back(), '\n') << tracks;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);)
+        EXPECT_EQ(std::count(line.begin(), line.end(), ','), 15) << tracks << ": " << line;
+}
+
+/// A P5 PGM whose pixels are all there.
+void ExpectWholePgm(const fs::path& path) {
+    const std::string bytes = ReadFile(path);
+    std::istringstream in(bytes);
+    std::string magic;
+    int width = 0, height = 0, max_value = 0;
+    in >> magic >> width >> height >> max_value;
+    ASSERT_EQ(magic, "P5") << path;
+    in.get();
+    EXPECT_EQ(bytes.size() - static_cast<size_t>(in.tellg()),
+              static_cast<size_t>(width) * static_cast<size_t>(height))
+        << path;
+}
+
+/// Each file of the run folder reads back: tracks.csv whole lines, summary.json and the grid
+/// YAMLs parse (each with its PGM), PGMs, raw layers and PNGs complete. Hidden files (.dynobs,
+/// the lock, .NAME.partial of a write cut short) are not outputs.
+void ExpectEveryFileReadsBack(const fs::path& out) {
+    for (const fs::directory_entry& e : fs::recursive_directory_iterator(out)) {
+        const fs::path& p = e.path();
+        if (!e.is_regular_file() || p.filename().string().front() == '.') continue;
+        const std::string ext = p.extension().string();
+        if (p.filename() == "tracks.csv") {
+            ExpectWholeLines(p);
+        } else if (p.filename() == "summary.json") {
+            EXPECT_TRUE(YAML::LoadFile(p.string())["num_frames"].IsDefined()) << p;
+        } else if (ext == ".yaml") {
+            const YAML::Node yaml = YAML::LoadFile(p.string());
+            ExpectWholePgm(p.parent_path() / yaml["image"].as<std::string>());
+            EXPECT_EQ(yaml["free_thresh"].as<double>(), 0.196) << p;  // the last key written
+        } else if (ext == ".pgm") {
+            ExpectWholePgm(p);
+        } else if (ext == ".raw") {
+            const std::string bytes = ReadFile(p);
+            ASSERT_GE(bytes.size(), 40u) << p;
+            const auto u32 = [&](size_t at) {
+                std::uint32_t v = 0;
+                for (size_t i = 0; i < 4; ++i)
+                    v |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + i]))
+                         << (8 * i);
+                return v;
+            };
+            EXPECT_EQ(bytes.size(), 40u + std::uint64_t{u32(8)} * u32(12)) << p;
+        } else if (ext == ".png") {
+            EXPECT_FALSE(cv::imread(p.string(), cv::IMREAD_UNCHANGED).empty()) << p;
+        }
+    }
+}
+
+TEST_F(CliOutput, DemoRefusesFoldersItDidNotWriteAndDeletesNothing) {
+    const fs::path out = root_ / "demo";
+    fs::create_directories(out / "dataset");
+    std::ofstream(out / "dataset" / "mine.txt") << "precious";
+    const test::CliResult parent = RunCli("demo --out " + out.string());
+    EXPECT_EQ(parent.exit_code, 1) << parent.output;
+    EXPECT_NE(parent.output.find(out.string() + ": not empty"), std::string::npos) << parent.output;
+    std::ofstream(out / ".dynobs") << "written by dynobs demo\n";  // an earlier demo's folder
+    const test::CliResult dataset = RunCli("demo --out " + out.string());
+    EXPECT_EQ(dataset.exit_code, 1) << dataset.output;
+    EXPECT_NE(dataset.output.find((out / "dataset").string() + ": not empty"), std::string::npos)
+        << dataset.output;
+    EXPECT_EQ(ReadFile(out / "dataset" / "mine.txt"), "precious");
+}
+
+TEST_F(CliOutput, ForceMovesAForeignOutFolderAside) {
+    const fs::path out = root_ / "foreign";
+    fs::create_directories(out);
+    std::ofstream(out / "mine.txt") << "precious";
+    const test::CliResult refused = RunCli(Run(out, "--max-frames 2"));
+    EXPECT_EQ(refused.exit_code, 1) << refused.output;
+    EXPECT_NE(refused.output.find("--force"), std::string::npos) << refused.output;
+    const test::CliResult forced = RunCli(Run(out, "--max-frames 2 --force"));
+    ASSERT_EQ(forced.exit_code, 0) << forced.output;
+    EXPECT_NE(forced.output.find("moved aside to " + out.string() + ".old-"), std::string::npos)
+        << forced.output;
+    EXPECT_TRUE(fs::is_regular_file(out / "tracks.csv"));
+    int kept = 0;
+    for (const fs::directory_entry& e : fs::directory_iterator(root_))
+        if (e.path().filename().string().rfind("foreign.old-", 0) == 0)
+            kept += ReadFile(e.path() / "mine.txt") == "precious";
+    EXPECT_EQ(kept, 1);
+}
+
+TEST_F(CliOutput, SecondRunIntoAHeldFolderIsRefused) {
+    const fs::path out = root_ / "held";
+    fs::create_directories(out);
+    std::ofstream(out / ".dynobs") << "written by dynobs run\n";
+    const int fd = ::open((out / ".dynobs.lock").c_str(), O_RDWR | O_CREAT, 0644);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);  // as a first run holds it
+    const test::CliResult second = RunCli(Run(out, "--max-frames 2"));
+    ::close(fd);
+    EXPECT_EQ(second.exit_code, 1) << second.output;
+    EXPECT_NE(second.output.find(out.string() + ": another dynobs run holds"), std::string::npos)
+        << second.output;
+    EXPECT_FALSE(fs::exists(out / "tracks.csv"));
+}
+
+TEST_F(CliOutput, SigintFinishesTheFrameWritesTheSummaryAndExits130) {
+    const fs::path out = root_ / "sigint";
+    const pid_t pid = test::StartCli(Run(out, "--grid-every 1"), root_ / "sigint.log");
+    ASSERT_TRUE(WaitFor(out / "grid" / "aggregate_000003.yaml")) << ReadFile(root_ / "sigint.log");
+    ::kill(pid, SIGINT);
+    ASSERT_EQ(test::WaitCli(pid), 130) << ReadFile(root_ / "sigint.log");
+    const YAML::Node summary = YAML::LoadFile((out / "summary.json").string());
+    const int frames = summary["num_frames"].as<int>();
+    EXPECT_GE(frames, 4);
+    EXPECT_LT(frames, 80);
+    EXPECT_TRUE(summary["interrupted"].as<bool>());
+    ExpectWholeLines(out / "tracks.csv");
+    ExpectEveryFileReadsBack(out);
+}
+
+TEST_F(CliOutput, SigkillAtAnyMomentLeavesFilesThatReadBack) {
+    for (const int frame : {1, 4, 9}) {
+        const fs::path out = root_ / ("sigkill_" + std::to_string(frame));
+        const pid_t pid =
+            test::StartCli(Run(out, "--grid-every 1 --pictures-every 1"), root_ / "sigkill.log");
+        char grid[32];
+        std::snprintf(grid, sizeof grid, "aggregate_%06d.yaml", frame);
+        ASSERT_TRUE(WaitFor(out / "grid" / grid)) << ReadFile(root_ / "sigkill.log");
+        std::this_thread::sleep_for(std::chrono::microseconds(1500 * frame));
+        ::kill(pid, SIGKILL);
+        ASSERT_EQ(test::WaitCli(pid), 1000 + SIGKILL);
+        SCOPED_TRACE(out.string());
+        ExpectEveryFileReadsBack(out);
+    }
+}
+
+}  // namespace
+}  // namespace dynobs

@@ -7,6 +7,7 @@
 #include "args.hpp"
 #include "command_specs.hpp"
 #include "dynobs/config/config_yaml.hpp"
+#include "dynobs/io/output_folder.hpp"
 #include "dynobs/report/suite_bench.hpp"
 #include "dynobs/report/suite_report.hpp"
 #include "dynobs/report/suite_timing.hpp"
@@ -91,10 +92,11 @@ int BenchCommand(int argc, char** argv) {
     o.command = CommandLine(argc, argv);
     UseProcessThreads(o.base);
     const std::vector<std::string> scenarios = ScenarioFiles(args.positional[0]);
-    fs::create_directories(out);
+    const OutputFolder out_folder(out.string(), {"dynobs bench", args.Has("force"), false});
+    ReportMovedAside(out_folder, "dynobs bench");
     for (const std::string& file : scenarios) {
         o.datasets.push_back((data / fs::path(file).stem()).string());
-        EnsureRendered(file, o.datasets.back());
+        EnsureRendered(file, o.datasets.back(), args.Has("force"));
     }
     if (args.Has("timing")) {
         if (o.variants.size() != 1)

@@ -25,6 +25,9 @@ const OptionSpec kConfig{"config", "FILE",
                          "`dynobs config --dump`)"};
 const OptionSpec kJson{"json", "", "print the result as one JSON object"};
 const OptionSpec kMaxFrames{"max-frames", "N", "stop after N frames (default: all)"};
+const OptionSpec kForce{"force", "",
+                        "move a non-empty output folder that dynobs did not write aside to "
+                        "DIR.old-<time> instead of refusing it (nothing is deleted)"};
 
 /// The result writers' options of run and demo, defaults from RecorderOptions.
 std::vector<OptionSpec> RecorderOptionSpecs(const std::string& default_out) {
@@ -49,11 +52,12 @@ const CommandSpec& RunSpec() {
                       "DATASET",
                       "Run the pipeline on a dataset folder (docs/dataset-format.md).",
                       {kConfig}};
-        for (const OptionSpec& o : RecorderOptionSpecs(RecorderOptions{}.out_dir))
+        for (const OptionSpec& o : RecorderOptionSpecs(kRunDefaultOut))
             s.options.push_back(o);
         s.options.push_back(kMaxFrames);
         s.options.push_back({"skip-missing-poses", "",
                              "skip frames without a pose in poses.txt (default: an error)"});
+        s.options.push_back(kForce);
         return s;
     }();
     return spec;
@@ -66,8 +70,9 @@ const CommandSpec& DemoSpec() {
                       "Render the built-in synthetic scene into DIR/dataset and run the pipeline "
                       "on it.",
                       {kConfig}};
-        for (const OptionSpec& o : RecorderOptionSpecs("out/demo")) s.options.push_back(o);
+        for (const OptionSpec& o : RecorderOptionSpecs(kDemoDefaultOut)) s.options.push_back(o);
         s.options.push_back({"seed", "N", "simulator seed (default: the scenario's)"});
+        s.options.push_back(kForce);
         return s;
     }();
     return spec;
@@ -157,7 +162,8 @@ const CommandSpec& SimSpec() {
               std::to_string(sim::RenderConfig{}.num_threads) + ")"},
          {"no-gt-images", "", "do not write the ground-truth depth and instance images"},
          {"preview", "PNG", "write a picture of one frame with the ground truth drawn in"},
-         {"preview-frame", "I", "the frame of --preview (default: the middle one)"}}};
+         {"preview-frame", "I", "the frame of --preview (default: the middle one)"},
+         kForce}};
     return spec;
 }
 
@@ -176,7 +182,8 @@ const CommandSpec& BenchSpec() {
           "with --timing)"},
          kMaxFrames,
          {"timing", "", "time the pipeline per module instead, PCL side by side"},
-         kJson}};
+         kJson,
+         kForce}};
     return spec;
 }
 

@@ -6,6 +6,10 @@
 
 namespace dynobs::cli {
 
+/// The default --out of `dynobs run` and `dynobs demo`.
+inline constexpr const char* kRunDefaultOut = "out/run";
+inline constexpr const char* kDemoDefaultOut = "out/demo";
+
 const CommandSpec& RunSpec();
 const CommandSpec& DemoSpec();
 const CommandSpec& ConfigSpec();

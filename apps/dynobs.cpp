@@ -46,8 +46,14 @@ std::string Usage() {
         text += "  " + synopsis + "\n      " + summary + "\n";
     }
     return text +
-           "\n`dynobs <command> --help` lists a command's options and their defaults.\n"
-           "exit codes: 0 ok, 1 bad input (the message names the file or field), 2 bad usage\n";
+           "\n`dynobs <command> --help` lists a command's options and their defaults.\n\n"
+           "output folders: dynobs writes only into a new or empty folder or one it wrote before\n"
+           "(it holds a .dynobs marker) and refuses any other; --force moves such a folder aside\n"
+           "to DIR.old-<time> (nothing is deleted). A folder in use by another dynobs run is\n"
+           "refused too. run and demo stop on SIGINT or SIGTERM after the current frame, with the\n"
+           "summary written.\n\n"
+           "exit codes: 0 ok, 1 bad input (the message names the file or field), 2 bad usage,\n"
+           "            128 + N stopped by signal N (130: SIGINT)\n";
 }
 
 }  // namespace

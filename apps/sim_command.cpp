@@ -8,6 +8,7 @@
 #include "args.hpp"
 #include "command_specs.hpp"
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/output_folder.hpp"
 #include "dynobs/sim_io/scenario_yaml.hpp"
 #include "dynobs/sim_io/sim_writer.hpp"
 
@@ -32,7 +33,11 @@ int SimCommand(int argc, char** argv) {
         std::printf("%s: frame %d previewed in %s\n", scenario.name.c_str(), frame, png.c_str());
         if (!args.options.count("out")) return 0;
     }
-    const std::string out = args.options.at("out");
+    // An earlier dynobs dataset there is replaced; anything else is refused or moved aside.
+    const OutputFolder folder(args.options.at("out"),
+                              {"dynobs sim", args.Has("force"), /*clear=*/true});
+    ReportMovedAside(folder, "dynobs sim");
+    const std::string& out = folder.path();
     const auto start = std::chrono::steady_clock::now();
     int last_decile = -1;
     const double render_hz = WriteSimulation(sim, out, scenario.writer, [&](int done, int total) {

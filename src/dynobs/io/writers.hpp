@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -13,8 +14,15 @@
 
 namespace dynobs {
 
-/// Writes `bytes` to `path` (replacing it); InputError naming the file when it cannot.
+/// Writes `bytes` to `path` (replacing it) whole or not at all: into the hidden `.NAME.partial`
+/// in the same folder, renamed to `path` once complete, so that a process killed at any moment
+/// leaves the old file or the new one. InputError naming the file when it cannot.
 void WriteFile(const std::string& path, const std::string& bytes);
+/// Where WriteFile puts `path`'s bytes until they are complete.
+std::string PartialPath(const std::string& path);
+/// Writes all of `bytes` to the open file `fd` in as few write(2) calls as the kernel allows (one
+/// for a regular file); InputError naming `path` when it cannot.
+void WriteAll(int fd, const std::string& path, const std::string& bytes);
 /// The whole content of `path`; InputError naming the file when it cannot be read.
 std::string ReadFile(const std::string& path);
 
@@ -26,19 +34,30 @@ public:
         "frame,time,track_id,class,x,y,z,vx,vy,num_points,min_x,min_y,min_z,max_x,max_y,max_z";
     /// Creates (or truncates) DIR/tracks.csv and writes the header; DIR must exist.
     explicit TracksCsvWriter(const std::string& dir);
+    ~TracksCsvWriter();
+    TracksCsvWriter(const TracksCsvWriter&) = delete;
+    TracksCsvWriter& operator=(const TracksCsvWriter&) = delete;
     /// One row per object of `result`: x, y are the Kalman-filtered position for moving objects
-    /// (dynamic, person) and the centroid otherwise; z is the centroid height. Flushed per frame.
+    /// (dynamic, person) and the centroid otherwise; z is the centroid height. A frame's rows
+    /// are appended in one write(2), so a killed run leaves whole lines only.
     void Write(int frame_index, const FrameResult& result);
     const std::string& path() const { return path_; }
 
 private:
     std::string path_;
-    std::ofstream out_;
+    int fd_{-1};
+    std::ostringstream rows_;  ///< one frame's rows, '.' decimals, 4 digits
 };
 
+/// The PGM pixel of a never-observed cell: map_server's (and map_saver's) unknown.
+inline constexpr std::uint8_t kUnknownPixel = 205;
+
 /// ROS map_server map: stem.pgm (P5, image row 0 = the highest y, pixel = 255 - cost * 255 / 254
-/// so free is white and lethal black) and stem.yaml (image, resolution, origin, negate: 0,
-/// occupied_thresh: 0.65, free_thresh: 0.196). Costs above 254 are written as lethal.
+/// so free is white and lethal black; a never-observed cell without cost is kUnknownPixel, and
+/// cost 50, which would round to 205, is written 204) and stem.yaml (image, resolution, origin,
+/// mode: trinary, negate: 0, occupied_thresh: 0.65, free_thresh: 0.196). map_server reads
+/// p = (255 - pixel) / 255: occupied if p > 0.65 (costs 165..254), free if p < 0.196 (costs
+/// 0..49), else unknown: 205 (p = 0.19608) and costs 50..164. Costs above 254 are written lethal.
 void WriteGridMap(const std::string& stem, const GridLayer& layer);
 
 /// Raw layer, little-endian: a 40-byte header, magic "DGRD", uint32 version (1), uint32 width,

@@ -9,6 +9,7 @@
 #include "command_specs.hpp"
 #include "commands.hpp"
 #include "detect_command.hpp"
+#include "dynobs/core/config_error.hpp"
 #include "dynobs/io/errors.hpp"
 #include "eval_commands.hpp"
 #include "eval_run_commands.hpp"
@@ -77,6 +78,9 @@ int main(int argc, char** argv) {
         return 2;
     } catch (const dynobs::InputError& e) {
         std::fprintf(stderr, "dynobs %s: error: %s\n", command, e.what());
+        return 1;
+    } catch (const dynobs::ConfigError& e) {  // a config a module refused (names the key)
+        std::fprintf(stderr, "dynobs %s: error: config: %s\n", command, e.what());
         return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "dynobs %s: unexpected error: %s\n", command, e.what());

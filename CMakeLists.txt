@@ -138,7 +138,8 @@ add_library(dynobs_report STATIC
   src/dynobs/report/run_evaluator.cpp
   src/dynobs/report/suite_report.cpp
   src/dynobs/report/suite_bench.cpp
-  src/dynobs/report/suite_timing.cpp)
+  src/dynobs/report/suite_timing.cpp
+  src/dynobs/report/process_memory.cpp)
 target_link_libraries(dynobs_report PUBLIC dynobs_io dynobs_viz PRIVATE opencv_imgcodecs)
 dynobs_target_options(dynobs_report)
 

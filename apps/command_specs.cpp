@@ -55,6 +55,9 @@ const CommandSpec& RunSpec() {
         for (const OptionSpec& o : RecorderOptionSpecs(kRunDefaultOut))
             s.options.push_back(o);
         s.options.push_back(kMaxFrames);
+        s.options.push_back({"loop", "N",
+                             "play the dataset N times, each pass shifted in time by the "
+                             "dataset's duration (a long run from a short recording; default 1)"});
         s.options.push_back({"skip-missing-poses", "",
                              "skip frames without a pose in poses.txt (default: an error)"});
         s.options.push_back(kForce);

@@ -49,12 +49,11 @@ OutputFolderOptions OutFolder(const Args& args, const char* writer, bool clear =
     return o;
 }
 
-/// Runs the dataset into `out` until its end or SIGINT/SIGTERM; prints the summary and returns
+/// Runs the dataset into `out` within `limits` or until SIGINT/SIGTERM; prints the summary and returns
 /// the exit code (128 + the signal when one stopped the run).
 int RunAndReport(const std::string& dataset_dir, const PipelineConfig& config,
                  const OutputFolder& out, const Args& args, const DatasetOptions& dataset_options,
-                 int max_frames) {
-    const RunLimits limits{max_frames, &StopOnInterrupt()};
+                 const RunLimits& limits) {
     const RunSummary summary =
         RunDataset(dataset_dir, config, out, RecorderFrom(args), dataset_options, limits);
     std::fputs(FormatSummary(summary).c_str(), stdout);
@@ -73,10 +72,11 @@ int RunCommand(int argc, char** argv) {
     DatasetOptions dataset_options;
     dataset_options.skip_frames_without_pose = args.Has("skip-missing-poses");
     const PipelineConfig config = ConfigFrom(args);
-    const int max_frames = args.GetInt("max-frames", 1 << 30, 1);
+    RunLimits limits{args.GetInt("max-frames", 1 << 30, 1), &StopOnInterrupt()};
+    limits.loops = args.GetInt("loop", 1, 1);
     const OutputFolder out(args.Get("out", kRunDefaultOut), OutFolder(args, "dynobs run"));
     ReportMovedAside(out, "dynobs run");
-    return RunAndReport(args.positional[0], config, out, args, dataset_options, max_frames);
+    return RunAndReport(args.positional[0], config, out, args, dataset_options, limits);
 }
 
 int DemoCommand(int argc, char** argv) {
@@ -103,7 +103,8 @@ int DemoCommand(int argc, char** argv) {
     });
     std::printf("rendered the built-in scenario %s: %d stereo frames at %.1f frames/s into %s\n",
                 scenario.name.c_str(), sim.num_frames(), render_hz, dataset_dir.c_str());
-    return RunAndReport(dataset_dir, config, out, args, DatasetOptions{}, 1 << 30);
+    return RunAndReport(dataset_dir, config, out, args, DatasetOptions{},
+                        RunLimits{1 << 30, &StopOnInterrupt()});
 }
 
 int ConfigCommand(int argc, char** argv) {

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "cli_runner.hpp"
 #include "dynobs/sim_io/sim_writer.hpp"
@@ -57,14 +58,28 @@ bool WaitFor(const fs::path& path, double timeout_s = 60.0) {
     return true;
 }
 
-/// Every line of tracks.csv is whole: it ends in a newline and has the header's 16 fields.
-void ExpectWholeLines(const fs::path& tracks) {
-    const std::string text = ReadFile(tracks);
-    ASSERT_FALSE(text.empty()) << tracks;
-    EXPECT_EQ(text.back(), '\n') << tracks;
+/// Every line of a CSV file is whole: it ends in a newline and has the header's `fields`.
+void ExpectWholeLines(const fs::path& csv, long fields = 16) {
+    const std::string text = ReadFile(csv);
+    ASSERT_FALSE(text.empty()) << csv;
+    EXPECT_EQ(text.back(), '\n') << csv;
     std::istringstream lines(text);
     for (std::string line; std::getline(lines, line);)
-        EXPECT_EQ(std::count(line.begin(), line.end(), ','), 15) << tracks << ": " << line;
+        EXPECT_EQ(std::count(line.begin(), line.end(), ','), fields - 1) << csv << ": " << line;
+}
+
+/// The rows of a CSV file after its header, split at commas.
+std::vector<std::vector<std::string>> CsvRows(const fs::path& csv) {
+    std::istringstream lines(ReadFile(csv));
+    std::vector<std::vector<std::string>> rows;
+    std::string line;
+    std::getline(lines, line);
+    while (std::getline(lines, line)) {
+        rows.emplace_back();
+        std::istringstream fields(line);
+        for (std::string f; std::getline(fields, f, ',');) rows.back().push_back(f);
+    }
+    return rows;
 }
 
 /// A P5 PGM whose pixels are all there.
@@ -91,6 +106,8 @@ void ExpectEveryFileReadsBack(const fs::path& out) {
         const std::string ext = p.extension().string();
         if (p.filename() == "tracks.csv") {
             ExpectWholeLines(p);
+        } else if (p.filename() == "memory.csv") {
+            ExpectWholeLines(p, 4);
         } else if (p.filename() == "summary.json") {
             EXPECT_TRUE(YAML::LoadFile(p.string())["num_frames"].IsDefined()) << p;
         } else if (ext == ".yaml") {
@@ -194,6 +211,28 @@ TEST_F(CliOutput, SigkillAtAnyMomentLeavesFilesThatReadBack) {
         SCOPED_TRACE(out.string());
         ExpectEveryFileReadsBack(out);
     }
+}
+
+TEST_F(CliOutput, LoopPlaysTheDatasetAgainLaterInTimeAndLogsItsMemory) {
+    const fs::path out = root_ / "loop";
+    const test::CliResult run = RunCli(Run(out, "--loop 2 --grid-every 0 --pictures-every 0"));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    EXPECT_EQ(YAML::LoadFile((out / "summary.json").string())["num_frames"].as<int>(), 160);
+    double last_time = -1.0;
+    int last_frame = -1;
+    for (const auto& row : CsvRows(out / "tracks.csv")) {
+        EXPECT_GE(std::stod(row[1]), last_time) << "frame " << row[0];
+        last_time = std::stod(row[1]);
+        last_frame = std::stoi(row[0]);
+    }
+    EXPECT_GE(last_frame, 150);
+    EXPECT_GT(last_time, 7.5);  // the second pass of the 4 s dataset
+    const auto memory = CsvRows(out / "memory.csv");
+    ASSERT_EQ(memory.size(), 2u);  // frames 0 and 100
+    EXPECT_EQ(memory[1][0], "100");
+    EXPECT_GT(std::stoll(memory[1][2]), 0);
+    EXPECT_GE(std::stoll(memory[1][3]), std::stoll(memory[1][2]));  // peak >= resident now
+    EXPECT_GT(YAML::LoadFile((out / "summary.json").string())["peak_rss_mb"].as<double>(), 0.0);
 }
 
 }  // namespace

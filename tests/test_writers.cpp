@@ -105,6 +105,17 @@ TEST_F(Writers, WriteFileReplacesTheFileWholeThroughAHiddenPartialFile) {
     EXPECT_CONTAINS(ErrorOf([&] { WriteFile(Path("nodir/a.json"), "x"); }), Path("nodir/a.json"));
 }
 
+TEST_F(Writers, AppendOnlyFileTruncatesWritesItsHeaderAndAppendsChunksAtOnce) {
+    std::ofstream(Path("log.csv")) << "an earlier run's rows\n";
+    AppendOnlyFile file(Path("log.csv"), "a,b\n");
+    file.Append("1,2\n");
+    EXPECT_EQ(ReadAll(Path("log.csv")), "a,b\n1,2\n");  // on disk while still open
+    file.Append("3,4\n");
+    EXPECT_EQ(ReadAll(Path("log.csv")), "a,b\n1,2\n3,4\n");
+    EXPECT_CONTAINS(ErrorOf([&] { AppendOnlyFile bad(Path("nodir/x.csv"), ""); }),
+                    Path("nodir/x.csv"));
+}
+
 TEST_F(Writers, TracksCsvAppendsEachFrameWhole) {
     const FrameResult frame = test::TwoObjectFrame();
     TracksCsvWriter writer(dir_.string());

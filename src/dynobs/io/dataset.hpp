@@ -38,6 +38,8 @@ public:
 
     /// Number of frames (without the skipped ones).
     size_t size() const { return frames_.size(); }
+    /// The time of frame i in [0, size()) without reading its images [s].
+    double time_s(size_t i) const { return frames_.at(i).time_s; }
     /// Frame i in [0, size()): rectified images, camera, time and T_world_camera of the
     /// rectified left camera. Throws InputError for an unreadable, truncated or mis-sized image.
     StereoFrame Frame(size_t i) const;

@@ -137,17 +137,21 @@ std::string ReadFile(const std::string& path) {
     return bytes.str();
 }
 
-TracksCsvWriter::TracksCsvWriter(const std::string& dir)
-    : path_((std::filesystem::path(dir) / "tracks.csv").string()),
+AppendOnlyFile::AppendOnlyFile(std::string path, const std::string& header)
+    : path_(std::move(path)),
       fd_(::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644)) {
     if (fd_ < 0) throw InputError("cannot create '" + path_ + "': " + std::strerror(errno));
-    rows_.imbue(std::locale::classic());  // '.' decimals whatever the global locale
-    rows_ << std::fixed << std::setprecision(4);
-    WriteAll(fd_, path_, std::string(kHeader) + '\n');
+    Append(header);
 }
 
-TracksCsvWriter::~TracksCsvWriter() {
-    if (fd_ >= 0) ::close(fd_);
+AppendOnlyFile::~AppendOnlyFile() { ::close(fd_); }
+
+void AppendOnlyFile::Append(const std::string& text) { WriteAll(fd_, path_, text); }
+
+TracksCsvWriter::TracksCsvWriter(const std::string& dir)
+    : file_((std::filesystem::path(dir) / "tracks.csv").string(), std::string(kHeader) + '\n') {
+    rows_.imbue(std::locale::classic());  // '.' decimals whatever the global locale
+    rows_ << std::fixed << std::setprecision(4);
 }
 
 void TracksCsvWriter::Write(int frame_index, const FrameResult& result) {
@@ -165,7 +169,7 @@ void TracksCsvWriter::Write(int frame_index, const FrameResult& result) {
             for (int i = 0; i < 3; ++i) rows_ << ',' << (*corner)[i];
         rows_ << '\n';
     }
-    WriteAll(fd_, path_, rows_.str());
+    file_.Append(rows_.str());
 }
 
 void WriteGridMap(const std::string& stem, const GridLayer& layer) {

@@ -26,6 +26,23 @@ void WriteAll(int fd, const std::string& path, const std::string& bytes);
 /// The whole content of `path`; InputError naming the file when it cannot be read.
 std::string ReadFile(const std::string& path);
 
+/// A file that grows by whole chunks (a frame's rows), each appended in one write(2): a run
+/// killed at any moment leaves whole lines only.
+class AppendOnlyFile {
+public:
+    /// Creates (or truncates) `path` and writes `header`; InputError naming it when it cannot.
+    AppendOnlyFile(std::string path, const std::string& header);
+    ~AppendOnlyFile();
+    AppendOnlyFile(const AppendOnlyFile&) = delete;
+    AppendOnlyFile& operator=(const AppendOnlyFile&) = delete;
+    void Append(const std::string& text);
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+    int fd_{-1};
+};
+
 /// DIR/tracks.csv with one row per TrackedObject and frame; values in the world frame [m, m/s].
 class TracksCsvWriter {
 public:
@@ -34,18 +51,14 @@ public:
         "frame,time,track_id,class,x,y,z,vx,vy,num_points,min_x,min_y,min_z,max_x,max_y,max_z";
     /// Creates (or truncates) DIR/tracks.csv and writes the header; DIR must exist.
     explicit TracksCsvWriter(const std::string& dir);
-    ~TracksCsvWriter();
-    TracksCsvWriter(const TracksCsvWriter&) = delete;
-    TracksCsvWriter& operator=(const TracksCsvWriter&) = delete;
     /// One row per object of `result`: x, y are the Kalman-filtered position for moving objects
     /// (dynamic, person) and the centroid otherwise; z is the centroid height. A frame's rows
     /// are appended in one write(2), so a killed run leaves whole lines only.
     void Write(int frame_index, const FrameResult& result);
-    const std::string& path() const { return path_; }
+    const std::string& path() const { return file_.path(); }
 
 private:
-    std::string path_;
-    int fd_{-1};
+    AppendOnlyFile file_;
     std::ostringstream rows_;  ///< one frame's rows, '.' decimals, 4 digits
 };
 

@@ -26,6 +26,19 @@ void ProgressBar::Update(int done, double hz) {
                  tty_ && done != total_ ? "" : "\n");
 }
 
+namespace {
+
+/// How much later each pass of a looped run starts than the one before: the dataset's time
+/// span and one mean frame period (1 s for a single frame) [s].
+double LoopDuration(const StereoDataset& dataset) {
+    const size_t n = dataset.size();
+    if (n < 2) return 1.0;
+    const double span = dataset.time_s(n - 1) - dataset.time_s(0);
+    return span + span / static_cast<double>(n - 1);
+}
+
+}  // namespace
+
 RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& config,
                       const OutputFolder& out, const RecorderOptions& options,
                       const DatasetOptions& dataset_options, const RunLimits& limits) {
@@ -39,7 +52,9 @@ RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& conf
     fitted.birds_eye.extent_m =
         std::max(fitted.birds_eye.extent_m, 2.0 * config.filter.max_depth_m + 2.0);
     RunRecorder recorder(out, fitted);
-    const int total = std::min(static_cast<int>(dataset.size()), limits.max_frames);
+    const long long frames = static_cast<long long>(dataset.size()) * std::max(limits.loops, 1);
+    const int total = static_cast<int>(std::min<long long>(frames, limits.max_frames));
+    const double loop_s = LoopDuration(dataset);
     const auto stop_signal = [&] { return limits.stop_signal ? limits.stop_signal->load() : 0; };
     ProgressBar bar("run", total);
     int read = 0, done = 0;
@@ -49,7 +64,10 @@ RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& conf
         *pipeline,
         [&]() -> std::optional<StereoFrame> {
             if (read >= total || stop_signal() != 0) return std::nullopt;
-            return dataset.Frame(static_cast<size_t>(read++));
+            const size_t n = static_cast<size_t>(read++);
+            StereoFrame frame = dataset.Frame(n % dataset.size());
+            frame.time_s += loop_s * static_cast<double>(n / dataset.size());
+            return frame;
         },
         [&](const StereoFrame& frame, const FrameResult& result, const FrameTiming& timing) {
             recorder.Add(done++, frame, result, pipeline->cost_grid(), timing);

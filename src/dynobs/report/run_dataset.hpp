@@ -22,12 +22,16 @@ private:
     int last_decile_{-1};
 };
 
-/// Where a run stops before the dataset's end.
+/// How much of the dataset a run plays.
 struct RunLimits {
-    int max_frames{1 << 30};  ///< the first max_frames frames only
+    int max_frames{1 << 30};  ///< the first max_frames frames only (of all loops)
     /// Set (to a signal number) by the program's signal handler: no frame is read after it
     /// turns non-zero; the frames already read are finished and the summary is written.
     const std::atomic<int>* stop_signal{nullptr};
+    /// Plays the dataset this many times, each pass later than the one before by the dataset's
+    /// duration plus one frame period (same images and poses): a long run from a short
+    /// recording, for the memory check of docs/RELIABILITY.md.
+    int loops{1};
 };
 
 /// Runs the pipeline (pipelined, detector per config) over dataset_dir within `limits`, writing

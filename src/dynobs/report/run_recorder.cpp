@@ -14,6 +14,7 @@
 
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/writers.hpp"
+#include "dynobs/report/process_memory.hpp"
 #include "dynobs/report/run_clouds.hpp"
 #include "dynobs/viz/birds_eye.hpp"
 #include "dynobs/viz/visualization.hpp"
@@ -61,6 +62,7 @@ std::string SummaryJson(const RunSummary& summary) {
         << ",\n  \"throughput_hz\": " << summary.throughput_hz
         << ",\n  \"mean_process_hz\": " << summary.mean_process_hz
         << ",\n  \"median_latency_ms\": " << summary.median_latency_ms
+        << ",\n  \"peak_rss_mb\": " << summary.peak_rss_mb
         << ",\n  \"tracks_by_class\": {";
     const char* sep = "";
     for (const auto& [c, n] : summary.tracks_by_class) {
@@ -75,6 +77,16 @@ std::string SummaryJson(const RunSummary& summary) {
     }
     out << "}\n}\n";
     return out.str();
+}
+
+/// A row of memory.csv: the frame, its time and the process's memory now (nothing where the
+/// system has no /proc/self/status).
+void AppendMemory(AppendOnlyFile& file, int index, double time_s) {
+    const std::optional<ProcessMemory> m = ReadProcessMemory();
+    if (!m) return;
+    char row[96];
+    std::snprintf(row, sizeof row, "%d,%.4f,%lld,%lld\n", index, time_s, m->rss_kb, m->peak_rss_kb);
+    file.Append(row);
 }
 
 /// `left` and `right` next to each other, `right` scaled to the height of `left`; BGR.
@@ -93,6 +105,7 @@ struct RunRecorder::Impl {
     std::string out_dir;
     RecorderOptions options;
     TracksCsvWriter tracks;
+    AppendOnlyFile memory;
     BirdsEyeTrails trails;
     std::optional<VideoSink> video;
     std::vector<ModuleTimes> times;
@@ -105,7 +118,10 @@ struct RunRecorder::Impl {
     double last_time_s{0.0};
 
     Impl(const std::string& dir, const RecorderOptions& o)
-        : out_dir(dir), options(o), tracks(dir) {}
+        : out_dir(dir),
+          options(o),
+          tracks(dir),
+          memory(Dir("memory.csv"), "frame,time,rss_kb,peak_rss_kb\n") {}
     std::string Dir(const char* sub) const { return (fs::path(out_dir) / sub).string(); }
     /// The video's name until it is finished (VideoSink wants a name ending in .mp4).
     std::string PartialVideo() const { return Dir(".video.partial.mp4"); }
@@ -139,6 +155,7 @@ void RunRecorder::Add(int index, const StereoFrame& frame, const FrameResult& re
     s.trails.Add(result);
 
     const auto every = [&](int n) { return n > 0 && index % n == 0; };
+    if (every(s.options.memory_every)) AppendMemory(s.memory, index, result.time_s);
     if (every(s.options.grid_every)) WriteGridLayers(s.Dir("grid"), index, result.time_s, grid);
     if (every(s.options.ply_every))
         WriteClassifiedPly(Numbered(s.Dir("clouds"), "cloud", index, ".ply"), result);
@@ -179,6 +196,7 @@ RunSummary RunRecorder::Finish(const CostGrid& grid, int stop_signal) {
     summary.frame_times = s.times;
     summary.latencies_ms = s.latencies_ms;
     summary.out_dir = s.out_dir;
+    if (const auto memory = ReadProcessMemory()) summary.peak_rss_mb = memory->peak_rss_kb / 1024.0;
     for (const auto& [id, counts] : s.class_counts) {
         auto best = counts.begin();
         for (auto it = counts.begin(); it != counts.end(); ++it)
@@ -203,6 +221,11 @@ std::string FormatSummary(const RunSummary& s) {
         const auto it = s.tracks_by_class.find(c);
         out += std::string(" ") + ToString(c) + " " +
                std::to_string(it == s.tracks_by_class.end() ? 0 : it->second);
+    }
+    if (s.peak_rss_mb > 0.0) {
+        char memory[64];
+        std::snprintf(memory, sizeof memory, "\npeak memory: %.0f MiB", s.peak_rss_mb);
+        out += memory;
     }
     out += "\nper-module median times (paper Table I layout):\n" + FormatTimingTable(s.timing);
     return out + "results in " + s.out_dir + "/\n";

@@ -1,6 +1,7 @@
 #pragma once
 /// Everything `dynobs run` writes for a sequence: tracks.csv, cost-grid layers, classified clouds,
-/// pictures (image overlay and bird's-eye view), an optional MP4, and summary.json at the end.
+/// pictures (image overlay and bird's-eye view), an optional MP4, memory.csv (the process's
+/// memory every so many frames) and summary.json at the end.
 #include <map>
 #include <memory>
 #include <string>
@@ -17,6 +18,8 @@ struct RecorderOptions {
     int grid_every{10};      ///< write the cost-grid layers every N frames (and the last frame)
     int pictures_every{10};  ///< write the overlay and bird's-eye PNGs every N frames
     int ply_every{0};        ///< write a classified PLY every N frames (0 = never)
+    /// Append the process's resident and peak memory to memory.csv every N frames (0 = never).
+    int memory_every{100};
     bool video{false};       ///< also write video.mp4: overlay and bird's-eye side by side
     double video_fps{20.0};  ///< frame rate of the video [Hz]
     BirdsEyeConfig birds_eye;  ///< the bird's-eye pictures (RunDataset fits it to l_d)
@@ -33,6 +36,7 @@ struct RunSummary {
     std::vector<TimingRow> timing;
     std::vector<ModuleTimes> frame_times;  ///< per frame, for medians over several runs
     std::vector<double> latencies_ms;      ///< per frame
+    double peak_rss_mb{0.0};  ///< the process's peak resident memory at the end (0: unknown) [MiB]
     std::string out_dir;
     int stop_signal{0};  ///< the signal that ended the run before its last frame, 0 if none
 };

@@ -148,7 +148,10 @@ const CommandSpec& DetectSpec() {
           "darknet, caffe, onnx, hog or file; overrides people_detector.backend " +
               Default(DetectorConfig{}.backend)},
          {"model", "PATH", "overrides people_detector.model"},
-         {"weights", "PATH", "overrides people_detector.weights"}}};
+         {"weights", "PATH", "overrides people_detector.weights"},
+         {"force", "",
+          "move an existing DETS.csv aside to DETS.csv.old-<time> instead of refusing it "
+          "(nothing is overwritten)"}}};
     return spec;
 }
 

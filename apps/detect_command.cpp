@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <opencv2/imgcodecs.hpp>
 
 #include "args.hpp"
@@ -14,6 +14,8 @@
 #include "dynobs/io/detections_csv.hpp"
 #include "dynobs/io/detector_factory.hpp"
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/output_folder.hpp"
+#include "dynobs/io/writers.hpp"
 
 namespace dynobs::cli {
 namespace {
@@ -57,7 +59,11 @@ int DetectCommand(int argc, char** argv) {
     const Args args = Parse(argc, argv, 2, DetectSpec());
     if (args.positional.size() != 1) throw UsageError("expects one IMAGE_DIR folder");
     if (!args.options.count("out")) throw UsageError("needs --out DETS.csv");
+    const std::string out_path = args.options.at("out");
     const std::vector<std::filesystem::path> images = ImagesIn(args.positional[0]);
+    if (const std::string moved = ClaimOutputFile(out_path, args.Has("force")); !moved.empty())
+        std::fprintf(stderr, "dynobs detect: %s existed: moved aside to %s\n", out_path.c_str(),
+                     moved.c_str());
     const std::unique_ptr<PeopleDetector> detector = MakePeopleDetector(ConfigFrom(args));
     std::vector<ImageBox> rows;
     double detect_s = 0.0;
@@ -70,11 +76,9 @@ int DetectCommand(int argc, char** argv) {
         detect_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         for (const Box2D& b : boxes) rows.push_back({name, b});
     }
-    const std::string out_path = args.options.at("out");
-    std::ofstream out(out_path);
-    if (!out) throw InputError(out_path + ": cannot be written");
-    WriteDetections(out, rows);
-    if (!out.flush()) throw InputError(out_path + ": write error");
+    std::ostringstream csv;
+    WriteDetections(csv, rows);
+    WriteFile(out_path, csv.str());
     std::printf("%zu people boxes on %zu images (%.1f ms per image) -> %s\n", rows.size(),
                 images.size(), 1000.0 * detect_s / static_cast<double>(images.size()),
                 out_path.c_str());

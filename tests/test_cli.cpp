@@ -126,14 +126,31 @@ TEST_F(Cli, DetectTakesTheDetectorFromTheConfigAndTheFlagsOverrideIt) {
     // --model replaces the config's file; the config's backend and threshold stay.
     const CliResult o = RunCli("detect " + images.string() + " --config " + config.string() +
                             " --model " + (root_ / "other.csv").string() + " --out " +
-                            dets.string());
+                            dets.string() + " --force");
     ASSERT_EQ(o.exit_code, 0) << o.output;
     EXPECT_EQ(ReadFile(dets), "image,x,y,w,h,score\nb.png,9,9,9,9,1\n");
     // --backend replaces the config's backend: hog needs no model and finds nobody here.
     const CliResult h = RunCli("detect " + images.string() + " --config " + config.string() +
-                            " --backend hog --out " + dets.string());
+                            " --backend hog --out " + dets.string() + " --force");
     ASSERT_EQ(h.exit_code, 0) << h.output;
     EXPECT_EQ(ReadFile(dets), "image,x,y,w,h,score\n");
+}
+
+TEST_F(Cli, DetectNeverOverwritesAFileAndForceMovesItAside) {
+    const fs::path images = DetectInput(root_);
+    const fs::path mine = root_ / "mine.csv";
+    std::ofstream(mine) << "precious\n";
+    const std::string detect = "detect " + images.string() + " --backend file --model " +
+                               (root_ / "boxes.csv").string() + " --out " + mine.string();
+    const CliResult refused = RunCli(detect);
+    EXPECT_EQ(refused.exit_code, 1) << refused.output;
+    EXPECT_NE(refused.output.find(mine.string() + ": exists"), std::string::npos) << refused.output;
+    EXPECT_EQ(ReadFile(mine), "precious\n");
+    const CliResult forced = RunCli(detect + " --force");
+    ASSERT_EQ(forced.exit_code, 0) << forced.output;
+    EXPECT_EQ(ReadFile(mine).rfind("image,x,y,w,h,score\n", 0), 0u);
+    const std::string moved = forced.output.substr(forced.output.find("moved aside to ") + 15);
+    EXPECT_EQ(ReadFile(moved.substr(0, moved.find('\n'))), "precious\n");
 }
 
 TEST_F(Cli, DetectNamesABadConfig) {

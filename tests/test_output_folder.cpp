@@ -99,5 +99,27 @@ TEST(OutputFolder, AFileInPlaceOfTheFolderIsNamed) {
     EXPECT_NE(error.find("not a folder"), std::string::npos) << error;
 }
 
+TEST(OutputFile, NewPathIsClaimedAndAnExistingFileIsRefusedOrMovedAside) {
+    const test::TempDir tmp("output_file");
+    const std::string path = (tmp.path / "dets.csv").string();
+    EXPECT_EQ(ClaimOutputFile(path, false), "");
+    tmp.Write("dets.csv", "precious");
+    try {
+        ClaimOutputFile(path, false);
+        ADD_FAILURE() << "an existing file was claimed";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(path + ": exists"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("--force"), std::string::npos) << e.what();
+    }
+    const std::string aside = ClaimOutputFile(path, true);
+    EXPECT_FALSE(fs::exists(path));
+    EXPECT_EQ(fs::path(aside).filename().string().rfind("dets.csv.old-", 0), 0u) << aside;
+    std::string kept;
+    std::ifstream(aside) >> kept;
+    EXPECT_EQ(kept, "precious");
+    fs::create_directories(tmp.path / "folder");
+    EXPECT_THROW(ClaimOutputFile((tmp.path / "folder").string(), true), InputError);
+}
+
 }  // namespace
 }  // namespace dynobs

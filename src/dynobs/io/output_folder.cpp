@@ -35,8 +35,9 @@ std::string Timestamp() {
     return text;
 }
 
-/// Renames `dir` to DIR.old-<timestamp> (with -2, -3 ... when taken); returns the new name.
-std::string MoveAside(const fs::path& dir) {
+/// Renames the folder or file `dir` to DIR.old-<timestamp> (with -2, -3 ... when taken);
+/// returns the new name.
+std::string MoveAside(const fs::path& dir, const char* what = "folder") {
     const fs::path from = fs::weakly_canonical(dir);
     const std::string stem = from.string() + ".old-" + Timestamp();
     fs::path to = stem;
@@ -44,7 +45,7 @@ std::string MoveAside(const fs::path& dir) {
     std::error_code ec;
     fs::rename(from, to, ec);
     if (ec)
-        throw InputError(dir.string() + ": cannot move the folder aside to " + to.string() +
+        throw InputError(dir.string() + ": cannot move the " + what + " aside to " + to.string() +
                          " (--force): " + ec.message());
     return to.string();
 }
@@ -68,6 +69,19 @@ int LockFolder(const fs::path& dir) {
 }
 
 }  // namespace
+
+std::string ClaimOutputFile(const std::string& path, bool force) {
+    std::error_code ec;
+    const fs::file_status status = fs::symlink_status(path, ec);
+    if (!fs::exists(status)) return "";
+    if (fs::is_directory(status))
+        throw InputError(path + ": is a folder; the output is a file: choose another name");
+    if (!force)
+        throw InputError(path + ": exists; dynobs never overwrites a file it cannot tell it wrote: "
+                                "choose a new name, or pass --force to move this one aside to " +
+                         path + ".old-<timestamp>");
+    return MoveAside(path, "file");
+}
 
 bool IsDynobsOutput(const std::string& dir) {
     std::error_code ec;

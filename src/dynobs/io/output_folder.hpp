@@ -41,6 +41,11 @@ private:
     int lock_fd_{-1};
 };
 
+/// Claims `path` for a single output file (`dynobs detect --out`): a file holds no marker, so an
+/// existing one is refused (InputError naming it), or with `force` moved aside to
+/// PATH.old-<timestamp>, and never overwritten. Returns where it was moved; empty when nothing was.
+std::string ClaimOutputFile(const std::string& path, bool force);
+
 /// True when `dir` is a folder with the marker of an earlier dynobs output.
 bool IsDynobsOutput(const std::string& dir);
 

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include <fcntl.h>
+#include <opencv2/imgcodecs.hpp>
 #include <unistd.h>
 
 #include "dynobs/io/errors.hpp"
@@ -126,6 +127,12 @@ void WriteFile(const std::string& path, const std::string& bytes) {
         ::unlink(partial.c_str());
         throw InputError(message);
     }
+}
+
+void WritePng(const std::string& path, const cv::Mat& image) {
+    std::vector<unsigned char> png;
+    if (!cv::imencode(".png", image, png)) throw InputError(path + ": cannot encode the picture");
+    WriteFile(path, std::string(png.begin(), png.end()));
 }
 
 std::string ReadFile(const std::string& path) {

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <opencv2/imgproc.hpp>
 
-#include "dynobs/io/errors.hpp"
 #include "dynobs/io/mot_csv.hpp"
 #include "dynobs/io/number_text.hpp"
+#include "dynobs/io/writers.hpp"
 
 namespace dynobs {
 namespace {
@@ -107,8 +107,7 @@ std::string RunEvaluationJson(const RunEvaluation& e) {
 }
 
 void WriteHistogramCsv(const std::string& path, const Histogram& h) {
-    std::ofstream out(path);
-    if (!out) throw InputError("cannot write '" + path + "'");
+    std::ostringstream out;
     long long total = h.underflow + h.overflow;
     for (const int c : h.counts) total += c;
     const auto fraction = [&](int c) {
@@ -119,7 +118,7 @@ void WriteHistogramCsv(const std::string& path, const Histogram& h) {
         out << ShortestText(h.edges_m[i]) << ',' << ShortestText(h.edges_m[i + 1]) << ',' << h.counts[i] << ','
             << fraction(h.counts[i]) << '\n';
     out << ShortestText(h.edges_m.back()) << ",inf," << h.overflow << ',' << fraction(h.overflow) << '\n';
-    if (!out) throw InputError("cannot write '" + path + "'");
+    WriteFile(path, out.str());
 }
 
 cv::Mat PlotHistogram(const Histogram& h, const std::string& title, double marker_m) {

@@ -2,11 +2,12 @@
 
 #include <filesystem>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/output_folder.hpp"
 #include "dynobs/io/ply_reader.hpp"
 #include "dynobs/io/poses.hpp"
+#include "dynobs/io/writers.hpp"
 #include "dynobs/report/eval_io.hpp"
 #include "dynobs/report/run_clouds.hpp"
 
@@ -52,8 +53,9 @@ void EvaluateClouds(const fs::path& dataset, const fs::path& run, RunEvaluation&
     config.inlier_distance_m = e.inlier_distance_m;
     e.static_precision = StaticPrecision(clouds.static_points, map, config);
     e.camera_vs_map = CompareClouds(clouds.all, map, config);
-    const fs::path out = run / "eval";
-    fs::create_directories(out);
+    // Cleared and rewritten by every evaluation; refused when the user put a folder of theirs there.
+    const OutputFolder folder((run / "eval").string(), {"dynobs eval", false, /*clear=*/true});
+    const fs::path out = folder.path();
     const std::pair<const char*, const DistanceSummary*> plots[] = {
         {"static_precision", &*e.static_precision},
         {"accuracy", &e.camera_vs_map->accuracy},
@@ -61,9 +63,8 @@ void EvaluateClouds(const fs::path& dataset, const fs::path& run, RunEvaluation&
     for (const auto& [name, summary] : plots) {
         WriteHistogramCsv((out / (std::string(name) + "_histogram.csv")).string(),
                           summary->histogram);
-        const std::string png = (out / (std::string(name) + "_histogram.png")).string();
-        if (!cv::imwrite(png, PlotHistogram(summary->histogram, name, e.inlier_distance_m)))
-            throw InputError("cannot write '" + png + "'");
+        WritePng((out / (std::string(name) + "_histogram.png")).string(),
+                 PlotHistogram(summary->histogram, name, e.inlier_distance_m));
     }
 }
 

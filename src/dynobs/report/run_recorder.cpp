@@ -9,7 +9,6 @@
 #include <optional>
 #include <sstream>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "dynobs/io/errors.hpp"
@@ -45,13 +44,6 @@ void WriteGridLayers(const std::string& dir, int index, double time_s, const Cos
     const GridLayer aggregate = grid.Aggregate(time_s);
     WriteGridMap(Numbered(dir, "aggregate", index, ""), aggregate);
     WriteGridRaw(Numbered(dir, "aggregate", index, ".raw"), aggregate);
-}
-
-/// Writes `image` as the PNG `path`, whole or not at all (WriteFile).
-void WritePng(const std::string& path, const cv::Mat& image) {
-    std::vector<unsigned char> png;
-    if (!cv::imencode(".png", image, png)) throw InputError(path + ": cannot encode the picture");
-    WriteFile(path, std::string(png.begin(), png.end()));
 }
 
 /// summary.json: the frame count, whether a signal stopped the run, rates, classes and timing.

@@ -8,6 +8,10 @@ endif()
 option(DYNOBS_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(DYNOBS_BUILD_BENCH "Build the Google Benchmark micro-benchmarks (bench/)" OFF)
 option(DYNOBS_USE_ASAN "Build with AddressSanitizer and UBSan" OFF)
+option(DYNOBS_USE_TSAN "Build with ThreadSanitizer" OFF)
+if(DYNOBS_USE_ASAN AND DYNOBS_USE_TSAN)
+  message(FATAL_ERROR "DYNOBS_USE_ASAN and DYNOBS_USE_TSAN exclude each other: one build each")
+endif()
 
 include(cmake/CompilerOptions.cmake)
 
@@ -196,7 +200,10 @@ if(PCL_FOUND)
                             DYNOBS_CXX_HAS_AVX)
   unset(CMAKE_REQUIRED_FLAGS)
   unset(CMAKE_REQUIRED_QUIET)
-  if(DYNOBS_CXX_HAS_AVX)
+  # Under AddressSanitizer, Eigen turns its glibc shortcut off (__SANITIZE_ADDRESS__) and frees
+  # with its own aligned free what PCL's uninstrumented libraries malloc'ed: a heap overflow.
+  # ASan's malloc aligns to 16 bytes on x86-64 as glibc's does, so the shortcut holds there too.
+  if(DYNOBS_CXX_HAS_AVX OR DYNOBS_USE_ASAN)
     target_compile_definitions(dynobs_core PUBLIC EIGEN_MAX_ALIGN_BYTES=16
                                                   EIGEN_MALLOC_ALREADY_ALIGNED=1)
   endif()

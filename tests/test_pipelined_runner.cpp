@@ -1,5 +1,6 @@
 #include "dynobs/pipeline/pipelined_runner.hpp"
 
+#include <memory>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -23,19 +24,45 @@ struct Source {
     }
 };
 
-std::vector<FrameResult> RunSequential(int num_frames) {
+/// A detector whose one box depends on the image it reads (its mean grey level), so that a
+/// detector thread that read the wrong frame or a torn image would change the results.
+class MeanLevelDetector : public PeopleDetector {
+public:
+    std::vector<Box2D> Detect(const cv::Mat& image) override {
+        const double level = cv::mean(image)[0];
+        Box2D box;
+        box.x = static_cast<float>(level);
+        box.y = 10.0f;
+        box.w = 40.0f;
+        box.h = 90.0f;
+        box.score = 0.9f;
+        return {box};
+    }
+};
+
+std::unique_ptr<PeopleDetector> DetectorIf(bool with_detector) {
+    if (!with_detector) return nullptr;
+    return std::make_unique<MeanLevelDetector>();
+}
+
+std::vector<FrameResult> RunSequential(int num_frames, bool with_detector = false) {
     auto* disparity = new test::RenderedDepthDisparity;
-    Pipeline pipeline(PipelineConfig{}, std::unique_ptr<DisparitySource>(disparity));
+    Pipeline pipeline(PipelineConfig{}, std::unique_ptr<DisparitySource>(disparity),
+                      DetectorIf(with_detector));
     Source source{sim::Simulator(sim::EndToEndScene(), 3), disparity, 0, num_frames};
     std::vector<FrameResult> results;
     while (auto frame = source()) results.push_back(pipeline.Process(*frame));
     return results;
 }
 
-TEST(PipelinedRunner, GivesTheSameResultsAsSequentialProcessing) {
-    const std::vector<FrameResult> expected = RunSequential(24);
+/// The pipelined run (stereo of frame t+1 on a worker beside the core of frame t, and the
+/// detector on its own thread when there is one) against the one-thread run; also the test
+/// that ThreadSanitizer runs (docs/RELIABILITY.md).
+void ExpectPipelinedEqualsSequential(bool with_detector) {
+    const std::vector<FrameResult> expected = RunSequential(24, with_detector);
     auto* disparity = new test::RenderedDepthDisparity;
-    Pipeline pipeline(PipelineConfig{}, std::unique_ptr<DisparitySource>(disparity));
+    Pipeline pipeline(PipelineConfig{}, std::unique_ptr<DisparitySource>(disparity),
+                      DetectorIf(with_detector));
     Source source{sim::Simulator(sim::EndToEndScene(), 3), disparity, 0, 24};
     std::vector<FrameResult> got;
     std::vector<double> latencies;
@@ -55,8 +82,19 @@ TEST(PipelinedRunner, GivesTheSameResultsAsSequentialProcessing) {
             EXPECT_EQ(got[i].objects[k].object_class, expected[i].objects[k].object_class);
             EXPECT_EQ(got[i].objects[k].velocity, expected[i].objects[k].velocity);
         }
+        ASSERT_EQ(got[i].people.size(), expected[i].people.size()) << "frame " << i;
+        for (size_t k = 0; k < got[i].people.size(); ++k)
+            EXPECT_EQ(got[i].people[k].x, expected[i].people[k].x) << "frame " << i;
         EXPECT_GT(latencies[i], 0.0);
     }
+}
+
+TEST(PipelinedRunner, GivesTheSameResultsAsSequentialProcessing) {
+    ExpectPipelinedEqualsSequential(false);
+}
+
+TEST(PipelinedRunner, WithADetectorThreadGivesTheSameResultsAsSequentialProcessing) {
+    ExpectPipelinedEqualsSequential(true);
 }
 
 TEST(PipelinedRunner, ErrorOfTheSourceReachesTheCaller) {

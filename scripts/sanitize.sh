@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# The tests under the sanitizers (issue 12, docs/RELIABILITY.md), in a build folder of their own:
+#   scripts/sanitize.sh address [BUILD_DIR]  AddressSanitizer + UndefinedBehaviorSanitizer: every
+#                                            test but the golden suite (build-asan)
+#   scripts/sanitize.sh thread [BUILD_DIR]   ThreadSanitizer: the tests of the threaded parts, the
+#                                            pipelined runner with its stereo worker and detector
+#                                            thread (what `dynobs run` runs) and the renderer's
+#                                            threads (build-tsan; only their libraries are built)
+# A sanitizer report fails the test that caused it (UBSan does not recover; ASan, LeakSanitizer
+# and TSan end the process with an error).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+kind=${1:-}
+jobs=$(nproc)
+case "$kind" in
+  address)
+    build=${2:-build-asan}
+    flags=(-DDYNOBS_USE_ASAN=ON)
+    targets=(all)
+    select=(-E 'SuiteGolden')
+    export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}
+    export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
+    ;;
+  thread)
+    build=${2:-build-tsan}
+    flags=(-DDYNOBS_USE_TSAN=ON)
+    targets=(test_pipelined_runner test_sim)
+    select=(-R '^(PipelinedRunner\.|Sim\.RenderIsDeterministic)')
+    export TSAN_OPTIONS=${TSAN_OPTIONS:-second_deadlock_stack=1}
+    ;;
+  *)
+    echo "usage: scripts/sanitize.sh address|thread [BUILD_DIR]" >&2
+    exit 2
+    ;;
+esac
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${flags[@]}" "${launcher[@]}" >/dev/null
+cmake --build "$build" -j "$jobs" --target "${targets[@]}"
+cd "$build"
+ctest --output-on-failure -j "$jobs" "${select[@]}"

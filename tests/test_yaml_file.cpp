@@ -39,6 +39,24 @@ TEST(YamlFile, SyntaxErrorNamesFileLineAndColumn) {
     EXPECT_NE(ErrorOf("a: [1, 2\n").find(": YAML syntax error: "), std::string::npos);
 }
 
+TEST(YamlFile, AliasBombIsRefusedQuicklyNamingTheFile) {
+    // Nine levels of ten aliases: 10^9 nodes from a few hundred bytes (the hostile-input sweep).
+    std::string text = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+    for (int level = 1; level <= 9; ++level) {
+        const std::string below = "*a" + std::to_string(level - 1);
+        text += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
+        for (int k = 0; k < 10; ++k) text += (k ? ", " : "") + below;
+        text += "]\n";
+    }
+    const std::string error = ErrorOf(text);
+    EXPECT_NE(error.find("f.yaml:"), std::string::npos) << error;
+    EXPECT_NE(error.find("alias"), std::string::npos) << error;
+}
+
+TEST(YamlFile, AnAnchorUsedAFewTimesIsFine) {
+    EXPECT_EQ(ErrorOf("p: &p {a: 1, b: [1, 2]}\nq: *p\nr: *p\n"), "");
+}
+
 TEST(YamlFile, TextOverTheCapIsRefusedBeforeParsing) {
     const std::string list = "[" + std::string(kMaxYamlBytes, '1') + "]";
     EXPECT_EQ(ErrorOf(list).rfind("f.yaml: " + std::to_string(list.size()) + " bytes", 0), 0u)

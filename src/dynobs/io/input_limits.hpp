@@ -13,6 +13,10 @@ namespace dynobs {
 
 /// YAML files: calib.yaml, --config files, scenarios (the largest real one is a few kB).
 inline constexpr std::uintmax_t kMaxYamlBytes = std::uintmax_t{1} << 20;
+/// Nodes of a YAML document counted through its aliases: twice what a kMaxYamlBytes file can
+/// hold without them, so that only an alias "bomb" (nine levels of ten aliases: 10^9 nodes from
+/// 443 bytes) reaches it.
+inline constexpr size_t kMaxYamlNodes = size_t{1} << 21;
 /// Line-based text of a dataset: poses.txt, times.txt, calib.txt (100 MiB: over a million poses).
 inline constexpr std::uintmax_t kMaxTextBytes = std::uintmax_t{100} << 20;
 /// Tables that grow with a run: tracks.csv, ground truth, detections, MOT files, PLY clouds.

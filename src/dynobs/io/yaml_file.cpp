@@ -13,12 +13,17 @@ namespace {
 
 std::string LineOf(const YAML::Node& node) { return std::to_string(node.Mark().line + 1); }
 
-/// Throws for the first key that repeats within a mapping, anywhere below `node`.
-void CheckNoDuplicateKeys(const YAML::Node& node, const std::string& path,
-                          const std::string& name) {
+/// Throws for the first key that repeats within a mapping, anywhere below `node`, and when the
+/// document, its aliases expanded, has more than kMaxYamlNodes nodes (`visited` counts them).
+void CheckNoDuplicateKeys(const YAML::Node& node, const std::string& path, const std::string& name,
+                          size_t& visited) {
+    if (++visited > kMaxYamlNodes)
+        throw InputError(name + ":" + LineOf(node) + ": more than " +
+                         std::to_string(kMaxYamlNodes) + " YAML nodes with its aliases expanded (at '" +
+                         Excerpt(path) + "'): an alias bomb?");
     if (node.IsSequence()) {
         for (size_t i = 0; i < node.size(); ++i)
-            CheckNoDuplicateKeys(node[i], path + "[" + std::to_string(i) + "]", name);
+            CheckNoDuplicateKeys(node[i], path + "[" + std::to_string(i) + "]", name, visited);
         return;
     }
     if (!node.IsMap()) return;
@@ -30,7 +35,7 @@ void CheckNoDuplicateKeys(const YAML::Node& node, const std::string& path,
         if (!added)
             throw InputError(name + ":" + LineOf(entry.first) + ": duplicate key '" +
                              Excerpt(key_path) + "' (first at line " + LineOf(first->second) + ")");
-        CheckNoDuplicateKeys(entry.second, key_path, name);
+        CheckNoDuplicateKeys(entry.second, key_path, name, visited);
     }
 }
 
@@ -47,7 +52,8 @@ YAML::Node ParseYaml(const std::string& text, const std::string& name) {
                 << ": YAML syntax error: " << e.msg;
         throw InputError(message.str());
     }
-    CheckNoDuplicateKeys(root, "", name);
+    size_t visited = 0;
+    CheckNoDuplicateKeys(root, "", name, visited);
     return root;
 }
 

@@ -79,7 +79,7 @@ int PrintTiming(const SuiteTiming& s, const std::vector<TimingJob>& jobs, const 
 
 int BenchCommand(int argc, char** argv) {
     const Args args = Parse(argc, argv, 2, BenchSpec());
-    if (args.positional.size() != 1) throw UsageError("expects one SUITE_DIR folder of scenarios");
+    args.RequirePositional(1, "one SUITE_DIR folder of scenarios");
     if (!args.options.count("out")) throw UsageError("needs --out DIR");
     const fs::path out = args.options.at("out");
     const fs::path data = args.Get("data", (out / "data").string());
@@ -92,7 +92,7 @@ int BenchCommand(int argc, char** argv) {
     o.command = CommandLine(argc, argv);
     UseProcessThreads(o.base);
     const std::vector<std::string> scenarios = ScenarioFiles(args.positional[0]);
-    const OutputFolder out_folder(out.string(), {"dynobs bench", args.Has("force"), false});
+    const OutputFolder out_folder(out.string(), {"dynobs bench", args.Has("force"), {}});
     ReportMovedAside(out_folder, "dynobs bench");
     for (const std::string& file : scenarios) {
         o.datasets.push_back((data / fs::path(file).stem()).string());

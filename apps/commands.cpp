@@ -39,14 +39,11 @@ RecorderOptions RecorderFrom(const Args& args) {
     return o;
 }
 
-/// How an output folder is claimed for `writer`: --force moves a foreign one aside; `clear`
-/// empties an earlier output of dynobs.
-OutputFolderOptions OutFolder(const Args& args, const char* writer, bool clear = false) {
-    OutputFolderOptions o;
-    o.writer = writer;
-    o.force = args.Has("force");
-    o.clear = clear;
-    return o;
+/// How an output folder is claimed for `writer`: --force moves a foreign one aside; the
+/// entries `replaces` of an earlier output are removed.
+OutputFolderOptions OutFolder(const Args& args, const char* writer,
+                              const std::vector<std::string>& replaces = {}) {
+    return {writer, args.Has("force"), replaces};
 }
 
 /// Runs the dataset into `out` within `limits` or until SIGINT/SIGTERM; prints the summary and returns
@@ -68,7 +65,7 @@ int RunAndReport(const std::string& dataset_dir, const PipelineConfig& config,
 
 int RunCommand(int argc, char** argv) {
     const Args args = Parse(argc, argv, 2, RunSpec());
-    if (args.positional.size() != 1) throw UsageError("expects one DATASET folder");
+    args.RequirePositional(1, "one DATASET folder");
     DatasetOptions dataset_options;
     dataset_options.skip_frames_without_pose = args.Has("skip-missing-poses");
     const PipelineConfig config = ConfigFrom(args);
@@ -81,14 +78,14 @@ int RunCommand(int argc, char** argv) {
 
 int DemoCommand(int argc, char** argv) {
     const Args args = Parse(argc, argv, 2, DemoSpec());
-    if (!args.positional.empty()) throw UsageError("takes no positional arguments");
+    args.RequirePositional(0, "no positional arguments");
     const PipelineConfig config = ConfigFrom(args);
     const OutputFolder out(args.Get("out", kDemoDefaultOut), OutFolder(args, "dynobs demo"));
     ReportMovedAside(out, "dynobs demo");
     // An earlier demo's dataset is replaced; anything else there is refused or moved aside.
     const OutputFolder dataset(
         (std::filesystem::path(out.path()) / "dataset").string(),
-        OutFolder(args, "dynobs demo (the rendered dataset)", /*clear=*/true));
+        OutFolder(args, "dynobs demo (the rendered dataset)", SimulationEntries()));
     ReportMovedAside(dataset, "dynobs demo");
     const std::string& dataset_dir = dataset.path();
     Scenario scenario = ParseScenario(kDemoScenarioYaml, kDemoScenarioSource);

@@ -235,5 +235,25 @@ TEST_F(CliOutput, LoopPlaysTheDatasetAgainLaterInTimeAndLogsItsMemory) {
     EXPECT_GT(YAML::LoadFile((out / "summary.json").string())["peak_rss_mb"].as<double>(), 0.0);
 }
 
+TEST_F(CliOutput, SimReplacesOnlyItsOwnEntriesAndKeepsWhatAUserOrARunPutThere) {
+    const fs::path scenario = root_ / "tiny.yaml";
+    std::ofstream(scenario) << "name: tiny\nduration_s: 0.2\nrig: {width: 96, height: 64}\n"
+                               "writer: {write_gt_images: false, static_map_spacing_m: 0}\n";
+    const fs::path data = root_ / "sim_again";
+    ASSERT_EQ(RunCli("sim " + scenario.string() + " --out " + data.string()).exit_code, 0);
+    std::ofstream(data / "notes.txt") << "mine";
+    const test::CliResult again = RunCli("sim " + scenario.string() + " --out " + data.string());
+    ASSERT_EQ(again.exit_code, 0) << again.output;
+    EXPECT_EQ(ReadFile(data / "notes.txt"), "mine");
+    EXPECT_TRUE(fs::is_regular_file(data / "times.txt"));
+    // A run folder that sim writes into keeps the run's files.
+    const fs::path run = root_ / "run_then_sim";
+    ASSERT_EQ(RunCli(Run(run, "--max-frames 2")).exit_code, 0);
+    const test::CliResult sim = RunCli("sim " + scenario.string() + " --out " + run.string());
+    ASSERT_EQ(sim.exit_code, 0) << sim.output;
+    EXPECT_TRUE(fs::is_regular_file(run / "tracks.csv"));
+    EXPECT_TRUE(fs::is_regular_file(run / "summary.json"));
+}
+
 }  // namespace
 }  // namespace dynobs

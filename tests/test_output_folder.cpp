@@ -1,4 +1,4 @@
-/// Output folders (issue 12): dynobs writes into, clears or replaces only what it wrote itself,
+/// Output folders (issue 12): dynobs writes into, and replaces, only what it wrote itself,
 /// moves anything else aside on --force, and one run at a time holds a folder.
 #include <gtest/gtest.h>
 
@@ -27,7 +27,7 @@ std::string ErrorOf(const std::string& dir, const OutputFolderOptions& options) 
 TEST(OutputFolder, NewFolderIsCreatedWithTheMarker) {
     const test::TempDir tmp("output_folder_new");
     const fs::path dir = tmp.path / "a" / "b";
-    const OutputFolder folder(dir.string(), {"dynobs test", false, false});
+    const OutputFolder folder(dir.string(), {"dynobs test", false, {}});
     EXPECT_TRUE(fs::is_directory(dir));
     EXPECT_TRUE(IsDynobsOutput(dir.string()));
     EXPECT_TRUE(folder.moved_aside_to().empty());
@@ -40,7 +40,7 @@ TEST(OutputFolder, NewFolderIsCreatedWithTheMarker) {
 TEST(OutputFolder, ForeignNonEmptyFolderIsRefusedAndLeftAlone) {
     const test::TempDir tmp("output_folder_foreign");
     tmp.Write("mine.txt", "precious");
-    const std::string error = ErrorOf(tmp.dir(), {"dynobs test", false, true});
+    const std::string error = ErrorOf(tmp.dir(), {"dynobs test", false, {"old.csv"}});
     EXPECT_NE(error.find(tmp.dir()), std::string::npos) << error;
     EXPECT_NE(error.find("--force"), std::string::npos) << error;
     std::string kept;
@@ -57,7 +57,7 @@ TEST(OutputFolder, ForceMovesAForeignFolderAsideAndDeletesNothing) {
     std::ofstream(dir / "sub" / "mine.txt") << "precious";
     std::string aside;
     {
-        const OutputFolder folder(dir.string(), {"dynobs test", true, true});
+        const OutputFolder folder(dir.string(), {"dynobs test", true, {"old.csv"}});
         aside = folder.moved_aside_to();
         EXPECT_TRUE(IsDynobsOutput(dir.string()));
         EXPECT_FALSE(fs::exists(dir / "sub"));
@@ -67,15 +67,20 @@ TEST(OutputFolder, ForceMovesAForeignFolderAsideAndDeletesNothing) {
     EXPECT_TRUE(fs::is_regular_file(fs::path(aside) / "sub" / "mine.txt"));
 }
 
-TEST(OutputFolder, OwnFolderIsReusedAndClearedOnlyWhenAsked) {
+TEST(OutputFolder, OwnFolderIsReusedAndOnlyTheWritersOwnEntriesAreRemoved) {
     const test::TempDir tmp("output_folder_own");
     const fs::path dir = tmp.path / "out";
-    { const OutputFolder first(dir.string(), {"dynobs test", false, false}); }
+    { const OutputFolder first(dir.string(), {"dynobs test", false, {}}); }
     std::ofstream(dir / "old.csv") << "1\n";
-    { const OutputFolder kept(dir.string(), {"dynobs test", false, false}); }
+    fs::create_directories(dir / "left");
+    std::ofstream(dir / "left" / "000000.png") << "png";
+    std::ofstream(dir / "notes.txt") << "the user's, put in later";
+    { const OutputFolder kept(dir.string(), {"dynobs test", false, {}}); }
     EXPECT_TRUE(fs::exists(dir / "old.csv"));
-    { const OutputFolder cleared(dir.string(), {"dynobs test", false, true}); }
+    { const OutputFolder replaced(dir.string(), {"dynobs test", false, {"old.csv", "left", "gt"}}); }
     EXPECT_FALSE(fs::exists(dir / "old.csv"));
+    EXPECT_FALSE(fs::exists(dir / "left"));
+    EXPECT_TRUE(fs::exists(dir / "notes.txt"));
     EXPECT_TRUE(IsDynobsOutput(dir.string()));
 }
 
@@ -83,18 +88,18 @@ TEST(OutputFolder, SecondHolderIsRefusedUntilTheFirstLetsGo) {
     const test::TempDir tmp("output_folder_lock");
     const fs::path dir = tmp.path / "out";
     {
-        const OutputFolder first(dir.string(), {"dynobs test", false, false});
-        const std::string error = ErrorOf(dir.string(), {"dynobs test", true, true});
+        const OutputFolder first(dir.string(), {"dynobs test", false, {}});
+        const std::string error = ErrorOf(dir.string(), {"dynobs test", true, {"old.csv"}});
         EXPECT_NE(error.find(dir.string()), std::string::npos) << error;
         EXPECT_NE(error.find("another dynobs run holds"), std::string::npos) << error;
     }
-    EXPECT_EQ(ErrorOf(dir.string(), {"dynobs test", false, false}), "");
+    EXPECT_EQ(ErrorOf(dir.string(), {"dynobs test", false, {}}), "");
 }
 
 TEST(OutputFolder, AFileInPlaceOfTheFolderIsNamed) {
     const test::TempDir tmp("output_folder_file");
     const std::string file = tmp.Write("out", "a file");
-    const std::string error = ErrorOf(file, {"dynobs test", true, false});
+    const std::string error = ErrorOf(file, {"dynobs test", true, {}});
     EXPECT_NE(error.find(file), std::string::npos) << error;
     EXPECT_NE(error.find("not a folder"), std::string::npos) << error;
 }

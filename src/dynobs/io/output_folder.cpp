@@ -107,7 +107,7 @@ OutputFolder::OutputFolder(const std::string& dir, const OutputFolderOptions& op
     if (ec) throw InputError(dir + ": cannot create the output folder: " + ec.message());
     lock_fd_ = LockFolder(dir);
     try {
-        if (options.clear) Clear();  // under the lock, and only a folder of ours
+        Remove(options.replaces);  // under the lock, and only in a folder of ours
         WriteFile((fs::path(dir) / kMarker).string(),
                   "written by " + options.writer +
                       "; dynobs may overwrite or remove what is in this folder\n");
@@ -127,15 +127,12 @@ OutputFolder::~OutputFolder() {
     if (lock_fd_ >= 0) ::close(lock_fd_);  // releases the flock
 }
 
-void OutputFolder::Clear() const {
-    for (const fs::directory_entry& e : fs::directory_iterator(path_)) {
-        const fs::path name = e.path().filename();
-        if (name == kMarker || name == kLock) continue;
+void OutputFolder::Remove(const std::vector<std::string>& names) const {
+    for (const std::string& name : names) {
+        const fs::path entry = fs::path(path_) / name;
         std::error_code ec;
-        fs::remove_all(e.path(), ec);  // ours: the folder carries the marker and we hold its lock
-        if (ec)
-            throw InputError(e.path().string() +
-                             ": cannot remove the earlier output: " + ec.message());
+        fs::remove_all(entry, ec);  // a missing entry is no error
+        if (ec) throw InputError(entry.string() + ": cannot remove the earlier output: " + ec.message());
     }
 }
 

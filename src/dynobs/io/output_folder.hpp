@@ -1,18 +1,22 @@
 #pragma once
 /// The folders dynobs writes its outputs into (issue 12: a program never deletes what it did not
 /// create). Every output folder holds the marker file `.dynobs`, naming what wrote it; only an
-/// empty folder or one with the marker is written into or cleared. A non-empty folder without the
+/// empty folder or one with the marker is written into, and only the writer's own entries are
+/// removed from it. A non-empty folder without the
 /// marker is refused, or, with `force`, moved aside to NAME.old-<timestamp>: never deleted.
 /// While held, the folder is locked (flock on NAME/.dynobs.lock), so that a second run into it
 /// stops with an error instead of both writing the same files.
 #include <string>
+#include <vector>
 
 namespace dynobs {
 
 struct OutputFolderOptions {
     std::string writer{"dynobs"};  ///< what writes the folder, kept in the marker ("dynobs run")
     bool force{false};  ///< move a non-empty folder without the marker aside instead of refusing
-    bool clear{false};  ///< remove what an earlier dynobs output left in the folder
+    /// The entries (files or folders) of an earlier output of this writer, removed when the
+    /// folder is claimed: only these, whatever else a user put into the folder stays.
+    std::vector<std::string> replaces{};
 };
 
 /// An output folder this process holds, created when missing, marked and locked until the
@@ -32,8 +36,8 @@ public:
     const std::string& path() const { return path_; }
     /// Where `force` moved a foreign folder to; empty when nothing was moved.
     const std::string& moved_aside_to() const { return moved_aside_to_; }
-    /// Removes everything in the folder but the marker and the lock (it is ours: we hold it).
-    void Clear() const;
+    /// Removes the entries `names` of the folder where they exist (it is ours: we hold it).
+    void Remove(const std::vector<std::string>& names) const;
 
 private:
     std::string path_;

@@ -53,13 +53,13 @@ void EvaluateClouds(const fs::path& dataset, const fs::path& run, RunEvaluation&
     config.inlier_distance_m = e.inlier_distance_m;
     e.static_precision = StaticPrecision(clouds.static_points, map, config);
     e.camera_vs_map = CompareClouds(clouds.all, map, config);
-    // Cleared and rewritten by every evaluation; refused when the user put a folder of theirs there.
-    const OutputFolder folder((run / "eval").string(), {"dynobs eval", false, /*clear=*/true});
-    const fs::path out = folder.path();
     const std::pair<const char*, const DistanceSummary*> plots[] = {
         {"static_precision", &*e.static_precision},
         {"accuracy", &e.camera_vs_map->accuracy},
         {"completeness", &e.camera_vs_map->completeness}};
+    // Refused when a folder of the user's is there; each evaluation rewrites its files.
+    const OutputFolder folder((run / "eval").string(), {"dynobs eval", false, {}});
+    const fs::path out = folder.path();
     for (const auto& [name, summary] : plots) {
         WriteHistogramCsv((out / (std::string(name) + "_histogram.csv")).string(),
                           summary->histogram);

@@ -61,7 +61,7 @@ ScenarioResult RunScenario(const fs::path& dataset, const BenchVariant& variant,
                                     : *variant.detector ? "run_detector_on"
                                                         : "run_detector_off");
     // Inside the dataset's own (marked) folder: an earlier bench's run folder or a new one.
-    const OutputFolder out(run.string(), {"dynobs bench", false, false});
+    const OutputFolder out(run.string(), {"dynobs bench", false, {}});
     RecorderOptions recorder;
     recorder.grid_every = 0;
     recorder.pictures_every = 0;

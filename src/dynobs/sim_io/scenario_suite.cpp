@@ -29,13 +29,13 @@ void EnsureRendered(const std::string& scenario_file, const std::string& dataset
                     bool force) {
     const fs::path dataset = dataset_dir;
     const std::string yaml = ReadFile(scenario_file);
-    const OutputFolder folder(dataset_dir, {"dynobs bench (a rendered scenario)", force, false});
+    const OutputFolder folder(dataset_dir, {"dynobs bench (a rendered scenario)", force, {}});
     ReportMovedAside(folder, "bench");
     const fs::path stamp = dataset / "scenario.yaml";
     if (fs::is_regular_file(stamp) && fs::is_regular_file(dataset / "gt" / "objects.csv") &&
         ReadFile(stamp.string()) == yaml)
         return;
-    folder.Clear();  // a stale rendering of ours (the folder has the marker, or was empty)
+    folder.Remove(SimulationEntries());  // a stale rendering of ours
     const Scenario s = ParseScenario(yaml, scenario_file);
     const sim::Simulator sim(s.scene, s.seed, s.render);
     const double hz = WriteSimulation(sim, dataset.string(), s.writer, [](int, int) {});

@@ -157,6 +157,13 @@ void WritePointsPly(const std::string& path, const std::vector<Eigen::Vector3f>&
     if (!out) throw InputError(path + ": cannot write the point cloud");
 }
 
+const std::vector<std::string>& SimulationEntries() {
+    static const std::vector<std::string> entries{"left",       "right",     "times.txt",
+                                                  "poses.txt",  "calib.yaml", "gt",
+                                                  "detections.csv"};
+    return entries;
+}
+
 double WriteSimulation(const sim::Simulator& sim, const std::string& dir,
                        const ProgressCallback& progress) {
     return WriteSimulation(sim, dir, SimWriterOptions{}, progress);

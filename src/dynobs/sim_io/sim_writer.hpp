@@ -33,6 +33,10 @@ struct SimWriterOptions {
 /// Empty string if valid, else a message naming the bad field (detector fields as "detector.x").
 std::string Validate(const SimWriterOptions& options);
 
+/// The entries WriteSimulation writes into its folder (docs/dataset-format.md and gt/): an
+/// earlier simulation's are replaced, and nothing else there is touched.
+const std::vector<std::string>& SimulationEntries();
+
 /// Writes every frame of `sim` to `dir`; returns the rendering rate [stereo frames / s].
 double WriteSimulation(const sim::Simulator& sim, const std::string& dir,
                        const SimWriterOptions& options, const ProgressCallback& progress = {});

@@ -89,6 +89,7 @@ dynobs_target_options(dynobs_sim)
 # yaml-cpp here for calib.yaml and the one YAML loader of every reader (io/yaml_file.*).
 add_library(dynobs_io STATIC
   src/dynobs/io/dataset.cpp
+  src/dynobs/io/image_file.cpp
   src/dynobs/io/calibration.cpp
   src/dynobs/io/poses.cpp
   src/dynobs/io/writers.cpp

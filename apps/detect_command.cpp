@@ -14,6 +14,7 @@
 #include "dynobs/io/detections_csv.hpp"
 #include "dynobs/io/detector_factory.hpp"
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/image_file.hpp"
 #include "dynobs/io/output_folder.hpp"
 #include "dynobs/io/writers.hpp"
 
@@ -57,7 +58,7 @@ DetectorConfig ConfigFrom(const Args& args) {
 
 int DetectCommand(int argc, char** argv) {
     const Args args = Parse(argc, argv, 2, DetectSpec());
-    if (args.positional.size() != 1) throw UsageError("expects one IMAGE_DIR folder");
+    args.RequirePositional(1, "one IMAGE_DIR folder");
     if (!args.options.count("out")) throw UsageError("needs --out DETS.csv");
     const std::string out_path = args.options.at("out");
     const std::vector<std::filesystem::path> images = ImagesIn(args.positional[0]);
@@ -68,8 +69,7 @@ int DetectCommand(int argc, char** argv) {
     std::vector<ImageBox> rows;
     double detect_s = 0.0;
     for (const std::filesystem::path& path : images) {
-        const cv::Mat image = cv::imread(path.string(), cv::IMREAD_COLOR);
-        if (image.empty()) throw InputError(path.string() + ": cannot be read as an image");
+        const cv::Mat image = ReadImageFile(path.string(), cv::IMREAD_COLOR);
         const std::string name = path.filename().string();
         const auto start = std::chrono::steady_clock::now();
         const std::vector<Box2D> boxes = detector->DetectNamed(image, name);

@@ -9,6 +9,7 @@
 #include "dynobs/config/config_yaml.hpp"
 #include "dynobs/io/dataset.hpp"
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/image_file.hpp"
 #include "dynobs/report/eval_io.hpp"
 #include "dynobs/report/eval_report.hpp"
 #include "dynobs/report/run_evaluator.hpp"
@@ -19,12 +20,13 @@ namespace fs = std::filesystem;
 
 int EvalRunCommand(int argc, char** argv) {
     const Args args = Parse(argc, argv, 2, EvalRunSpec());
-    if (args.positional.size() != 2) throw UsageError("expects DATASET RUN_DIR");
+    args.RequirePositional(2, "DATASET RUN_DIR");
     GtSelectionConfig selection;
     selection.max_depth_m = args.GetDouble("max-depth", selection.max_depth_m);
+    RequireValidFlag("max-depth", Validate(selection));
     selection.min_visible_fraction =
         args.GetDouble("min-visible", selection.min_visible_fraction);
-    if (const std::string error = Validate(selection); !error.empty()) throw UsageError(error);
+    RequireValidFlag("min-visible", Validate(selection));
     const RunEvaluation e = EvaluateRunFolder(args.positional[0], args.positional[1], selection);
     std::fputs((args.Has("json") ? RunEvaluationJson(e) : RunEvaluationTable(e)).c_str(), stdout);
     return 0;
@@ -45,10 +47,8 @@ int EvalDisparityCommand(int argc, char** argv) {
                                     ? LoadConfig(args.options.at("config")).stereo
                                     : StereoConfig{};
     if (const std::string error = Validate(config); !error.empty()) throw UsageError(error);
-    const cv::Mat left = cv::imread(left_path, cv::IMREAD_COLOR);
-    const cv::Mat right = cv::imread(right_path, cv::IMREAD_COLOR);
-    for (const auto& [image, path] : {std::pair{&left, left_path}, {&right, right_path}})
-        if (image->empty()) throw InputError(path + ": cannot read the image");
+    const cv::Mat left = ReadImageFile(left_path, cv::IMREAD_COLOR);
+    const cv::Mat right = ReadImageFile(right_path, cv::IMREAD_COLOR);
     if (left.size() != right.size())
         throw InputError(right_path + ": not the size of " + left_path);
     RequireStereoFitsImages(config, left.cols, left.rows, left_path);

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -251,6 +252,30 @@ TEST(Dataset, FramesWithoutPoseCanBeSkipped) {
     ExpectOpenError(dir, {"poses.txt: no frame has a pose"}, options);
 }
 
+/// The first bytes of a PNG that declares width x height 8-bit grey pixels: the signature and
+/// an IHDR chunk with its CRC, enough for a decoder to read the size (and no pixel data).
+std::string PngHeader(std::uint32_t width, std::uint32_t height) {
+    const auto be32 = [](std::uint32_t v) {
+        return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16),
+                           static_cast<char>(v >> 8), static_cast<char>(v)};
+    };
+    const std::string ihdr = "IHDR" + be32(width) + be32(height) + std::string("\x08\x00\x00\x00\x00", 5);
+    std::uint32_t crc = 0xFFFFFFFFu;  // CRC-32 of the PNG specification, bit by bit
+    for (const char c : ihdr) {
+        crc ^= static_cast<unsigned char>(c);
+        for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    }
+    return std::string("\x89PNG\r\n\x1a\n", 8) + be32(13) + ihdr + be32(~crc);
+}
+
+TEST(Dataset, AnImageDeclaringMorePixelsThanOpenCvDecodesIsNamed) {
+    const TempDir dir("dataset");
+    WriteSmallDataset(dir, 2);
+    const StereoDataset data = StereoDataset::Open(dir.dir());
+    dir.Write("right/" + Frame(1), PngHeader(100000, 100000));
+    ExpectInputError([&] { data.Frame(1); }, {"right/" + Frame(1), "cannot read the image"});
+}
+
 TEST(Dataset, BadImagesAreNamedWhenTheFrameIsRead) {
     const TempDir dir("dataset");
     WriteSmallDataset(dir, 5);
@@ -264,8 +289,8 @@ TEST(Dataset, BadImagesAreNamedWhenTheFrameIsRead) {
     cv::imwrite((dir.path / "left" / Frame(4)).string(), RandomImage({32, 24}, CV_8UC1, 9));
     cv::imwrite((dir.path / "right" / Frame(4)).string(), RandomImage({32, 24}, CV_8UC1, 9));
     EXPECT_NO_THROW(data.Frame(0));
-    ExpectInputError([&] { data.Frame(1); }, {"left/" + Frame(1), "cannot read image"});
-    ExpectInputError([&] { data.Frame(2); }, {"right/" + Frame(2), "cannot read image"});
+    ExpectInputError([&] { data.Frame(1); }, {"left/" + Frame(1), "cannot read the image"});
+    ExpectInputError([&] { data.Frame(2); }, {"right/" + Frame(2), "cannot read the image"});
     ExpectInputError([&] { data.Frame(3); }, {"right/" + Frame(3), "32x48 differs", "64x48"});
     ExpectInputError([&] { data.Frame(4); },
                      {"left/" + Frame(4), "does not match the camera size"});

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/image_file.hpp"
 #include "dynobs/io/number_text.hpp"
 
 namespace dynobs {
@@ -45,12 +46,7 @@ std::string SizeText(const cv::Size& s) {
 std::string Seconds(double t) { return ShortestText(t) + " s"; }
 
 /// 8-bit grey or BGR; InputError when missing, unreadable or truncated.
-cv::Mat ReadImage(const std::string& path) {
-    cv::Mat image = cv::imread(path, cv::IMREAD_ANYCOLOR);
-    if (image.empty())
-        throw InputError(path + ": cannot read image (missing, not a PNG or truncated)");
-    return image;
-}
+cv::Mat ReadImage(const std::string& path) { return ReadImageFile(path, cv::IMREAD_ANYCOLOR); }
 
 struct ImagePairs {
     std::vector<std::string> left, right;

@@ -13,6 +13,7 @@
 
 #include "dynobs/io/csv.hpp"
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/image_file.hpp"
 #include "dynobs/io/ground_truth.hpp"
 #include "dynobs/io/input_limits.hpp"
 #include "dynobs/io/writers.hpp"
@@ -60,8 +61,8 @@ void ForEachCsvRow(const std::string& path, const std::string& header, Row row) 
 
 DisparityImage LoadPfmDisparity(const std::string& path) {
     if (!fs::is_regular_file(path)) throw InputError(path + ": cannot open file (missing)");
-    const cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
-    if (image.empty() || image.type() != CV_32FC1)
+    const cv::Mat image = ReadImageFile(path, cv::IMREAD_UNCHANGED);
+    if (image.type() != CV_32FC1)
         throw InputError(path + ": not a one-channel float PFM image");
     DisparityImage d;
     d.width = image.cols;

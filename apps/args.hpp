@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "dynobs/io/input_limits.hpp"
+
 namespace dynobs::cli {
 
 struct UsageError : std::runtime_error {
@@ -24,6 +26,16 @@ struct Args {
     std::set<std::string> switches;
 
     bool Has(const std::string& name) const { return switches.count(name) > 0; }
+    /// UsageError "expects WHAT; got 2 arguments: 'a' 'b'" unless there are `count` positional
+    /// arguments (each quoted, cut to kMaxQuotedChars).
+    void RequirePositional(size_t count, const std::string& what) const {
+        if (positional.size() == count) return;
+        std::string got = "; got " + std::to_string(positional.size()) +
+                          (positional.size() == 1 ? " argument" : " arguments");
+        for (size_t i = 0; i < positional.size(); ++i)
+            got += (i ? " '" : ": '") + Excerpt(positional[i]) + "'";
+        throw UsageError("expects " + what + got);
+    }
     std::string Get(const std::string& name, const std::string& fallback) const {
         const auto it = options.find(name);
         return it == options.end() ? fallback : it->second;
@@ -56,6 +68,12 @@ struct Args {
         return value;
     }
 };
+
+/// UsageError "--FLAG: ERROR" unless `error` is empty: `error` is the Validate() message of the
+/// config the flag `flag` just changed, told as the flag the user typed.
+inline void RequireValidFlag(const std::string& flag, const std::string& error) {
+    if (!error.empty()) throw UsageError("--" + flag + ": " + error);
+}
 
 /// One option of a command: `--name VALUE` (value_name set) or a `--switch` (value_name empty).
 struct OptionSpec {

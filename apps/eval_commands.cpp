@@ -16,7 +16,7 @@ namespace dynobs::cli {
 
 int EvalMotCommand(int argc, char** argv) {
     const Args args = Parse(argc, argv, 2, EvalMotSpec());
-    if (!args.positional.empty()) throw UsageError("takes no positional arguments");
+    args.RequirePositional(0, "no positional arguments");
     if (!args.options.count("gt") || !args.options.count("hyp"))
         throw UsageError("expects --gt GT.csv and --hyp HYP.csv");
     const bool boxes = args.Has("boxes");

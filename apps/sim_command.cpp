@@ -9,6 +9,7 @@
 #include "command_specs.hpp"
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/output_folder.hpp"
+#include "dynobs/io/writers.hpp"
 #include "dynobs/sim_io/scenario_yaml.hpp"
 #include "dynobs/sim_io/sim_writer.hpp"
 
@@ -16,26 +17,33 @@ namespace dynobs::cli {
 
 int SimCommand(int argc, char** argv) {
     const Args args = Parse(argc, argv, 2, SimSpec());
-    if (args.positional.size() != 1) throw UsageError("expects one SCENARIO.yaml file");
+    args.RequirePositional(1, "one SCENARIO.yaml file");
     if (!args.options.count("out") && !args.options.count("preview"))
         throw UsageError("needs --out DIR (or --preview PNG)");
     Scenario scenario = LoadScenario(args.positional[0]);
     if (args.options.count("seed"))
         scenario.seed = static_cast<std::uint64_t>(args.GetInt("seed", 1, 0));
     scenario.render.num_threads = args.GetInt("threads", scenario.render.num_threads, 1);
+    RequireValidFlag("threads", sim::Validate(scenario.render));
     if (args.Has("no-gt-images")) scenario.writer.write_gt_images = false;
     const sim::Simulator sim(scenario.scene, scenario.seed, scenario.render);
     if (args.options.count("preview")) {
         const int frame = args.GetInt("preview-frame", sim.num_frames() / 2, 0);
+        if (frame >= sim.num_frames())
+            throw UsageError("--preview-frame: " + std::to_string(frame) + " is past the last frame " +
+                             std::to_string(sim.num_frames() - 1) + " of " + scenario.name);
         const std::string png = args.options.at("preview");
-        if (!cv::imwrite(png, ScenarioPreview(sim, frame), {cv::IMWRITE_PNG_COMPRESSION, 9}))
-            throw InputError(png + ": cannot write the preview picture");
+        if (const std::string moved = ClaimOutputFile(png, args.Has("force")); !moved.empty())
+            std::fprintf(stderr, "dynobs sim: %s existed: moved aside to %s\n", png.c_str(),
+                         moved.c_str());
+        WritePng(png, ScenarioPreview(sim, frame), {cv::IMWRITE_PNG_COMPRESSION, 9});
         std::printf("%s: frame %d previewed in %s\n", scenario.name.c_str(), frame, png.c_str());
         if (!args.options.count("out")) return 0;
     }
-    // An earlier dynobs dataset there is replaced; anything else is refused or moved aside.
+    // An earlier dynobs dataset there is replaced (only its own entries); a folder that dynobs
+    // did not write is refused or moved aside.
     const OutputFolder folder(args.options.at("out"),
-                              {"dynobs sim", args.Has("force"), /*clear=*/true});
+                              {"dynobs sim", args.Has("force"), SimulationEntries()});
     ReportMovedAside(folder, "dynobs sim");
     const std::string& out = folder.path();
     const auto start = std::chrono::steady_clock::now();

@@ -180,6 +180,32 @@ TEST_F(Cli, BadUsageExitsWithTwo) {
     EXPECT_EQ(RunCli("--help").exit_code, 0);
 }
 
+/// Exit code 2 and each of `expected` in the message of `dynobs ARGUMENTS`.
+void ExpectUsageError(const std::string& arguments, const std::vector<std::string>& expected) {
+    const CliResult r = RunCli(arguments);
+    EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.output;
+    for (const std::string& e : expected)
+        EXPECT_NE(r.output.find(e), std::string::npos) << arguments << ": no '" << e << "' in\n"
+                                                       << r.output;
+}
+
+TEST_F(Cli, UsageErrorsNameTheFlagOrArgumentTheUserTyped) {
+    const std::string data = (root_ / "data").string();
+    ExpectUsageError("run " + data + " --out " + (root_ / "o3").string() + " extra_arg",
+                     {"expects one DATASET folder", "got 2 arguments", "'extra_arg'"});
+    ExpectUsageError("eval " + data + " " + (root_ / "out").string() + " --min-visible 2",
+                     {"--min-visible: ", "[0, 1]"});
+    const fs::path scenario = root_ / "usage.yaml";
+    std::ofstream(scenario) << "name: usage\nduration_s: 0.5\nrig: {width: 96, height: 64}\n";
+    ExpectUsageError("sim " + scenario.string() + " --out " + (root_ / "s").string() +
+                         " --threads 1000000",
+                     {"--threads: ", "[1, 256]"});
+    ExpectUsageError("sim " + scenario.string() + " --preview " + (root_ / "p.png").string() +
+                         " --preview-frame 1000",
+                     {"--preview-frame: ", "past the last frame 9"});
+    EXPECT_FALSE(fs::exists(root_ / "p.png"));
+}
+
 TEST_F(Cli, SearchRangeBeyondTheImagesIsAnErrorNamingTheKeyAndRange) {
     const fs::path config = root_ / "wide.yaml";
     std::ofstream(config) << "stereo:\n  num_disparities: 1600000\n";

@@ -129,9 +129,9 @@ void WriteFile(const std::string& path, const std::string& bytes) {
     }
 }
 
-void WritePng(const std::string& path, const cv::Mat& image) {
+void WritePng(const std::string& path, const cv::Mat& image, const std::vector<int>& params) {
     std::vector<unsigned char> png;
-    if (!cv::imencode(".png", image, png)) throw InputError(path + ": cannot encode the picture");
+    if (!cv::imencode(".png", image, png, params)) throw InputError(path + ": cannot encode the picture");
     WriteFile(path, std::string(png.begin(), png.end()));
 }
 

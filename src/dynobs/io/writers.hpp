@@ -23,8 +23,8 @@ std::string PartialPath(const std::string& path);
 /// Writes all of `bytes` to the open file `fd` in as few write(2) calls as the kernel allows (one
 /// for a regular file); InputError naming `path` when it cannot.
 void WriteAll(int fd, const std::string& path, const std::string& bytes);
-/// Writes `image` as the PNG `path`, whole or not at all (WriteFile).
-void WritePng(const std::string& path, const cv::Mat& image);
+/// Writes `image` as the PNG `path` (cv::imencode `params`), whole or not at all (WriteFile).
+void WritePng(const std::string& path, const cv::Mat& image, const std::vector<int>& params = {});
 /// The whole content of `path`; InputError naming the file when it cannot be read.
 std::string ReadFile(const std::string& path);
 

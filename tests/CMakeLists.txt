@@ -17,7 +17,7 @@ endfunction()
 foreach(name test_types test_point_grid test_stereo test_point_cloud test_filters test_dbscan
              test_box_association test_tracker test_kalman test_motion test_motion_classifier
              test_class_history test_voting_history test_cost_grid test_box_tracker
-             test_people_fusion)
+             test_people_fusion test_input_health)
   dynobs_test(${name} dynobs_core)
 endforeach()
 dynobs_test(test_wls_filter dynobs_core dynobs_sim)

@@ -92,7 +92,8 @@ TEST(ConfigYaml, TableMapsEachFieldOfEachSectionExactlyOnce) {
         {"tracking", Span(c, c.tracking)},     {"classification", Span(c, c.classification)},
         {"motion", Span(c, c.motion)},         {"motion.kalman", Span(c, c.motion.kalman)},
         {"cost_grid", Span(c, c.cost_grid)},   {"people_detector", Span(c, c.people_detector)},
-        {"box_tracking", Span(c, c.box_tracking)}, {"fusion", Span(c, c.fusion)}};
+        {"box_tracking", Span(c, c.box_tracking)}, {"fusion", Span(c, c.fusion)},
+        {"input_health", Span(c, c.input_health)}};
     std::set<std::string> paths;
     std::set<size_t> offsets;
     std::map<std::string, size_t> keys_per_section;
@@ -120,7 +121,8 @@ TEST(ConfigYaml, TableMapsEachFieldOfEachSectionExactlyOnce) {
     EXPECT_EQ(keys_per_section["people_detector"], CountFields<DetectorConfig>());
     EXPECT_EQ(keys_per_section["box_tracking"], CountFields<BoxTrackerConfig>());
     EXPECT_EQ(keys_per_section["fusion"], CountFields<FusionConfig>());
-    EXPECT_EQ(keys_per_section[""] + 11, CountFields<PipelineConfig>());
+    EXPECT_EQ(keys_per_section["input_health"], CountFields<InputHealthConfig>());
+    EXPECT_EQ(keys_per_section[""] + 12, CountFields<PipelineConfig>());
 }
 
 TEST(ConfigYaml, KeysHaveTypeUnitAndDescription) {

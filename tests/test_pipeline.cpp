@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
 #include <opencv2/core/utility.hpp>
 
 #include "dynobs/core/config_error.hpp"
@@ -86,6 +90,99 @@ TEST(Pipeline, MovingObjectIsOneDynamicTrackOnPerfectDepth) {
     EXPECT_TRUE(score.stray_dynamic_tracks.empty()) << score.stray_dynamic_tracks.size();
     ASSERT_GT(score.static_box_frames, 20);
     EXPECT_GE(score.static_box_static, 0.9 * score.static_box_frames);
+}
+
+/// Issue 12's reactions to faulty input, on perfect depth: frames 0..end-1 of the end-to-end
+/// scene, frame i replaced by edit(i, frame) (nullopt: the frame is lost).
+class FaultyInput : public ::testing::Test {
+protected:
+    using Edit = std::function<std::optional<StereoFrame>(int, StereoFrame)>;
+    FaultyInput() : sim_(sim::EndToEndScene(), 3) {}
+    std::vector<FrameResult> Run(int end, const Edit& edit) {
+        auto* depth = new test::RenderedDepthDisparity;
+        Pipeline pipeline(PipelineConfig{}, std::unique_ptr<DisparitySource>(depth));
+        std::vector<FrameResult> results;
+        for (int i = 0; i < end; ++i) {
+            const sim::RenderedFrame f = sim_.Render(i);
+            const std::optional<StereoFrame> frame =
+                edit(i, StereoFrame{f.time_s, f.left, f.right, sim_.camera(), f.T_world_camera,
+                                    {}, ""});
+            if (!frame) continue;
+            // The depth of the frame whose images are shown.
+            const auto repeat = shown_.find(i);
+            depth->SetDepth(repeat == shown_.end() ? f.depth : sim_.Render(repeat->second).depth,
+                            sim_.camera());
+            results.push_back(pipeline.Process(*frame));
+        }
+        return results;
+    }
+    /// Votes cast by the objects of a result.
+    static int Votes(const FrameResult& r) {
+        int n = 0;
+        for (const TrackedObject& o : r.objects) n += o.votes.num_static + o.votes.num_dynamic;
+        return n;
+    }
+    sim::Simulator sim_;
+    std::map<int, int> shown_;  ///< frame -> the earlier frame whose images it repeats
+};
+
+TEST_F(FaultyInput, ARepeatedFrameIsSkippedAndTheTracksGoOn) {
+    shown_[25] = 24;
+    const std::vector<FrameResult> r = Run(27, [&](int i, StereoFrame f) -> std::optional<StereoFrame> {
+        if (i == 25) {
+            const sim::RenderedFrame repeat = sim_.Render(24);
+            f.left = repeat.left;
+            f.right = repeat.right;
+        }
+        return f;
+    });
+    ASSERT_EQ(r.size(), 27u);
+    EXPECT_TRUE(r[25].input.frozen);
+    EXPECT_TRUE(r[25].objects.empty());
+    EXPECT_TRUE(r[25].filtered.empty());
+    ASSERT_FALSE(r[26].input.skip());
+    ASSERT_FALSE(r[26].objects.empty());
+    EXPECT_GT(Votes(r[26]), 0);
+    // The frame after the repeat continues the tracks of the frame before it.
+    std::set<int> before, after;
+    for (const TrackedObject& o : r[24].objects) before.insert(o.track_id);
+    for (const TrackedObject& o : r[26].objects) after.insert(o.track_id);
+    EXPECT_EQ(before, after);
+}
+
+TEST_F(FaultyInput, APoseJumpClearsTheVotingHistory) {
+    const std::vector<FrameResult> r = Run(30, [](int i, StereoFrame f) -> std::optional<StereoFrame> {
+        if (i >= 28) f.T_world_camera.pretranslate(Eigen::Vector3d(0.0, 0.5, 0.0));
+        return f;
+    });
+    EXPECT_GT(Votes(r[27]), 0);
+    EXPECT_TRUE(r[28].input.pose_jump);
+    EXPECT_FALSE(r[28].objects.empty());  // the frame itself is used, as the new reference
+    EXPECT_EQ(Votes(r[28]), 0);
+    EXPECT_EQ(Votes(r[29]), 0);  // nothing of before the jump is within delta
+}
+
+TEST_F(FaultyInput, NoVotesAcrossATimeGap) {
+    const std::vector<FrameResult> r = Run(30, [](int i, StereoFrame f) -> std::optional<StereoFrame> {
+        if (i >= 24 && i < 28) return std::nullopt;  // 0.25 s lost
+        return f;
+    });
+    ASSERT_EQ(r.size(), 26u);
+    EXPECT_GT(Votes(r[23]), 0);
+    EXPECT_TRUE(r[24].input.time_gap);
+    EXPECT_FALSE(r[24].objects.empty());
+    EXPECT_EQ(Votes(r[24]), 0);
+}
+
+TEST_F(FaultyInput, ABlackRightImageIsSkipped) {
+    const std::vector<FrameResult> r = Run(26, [](int i, StereoFrame f) -> std::optional<StereoFrame> {
+        if (i == 24) f.right = cv::Mat::zeros(f.right.size(), f.right.type());
+        return f;
+    });
+    EXPECT_TRUE(r[24].input.blank);
+    EXPECT_TRUE(r[24].objects.empty());
+    EXPECT_FALSE(r[25].input.skip());
+    EXPECT_GT(Votes(r[25]), 0);
 }
 
 }  // namespace

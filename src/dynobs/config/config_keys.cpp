@@ -131,6 +131,13 @@ std::vector<ConfigKey> BuildKeys() {
         DYNOBS_KEY(box_tracking, max_age_s),
         DYNOBS_KEY(fusion, min_association_frequency_hz),
         DYNOBS_KEY(fusion, window_s),
+        // Issue 12: input checks.
+        DYNOBS_KEY(input_health, gap_factor),
+        DYNOBS_KEY(input_health, max_speed_mps),
+        DYNOBS_KEY(input_health, max_turn_rate_dps),
+        DYNOBS_KEY(input_health, pose_tolerance_m),
+        DYNOBS_KEY(input_health, pose_tolerance_deg),
+        DYNOBS_KEY(input_health, min_image_stddev),
         // Pipeline.
         DYNOBS_TOP_KEY(detect_people),
         DYNOBS_TOP_KEY(num_threads),

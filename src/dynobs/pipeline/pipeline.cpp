@@ -81,7 +81,8 @@ std::string Validate(const PipelineConfig& c) {
                                  Prefixed("cost_grid", Validate(c.cost_grid)),
                                  Prefixed("people_detector", Validate(c.people_detector)),
                                  Prefixed("box_tracking", Validate(c.box_tracking)),
-                                 Prefixed("fusion", Validate(c.fusion))}) {
+                                 Prefixed("fusion", Validate(c.fusion)),
+                                 Prefixed("input_health", Validate(c.input_health))}) {
         if (!e.empty()) return e;
     }
     if (c.num_threads < 1 || c.num_threads > 64) return "num_threads must be in [1, 64]";
@@ -93,6 +94,7 @@ struct Pipeline::State {
     PipelineConfig config;
     std::unique_ptr<DisparitySource> disparity;
     std::unique_ptr<PeopleDetector> detector;  ///< may be null
+    InputHealth input_health;
     BoxTracker box_tracker;
     TrackStates tracks;
     VotingHistory voting;  ///< h^d, h^s and track ids of the last 2 delta, for the vote
@@ -103,6 +105,7 @@ struct Pipeline::State {
         : config((ThrowIfInvalid("", Validate(c)), c)),
           disparity(source ? std::move(source) : std::make_unique<SgbmDisparity>(c.stereo)),
           detector(std::move(people_detector)),
+          input_health(c.input_health),
           box_tracker(c.box_tracking),
           tracks(c.tracking, c.classification, c.motion, c.fusion),
           voting(c.classification.delta_s),
@@ -215,6 +218,16 @@ FrameResult Pipeline::ProcessCloud(const StereoFrame& frame, CameraCloud cloud) 
     FrameResult r;
     r.time_s = time_s;
     r.times = cloud.times;
+    r.input = s.input_health.Check(time_s, frame.T_world_camera, frame.left, frame.right);
+    // After a time gap the tracks were associated over a long interval, so the remembered
+    // frames' track ids may name other objects; after a pose jump their points lie in another
+    // world frame and every static point would vote dynamic. Section III-D starts afresh.
+    if (r.input.discontinuity()) s.voting.Clear();
+    // A repeated, stale, blank or out-of-order frame shows no scene at its time: processing it
+    // would place an old or empty view at the new pose (false votes, tracks missing a frame,
+    // the cost grid cleared). Skipped, it leaves the state as the last good frame left it, and
+    // the next frame votes and associates against that one.
+    if (r.input.skip()) return r;
     // Section III-B: h^d (kept for the vote) and h^s; the static layer's clearing rays.
     FilteredClouds clouds = Timed(r.times, Module::kFiltering,
                                   [&] { return FilterCloud(cloud.points, T_wc, cfg.filter); });

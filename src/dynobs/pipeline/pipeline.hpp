@@ -14,6 +14,7 @@
 #include "dynobs/core/cost_grid.hpp"
 #include "dynobs/core/dbscan.hpp"
 #include "dynobs/core/filters.hpp"
+#include "dynobs/core/input_health.hpp"
 #include "dynobs/core/motion.hpp"
 #include "dynobs/core/motion_classifier.hpp"
 #include "dynobs/core/people_detector.hpp"
@@ -38,6 +39,8 @@ struct PipelineConfig {
     DetectorConfig people_detector;
     BoxTrackerConfig box_tracking;
     FusionConfig fusion;
+    /// Issue 12: the checks of each frame against the previous one, before its cloud is used.
+    InputHealthConfig input_health;
     /// Run the people detector (off: the paper's 13.5 Hz mode; boxes given in StereoFrame::people
     /// are used either way).
     bool detect_people{false};
@@ -78,6 +81,9 @@ struct TrackedObject {
 
 struct FrameResult {
     double time_s{0.0};
+    /// What the input checks found. A frame they skip has no cloud and no objects: the tracks,
+    /// the voting history and the cost grid stay as the last used frame left them.
+    InputCheck input;
     /// h^s. (h^d of the frame is kept inside the pipeline, for the voting delta later.)
     Cloud filtered;
     std::vector<int> point_labels;  ///< index into `objects` per point of `filtered`, -1 none

@@ -53,7 +53,16 @@ void WritePng(const std::string& path, const cv::Mat& image) {
     WriteFile(path, std::string(png.begin(), png.end()));
 }
 
-/// summary.json: the frame count, whether a signal stopped the run, rates, classes and timing.
+/// The counts of the input checks as (summary.json key, count).
+std::vector<std::pair<const char*, int>> InputFaultFields(const InputFaultCounts& c) {
+    return {{"skipped_frames", c.skipped_frames}, {"time_not_increasing", c.time_not_increasing},
+            {"frozen_images", c.frozen_images},   {"desyncs", c.desyncs},
+            {"blank_images", c.blank_images},     {"time_gaps", c.time_gaps},
+            {"pose_jumps", c.pose_jumps}};
+}
+
+/// summary.json: the frame count, whether a signal stopped the run, rates, classes, the input
+/// checks' counts and timing.
 std::string SummaryJson(const RunSummary& summary) {
     std::ostringstream out;
     out << "{\n  \"num_frames\": " << summary.num_frames
@@ -65,6 +74,12 @@ std::string SummaryJson(const RunSummary& summary) {
     const char* sep = "";
     for (const auto& [c, n] : summary.tracks_by_class) {
         out << sep << "\"" << ToString(c) << "\": " << n;
+        sep = ", ";
+    }
+    out << "},\n  \"input_faults\": {";
+    sep = "";
+    for (const auto& [key, n] : InputFaultFields(summary.input_faults)) {
+        out << sep << "\"" << key << "\": " << n;
         sep = ", ";
     }
     out << "},\n  \"timing_median_ms\": {";
@@ -101,6 +116,7 @@ struct RunRecorder::Impl {
     std::chrono::steady_clock::time_point first_add;
     /// Frames per class for every track id.
     std::map<int, std::map<ObjectClass, int>> class_counts;
+    InputFaultCounts input_faults;
     int last_index{-1};
     double last_time_s{0.0};
 
@@ -135,6 +151,7 @@ void RunRecorder::Add(int index, const StereoFrame& frame, const FrameResult& re
     s.process_ms_sum += timing.process_ms;
     s.last_index = index;
     s.last_time_s = result.time_s;
+    s.input_faults.Add(result.input);
     for (const TrackedObject& o : result.objects) ++s.class_counts[o.track_id][o.object_class];
     s.trails.Add(result);
 
@@ -179,6 +196,7 @@ RunSummary RunRecorder::Finish(const CostGrid& grid, int stop_signal) {
     summary.frame_times = s.times;
     summary.latencies_ms = s.latencies_ms;
     summary.out_dir = s.out_dir;
+    summary.input_faults = s.input_faults;
     for (const auto& [id, counts] : s.class_counts) {
         auto best = counts.begin();
         for (auto it = counts.begin(); it != counts.end(); ++it)
@@ -204,6 +222,9 @@ std::string FormatSummary(const RunSummary& s) {
         out += std::string(" ") + ToString(c) + " " +
                std::to_string(it == s.tracks_by_class.end() ? 0 : it->second);
     }
+    out += "\ninput checks (frames):";
+    for (const auto& [key, n] : InputFaultFields(s.input_faults))
+        out += std::string(" ") + key + " " + std::to_string(n);
     out += "\nper-module median times (paper Table I layout):\n" + FormatTimingTable(s.timing);
     return out + "results in " + s.out_dir + "/\n";
 }

@@ -30,6 +30,8 @@ struct RunSummary {
     double median_latency_ms{0.0};  ///< images read -> tracks out
     /// Distinct track ids by the class they had most often.
     std::map<ObjectClass, int> tracks_by_class;
+    /// Frames with each finding of the input checks (FrameResult::input), skipped ones included.
+    InputFaultCounts input_faults;
     std::vector<TimingRow> timing;
     std::vector<ModuleTimes> frame_times;  ///< per frame, for medians over several runs
     std::vector<double> latencies_ms;      ///< per frame

@@ -151,6 +151,11 @@ add_library(dynobs_sim_io STATIC
 target_link_libraries(dynobs_sim_io PUBLIC dynobs_sim PRIVATE dynobs_io yaml-cpp opencv_imgcodecs)
 dynobs_target_options(dynobs_sim_io)
 
+# Faults (issue 12): a clean dataset rewritten with one fault of camera, pairing, clock or pose.
+add_library(dynobs_faults STATIC src/dynobs/faults/dataset_faults.cpp)
+target_link_libraries(dynobs_faults PUBLIC Eigen3::Eigen PRIVATE dynobs_io opencv_imgcodecs)
+dynobs_target_options(dynobs_faults)
+
 # `dynobs demo` runs one scenario of the suite, embedded in the program.
 set(DYNOBS_DEMO_SCENARIO scenarios/02_corridor_approach_overtake.yaml)
 file(READ ${PROJECT_SOURCE_DIR}/${DYNOBS_DEMO_SCENARIO} DYNOBS_DEMO_SCENARIO_YAML)
@@ -166,8 +171,10 @@ add_executable(dynobs
   apps/detect_command.cpp
   apps/sim_command.cpp
   apps/bench_command.cpp
+  apps/fault_command.cpp
   apps/front_end.cpp)
-target_link_libraries(dynobs PRIVATE dynobs_report dynobs_config dynobs_sim_io dynobs_io)
+target_link_libraries(dynobs PRIVATE dynobs_report dynobs_config dynobs_sim_io dynobs_io
+                                     dynobs_faults)
 target_include_directories(dynobs PRIVATE ${CMAKE_BINARY_DIR}/generated)
 dynobs_target_options(dynobs)
 set_target_properties(dynobs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

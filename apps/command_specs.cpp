@@ -6,6 +6,7 @@
 #include "dynobs/core/people_detector.hpp"
 #include "dynobs/eval/clear_mot.hpp"
 #include "dynobs/eval/run_metrics.hpp"
+#include "dynobs/faults/dataset_faults.hpp"
 #include "dynobs/report/run_recorder.hpp"
 #include "dynobs/sim/renderer.hpp"
 
@@ -184,6 +185,36 @@ const CommandSpec& BenchSpec() {
          {"timing", "", "time the pipeline per module instead, PCL side by side"},
          kJson,
          kForce}};
+    return spec;
+}
+
+const CommandSpec& FaultSpec() {
+    static const CommandSpec spec = [] {
+        const FaultConfig d;
+        std::string kinds;
+        for (const std::string& k : FaultKindNames()) kinds += (kinds.empty() ? "" : ", ") + k;
+        return CommandSpec{
+            "fault",
+            "DATASET KIND",
+            "Write DATASET with one fault into a new dataset folder, ground truth carried over\n"
+            "(docs/RELIABILITY.md). KIND: " + kinds + ".",
+            {{"out", "DIR", "the faulted dataset folder to write (required)"},
+             {"seed", "N", "seed of drop, drop-bursts, duplicate and jitter (default 1)"},
+             {"fraction", "F",
+              "drop, drop-bursts: of the frames dropped " + Default(d.drop_fraction) +
+                  "; duplicate: of the frames repeated " + Default(d.duplicate_fraction)},
+             {"burst", "N", "drop-bursts: frames per burst (default 5)"},
+             {"jitter", "S", "jitter: the largest timestamp error [s] " + Default(d.jitter_s)},
+             {"at", "S",
+              "pose-jump, desync, black-right, exposure: when the fault starts [s] (default: "
+              "the middle of the sequence)"},
+             {"jump", "M", "pose-jump: shift along world y [m] " + Default(d.jump_m)},
+             {"scale", "F", "baseline: factor on the baseline " + Default(d.baseline_scale)},
+             {"duration", "S", "black-right: how long [s] " + Default(d.duration_s)},
+             {"gain", "F", "exposure: factor on the grey levels " + Default(d.gain)},
+             {"sides", "WHICH", "exposure: left, right or both " + Default(d.sides)},
+             kForce}};
+    }();
     return spec;
 }
 

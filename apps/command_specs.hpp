@@ -19,5 +19,6 @@ const CommandSpec& EvalDisparitySpec();
 const CommandSpec& DetectSpec();
 const CommandSpec& SimSpec();
 const CommandSpec& BenchSpec();
+const CommandSpec& FaultSpec();
 
 }  // namespace dynobs::cli

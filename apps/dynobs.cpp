@@ -13,6 +13,7 @@
 #include "dynobs/io/errors.hpp"
 #include "eval_commands.hpp"
 #include "eval_run_commands.hpp"
+#include "fault_command.hpp"
 #include "sim_command.hpp"
 
 namespace {
@@ -33,7 +34,8 @@ const Command kCommands[] = {{RunSpec, RunCommand},
                              {EvalRunSpec, EvalRunCommand},
                              {EvalDisparitySpec, EvalDisparityCommand},
                              {DetectSpec, DetectCommand},
-                             {BenchSpec, BenchCommand}};
+                             {BenchSpec, BenchCommand},
+                             {FaultSpec, FaultCommand}};
 
 /// The program's usage: each command's synopsis and summary, from its CommandSpec.
 std::string Usage() {

@@ -54,10 +54,13 @@ dynobs_test(test_run_clouds dynobs_report)
 dynobs_test(test_suite_report dynobs_report)
 dynobs_test(test_scenario_yaml dynobs_sim_io dynobs_io)
 dynobs_test(test_sim_writer dynobs_sim_io dynobs_io opencv_imgcodecs)
+# faults/
+dynobs_test(test_dataset_faults dynobs_faults dynobs_io opencv_imgcodecs)
 # the program, run as a user does
 dynobs_test(test_cli dynobs_sim_io opencv_imgcodecs)
 dynobs_test(test_cli_bench)
 dynobs_test(test_cli_output dynobs_sim_io opencv_imgcodecs yaml-cpp)
+dynobs_test(test_cli_faults dynobs_sim_io)
 foreach(name test_cli test_cli_bench test_cli_output)
   add_dependencies(${name} dynobs)
 endforeach()

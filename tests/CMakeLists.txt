@@ -61,7 +61,7 @@ dynobs_test(test_cli dynobs_sim_io opencv_imgcodecs)
 dynobs_test(test_cli_bench)
 dynobs_test(test_cli_output dynobs_sim_io opencv_imgcodecs yaml-cpp)
 dynobs_test(test_cli_faults dynobs_sim_io)
-foreach(name test_cli test_cli_bench test_cli_output)
+foreach(name test_cli test_cli_bench test_cli_output test_cli_faults)
   add_dependencies(${name} dynobs)
 endforeach()
 # The whole suite against tests/golden/results.json: refactors change no output (a few minutes).

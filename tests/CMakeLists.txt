@@ -17,7 +17,7 @@ endfunction()
 foreach(name test_types test_point_grid test_stereo test_point_cloud test_filters test_dbscan
              test_box_association test_tracker test_kalman test_motion test_motion_classifier
              test_class_history test_voting_history test_cost_grid test_box_tracker
-             test_people_fusion)
+             test_people_fusion test_input_health)
   dynobs_test(${name} dynobs_core)
 endforeach()
 dynobs_test(test_wls_filter dynobs_core dynobs_sim)
@@ -55,11 +55,14 @@ dynobs_test(test_suite_report dynobs_report)
 dynobs_test(test_process_memory dynobs_report)
 dynobs_test(test_scenario_yaml dynobs_sim_io dynobs_io)
 dynobs_test(test_sim_writer dynobs_sim_io dynobs_io opencv_imgcodecs)
+# faults/
+dynobs_test(test_dataset_faults dynobs_faults dynobs_io opencv_imgcodecs)
 # the program, run as a user does
 dynobs_test(test_cli dynobs_sim_io opencv_imgcodecs)
 dynobs_test(test_cli_bench)
 dynobs_test(test_cli_output dynobs_sim_io opencv_imgcodecs yaml-cpp)
-foreach(name test_cli test_cli_bench test_cli_output)
+dynobs_test(test_cli_faults dynobs_sim_io)
+foreach(name test_cli test_cli_bench test_cli_output test_cli_faults)
   add_dependencies(${name} dynobs)
 endforeach()
 # The whole suite against tests/golden/results.json: refactors change no output (a few minutes).

@@ -10,7 +10,7 @@
 #include <random>
 #include <sstream>
 
-#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "dynobs/io/calibration.hpp"
 #include "dynobs/io/errors.hpp"

@@ -66,6 +66,16 @@ TEST(Calibration, ReadsThePinholeForm) {
     EXPECT_TRUE(calib.R_rect_raw.isIdentity());
 }
 
+TEST(Calibration, ParsesTextAndNamesTheGivenNameInErrors) {
+    EXPECT_EQ(ParseCalibration(kPinhole, "mem.yaml").camera.fx, 500.5);
+    try {
+        ParseCalibration(Replace(kPinhole, "fx: 500.5", "fx: -1"), "mem.yaml");
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("mem.yaml: field 'fx'", 0), 0u) << e.what();
+    }
+}
+
 TEST(Calibration, PinholeSizeIsOptional) {
     const TempDir dir("calibration");
     const Calibration calib =

@@ -2,8 +2,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/ply_reader.hpp"
@@ -126,6 +128,32 @@ TEST(EvalIo, PfmRoundTripMarksInfiniteAsInvalid) {
     EXPECT_FLOAT_EQ(image.at(1, 0), 7.f);  // orientation kept: row 0 is the top
     EXPECT_FLOAT_EQ(image.at(0, 1), 4.5f);
     EXPECT_FLOAT_EQ(image.at(2, 1), 0.f);
+}
+
+TEST(EvalIo, DecodesPfmBytesAsLoadReadsTheFile) {
+    const std::string path = (TempDir() / "d.pfm").string();
+    ASSERT_TRUE(cv::imwrite(path, cv::Mat(2, 3, CV_32FC1, cv::Scalar(4.5f))));
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(DecodePfmDisparity(bytes, "mem.pfm").values, LoadPfmDisparity(path).values);
+    EXPECT_EQ(ErrorOf([] { DecodePfmDisparity("", "mem.pfm"); }), "mem.pfm: empty file");
+    EXPECT_EQ(ErrorOf([] { DecodePfmDisparity("P5\n1 1\n255\n\x01", "mem.pfm"); }),
+              "mem.pfm: not a one-channel float PFM image");
+}
+
+TEST(EvalIo, StreamReadersNameTheGivenName) {
+    std::istringstream tracks(std::string(TracksCsvWriter::kHeader) + "\nx\n");
+    EXPECT_EQ(ErrorOf([&] { ReadTrackRows(tracks, "mem.csv"); }),
+              "mem.csv:2: expected 16 fields, got 1");
+    std::istringstream objects("");
+    EXPECT_NE(ErrorOf([&] { ReadGtAgents(objects, "mem.csv"); }).find("mem.csv: empty file"),
+              std::string::npos);
+    std::istringstream calib("baseline=1\n");
+    EXPECT_EQ(ErrorOf([&] { ReadMiddleburyCalib(calib, "mem.txt"); }),
+              "mem.txt: missing key 'cam0'");
+    std::istringstream ply("ply\nformat ascii 1.0\nend_header\n");
+    EXPECT_EQ(ErrorOf([&] { ReadPly(ply, "mem.ply"); }),
+              "mem.ply: the vertex element has no property 'x'");
 }
 
 TEST(EvalIo, MiddleburyCalibInMillimetres) {

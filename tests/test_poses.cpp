@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/input_limits.hpp"
@@ -65,6 +66,18 @@ TEST(Poses, ReadsTumLinesWithCommentsBlankLinesAndCrLf) {
     EXPECT_TRUE(track.poses[0].pose.isApprox(Pose(0.0, {1, 2, 3})));
     EXPECT_DOUBLE_EQ(track.poses[1].time_s, 2.5);
     EXPECT_TRUE(track.poses[1].pose.isApprox(Pose(M_PI / 2, {-1, 0.5, 0}), 1e-12));
+}
+
+TEST(Poses, ReadsStreamsAndNamesTheGivenNameInErrors) {
+    std::istringstream poses("0 1 2 3 0 0 0 1\n1 1 2 3 0 0 0 1\n");
+    EXPECT_EQ(ReadPoses(poses, "mem.txt").poses.size(), 2u);
+    std::istringstream times("0\n0\n");
+    try {
+        ReadTimes(times, "mem.txt");
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("mem.txt:2: time 0 s does not", 0), 0u) << e.what();
+    }
 }
 
 TEST(Poses, DocumentedForwardLookingExampleLooksAlongWorldX) {

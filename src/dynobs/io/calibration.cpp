@@ -234,14 +234,8 @@ cv::Mat ToCv(const Eigen::MatrixXd& m) {
     return out;
 }
 
-}  // namespace
-
-void CheckPrincipalPoint(const std::string& path, const PinholeCamera& camera) {
-    PrincipalPointInImage(path, "cx", "cy", camera.cx, camera.cy, camera.width, camera.height);
-}
-
-Calibration LoadCalibration(const std::string& path) {
-    const YAML::Node root = LoadYamlFile(path);
+/// The calibration of a parsed calib.yaml; `path` names it in errors.
+Calibration CalibrationFromYaml(const YAML::Node& root, const std::string& path) {
     if (!root.IsMap())
         throw InputError(path + ": expected a mapping of calibration keys (fx: ..., or K1: ...)");
     const Reader in(path, root);
@@ -262,6 +256,20 @@ Calibration LoadCalibration(const std::string& path) {
     }
     if (in.Has("T_body_camera")) calib.T_body_camera = BodyCamera(in);
     return calib;
+}
+
+}  // namespace
+
+void CheckPrincipalPoint(const std::string& path, const PinholeCamera& camera) {
+    PrincipalPointInImage(path, "cx", "cy", camera.cx, camera.cy, camera.width, camera.height);
+}
+
+Calibration LoadCalibration(const std::string& path) {
+    return CalibrationFromYaml(LoadYamlFile(path), path);
+}
+
+Calibration ParseCalibration(const std::string& yaml_text, const std::string& name) {
+    return CalibrationFromYaml(ParseYaml(yaml_text, name), name);
 }
 
 Rectification RectifyRig(const StereoRig& rig) {

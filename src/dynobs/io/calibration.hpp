@@ -48,6 +48,9 @@ struct Calibration {
 /// Parses and checks calib.yaml; InputError "path: field 'x': ..." for any bad input.
 Calibration LoadCalibration(const std::string& path);
 
+/// LoadCalibration of calib.yaml's text; `name` stands for the file in messages.
+Calibration ParseCalibration(const std::string& yaml_text, const std::string& name);
+
 /// InputError "path: field 'cx': principal point must be in [0, W] pixels ..." unless the
 /// principal point of `camera` (with its size) lies in the image.
 void CheckPrincipalPoint(const std::string& path, const PinholeCamera& camera);

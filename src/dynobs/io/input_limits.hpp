@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "dynobs/io/errors.hpp"
@@ -41,6 +42,18 @@ inline void CheckFileSize(const std::string& path, std::uintmax_t max_bytes) {
     std::error_code ec;
     const std::uintmax_t size = std::filesystem::file_size(path, ec);
     if (!ec) CheckSize(path, size, max_bytes);
+}
+
+/// read(stream, path) of the file at `path`, after CheckFileSize(path, max_bytes): the one way
+/// the stream readers (Read...(istream, name)) get their files. InputError "path: cannot open
+/// file (missing or unreadable)" when it cannot be opened.
+template <typename Read>
+auto ReadCappedFile(const std::string& path, std::uintmax_t max_bytes, Read read,
+                    std::ios::openmode mode = std::ios::in) {
+    CheckFileSize(path, max_bytes);
+    std::ifstream in(path, mode);
+    if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
+    return read(in, path);
 }
 
 /// `text` as quoted in a message: at most kMaxQuotedChars characters, else cut and ended with

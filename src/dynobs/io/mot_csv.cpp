@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <utility>
@@ -52,14 +51,6 @@ public:
 private:
     std::map<std::pair<int, int>, std::string> lines_;
 };
-
-template <typename Reader>
-auto LoadFile(const std::string& path, Reader read) {
-    CheckFileSize(path, kMaxTableBytes);
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
-    return read(in, path);
-}
 
 /// `rows` unless empty; InputError "path: no ground-truth rows ..." when it is.
 template <typename Row>
@@ -124,7 +115,7 @@ std::vector<MotPoint> ReadMotPoints(std::istream& in, const std::string& name) {
 }
 
 std::vector<MotPoint> LoadMotPoints(const std::string& path) {
-    return LoadFile(path, ReadMotPoints);
+    return ReadCappedFile(path, kMaxTableBytes, ReadMotPoints);
 }
 
 std::vector<MotBox> ReadMotBoxes(std::istream& in, const std::string& name) {
@@ -147,7 +138,9 @@ std::vector<MotBox> ReadMotBoxes(std::istream& in, const std::string& name) {
     return boxes;
 }
 
-std::vector<MotBox> LoadMotBoxes(const std::string& path) { return LoadFile(path, ReadMotBoxes); }
+std::vector<MotBox> LoadMotBoxes(const std::string& path) {
+    return ReadCappedFile(path, kMaxTableBytes, ReadMotBoxes);
+}
 
 std::vector<MotPoint> LoadMotGroundTruthPoints(const std::string& path) {
     return RequireRows(LoadMotPoints(path), path);

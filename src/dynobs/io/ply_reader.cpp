@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -143,10 +142,7 @@ void AddVertex(const std::vector<double>& v, const VertexLayout& layout, const s
 
 }  // namespace
 
-PlyCloud ReadPly(const std::string& path) {
-    CheckFileSize(path, kMaxTableBytes);
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
+PlyCloud ReadPly(std::istream& in, const std::string& path) {
     const PlyHeader h = ReadHeader(in, path);
     VertexLayout layout;
     for (int k = 0; k < 3; ++k) {
@@ -183,6 +179,13 @@ PlyCloud ReadPly(const std::string& path) {
         AddVertex(values, layout, where, cloud);
     }
     return cloud;
+}
+
+PlyCloud ReadPly(const std::string& path) {
+    return ReadCappedFile(
+        path, kMaxTableBytes,
+        [](std::istream& in, const std::string& name) { return ReadPly(in, name); },
+        std::ios::binary);
 }
 
 }  // namespace dynobs

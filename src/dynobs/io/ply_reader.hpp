@@ -3,6 +3,7 @@
 /// write. Throws InputError "file:line: ..." (or "file: ...") for bad input.
 #include <array>
 #include <cstdint>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -22,5 +23,8 @@ struct PlyCloud {
 /// including x, y, z (any scalar type) and optionally red, green, blue and class (values in
 /// 0..255). Elements after `vertex` are ignored.
 PlyCloud ReadPly(const std::string& path);
+
+/// ReadPly of a stream opened in binary mode; `name` stands for the file in messages.
+PlyCloud ReadPly(std::istream& in, const std::string& name);
 
 }  // namespace dynobs

@@ -9,6 +9,7 @@
 
 #include "dynobs/io/csv.hpp"
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/input_limits.hpp"
 #include "dynobs/io/number_text.hpp"
 
 namespace dynobs {
@@ -19,6 +20,8 @@ const char* const kTumFields[] = {"time", "tx", "ty", "tz", "qx", "qy", "qz", "q
 /// value is a unit or column mistake (it once gave an empty result and exit 0).
 constexpr double kMaxTranslation_m = 1e6;
 
+using Fields = std::vector<std::string>;
+
 /// The whitespace-separated tokens of a line, without a '#' comment.
 std::vector<std::string> Tokens(const std::string& line) {
     std::istringstream in(line.substr(0, line.find('#')));
@@ -27,18 +30,15 @@ std::vector<std::string> Tokens(const std::string& line) {
     return tokens;
 }
 
-/// Calls fn(tokens, "path:line") for each non-empty, non-comment line of the file.
+/// Calls fn(tokens, "name:line") for each non-empty, non-comment line of the stream.
 template <typename Fn>
-void ForEachDataLine(const std::string& path, Fn fn) {
-    CheckFileSize(path, kMaxTextBytes);
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
+void ForEachDataLine(std::istream& in, const std::string& name, Fn fn) {
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
         const std::vector<std::string> tokens = Tokens(line);
-        if (!tokens.empty()) fn(tokens, path + ":" + std::to_string(number));
+        if (!tokens.empty()) fn(tokens, name + ":" + std::to_string(number));
     }
-    if (in.bad()) throw InputError(path + ": read error");
+    if (in.bad()) throw InputError(name + ": read error");
 }
 
 void CheckIncreasing(double previous, double time, const std::string& where) {
@@ -84,14 +84,18 @@ Eigen::Isometry3d Interpolate(const Eigen::Isometry3d& a, const Eigen::Isometry3
 
 }  // namespace
 
-PoseTrack LoadPoses(const std::string& path) {
+PoseTrack ReadPoses(std::istream& in, const std::string& name) {
     PoseTrack track;
-    ForEachDataLine(path, [&](const std::vector<std::string>& tokens, const std::string& where) {
+    ForEachDataLine(in, name, [&](const Fields& tokens, const std::string& where) {
         StampedPose pose = ParsePoseLine(tokens, where);
         if (!track.poses.empty()) CheckIncreasing(track.poses.back().time_s, pose.time_s, where);
         track.poses.push_back(pose);
     });
     return track;
+}
+
+PoseTrack LoadPoses(const std::string& path) {
+    return ReadCappedFile(path, kMaxTextBytes, ReadPoses);
 }
 
 void WritePoses(const std::string& path, const PoseTrack& track) {
@@ -138,9 +142,9 @@ PoseTrack ComposeTrack(const PoseTrack& T_world_body, const Eigen::Isometry3d& T
     return out;
 }
 
-std::vector<double> LoadTimes(const std::string& path) {
+std::vector<double> ReadTimes(std::istream& in, const std::string& name) {
     std::vector<double> times;
-    ForEachDataLine(path, [&](const std::vector<std::string>& tokens, const std::string& where) {
+    ForEachDataLine(in, name, [&](const Fields& tokens, const std::string& where) {
         if (tokens.size() != 1)
             throw InputError(where + ": expected 1 timestamp per line, got " +
                              std::to_string(tokens.size()) + " fields");
@@ -149,6 +153,10 @@ std::vector<double> LoadTimes(const std::string& path) {
         times.push_back(time);
     });
     return times;
+}
+
+std::vector<double> LoadTimes(const std::string& path) {
+    return ReadCappedFile(path, kMaxTextBytes, ReadTimes);
 }
 
 void WriteTimes(const std::string& path, const std::vector<double>& times) {

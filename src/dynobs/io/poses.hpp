@@ -2,6 +2,7 @@
 /// Time-stamped text files of a dataset: the TUM pose format (poses.txt) and the frame times
 /// (times.txt), plus pose interpolation by time. Both files allow '#' comments and blank lines.
 #include <Eigen/Geometry>
+#include <istream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,9 @@ inline constexpr double kDefaultMaxPoseGap_s = 0.5;
 /// increase throw InputError "path:line: ...".
 PoseTrack LoadPoses(const std::string& path);
 
+/// LoadPoses of a stream; `name` stands for the file in messages.
+PoseTrack ReadPoses(std::istream& in, const std::string& name);
+
 /// Writes a track in the TUM format with round-trip precision (InputError if it cannot write).
 void WritePoses(const std::string& path, const PoseTrack& track);
 
@@ -43,6 +47,9 @@ PoseTrack ComposeTrack(const PoseTrack& T_world_body, const Eigen::Isometry3d& T
 
 /// Reads times.txt: one timestamp [s] per line, strictly increasing (InputError "path:line: ...").
 std::vector<double> LoadTimes(const std::string& path);
+
+/// LoadTimes of a stream; `name` stands for the file in messages.
+std::vector<double> ReadTimes(std::istream& in, const std::string& name);
 
 /// Writes times.txt, one time per line with round-trip precision (InputError if it cannot write).
 void WriteTimes(const std::string& path, const std::vector<double>& times);

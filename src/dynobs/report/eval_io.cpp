@@ -6,7 +6,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
@@ -23,22 +22,17 @@ namespace {
 namespace fs = std::filesystem;
 using Fields = std::vector<std::string>;
 
-
-
-
-/// Calls row(fields, "path:line") for each non-blank line after the header, which must equal
+/// Calls row(fields, "name:line") for each non-blank line after the header, which must equal
 /// `header`.
 template <typename Row>
-void ForEachCsvRow(const std::string& path, const std::string& header, Row row) {
-    CheckFileSize(path, kMaxTableBytes);
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
+void ForEachCsvRow(std::istream& in, const std::string& name, const std::string& header, Row row) {
+    const size_t num_fields = SplitFields(header, ',').size();
     std::string line;
     bool header_seen = false;
     for (int number = 1; std::getline(in, line); ++number) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (line.find_first_not_of(" \t") == std::string::npos) continue;
-        const std::string where = path + ":" + std::to_string(number);
+        const std::string where = name + ":" + std::to_string(number);
         if (!header_seen) {
             if (line != header)
                 throw InputError(where + ": expected the header '" + header + "', got '" +
@@ -47,22 +41,19 @@ void ForEachCsvRow(const std::string& path, const std::string& header, Row row) 
             continue;
         }
         const Fields f = SplitFields(line, ',');
-        if (f.size() != SplitFields(header, ',').size())
-            throw InputError(where + ": expected " + std::to_string(SplitFields(header, ',').size()) +
-                             " fields, got " + std::to_string(f.size()));
+        if (f.size() != num_fields)
+            throw InputError(where + ": expected " + std::to_string(num_fields) + " fields, got " +
+                             std::to_string(f.size()));
         row(f, where);
     }
     if (!header_seen)
-        throw InputError(path + ": empty file (expected the header '" + header + "')");
+        throw InputError(name + ": empty file (expected the header '" + header + "')");
 }
 
-}  // namespace
-
-DisparityImage LoadPfmDisparity(const std::string& path) {
-    if (!fs::is_regular_file(path)) throw InputError(path + ": cannot open file (missing)");
-    const cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
+/// A disparity image decoded by OpenCV as a DisparityImage; `name` names it in errors.
+DisparityImage ToDisparity(const cv::Mat& image, const std::string& name) {
     if (image.empty() || image.type() != CV_32FC1)
-        throw InputError(path + ": not a one-channel float PFM image");
+        throw InputError(name + ": not a one-channel float PFM image");
     DisparityImage d;
     d.width = image.cols;
     d.height = image.rows;
@@ -75,10 +66,21 @@ DisparityImage LoadPfmDisparity(const std::string& path) {
     return d;
 }
 
-MiddleburyCalib LoadMiddleburyCalib(const std::string& path) {
-    CheckFileSize(path, kMaxTextBytes);
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
+}  // namespace
+
+DisparityImage LoadPfmDisparity(const std::string& path) {
+    if (!fs::is_regular_file(path)) throw InputError(path + ": cannot open file (missing)");
+    return ToDisparity(cv::imread(path, cv::IMREAD_UNCHANGED), path);
+}
+
+DisparityImage DecodePfmDisparity(const std::string& bytes, const std::string& name) {
+    if (bytes.empty()) throw InputError(name + ": empty file");  // imdecode asserts on it
+    const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1,
+                         const_cast<char*>(bytes.data()));  // imdecode only reads it
+    return ToDisparity(cv::imdecode(buffer, cv::IMREAD_UNCHANGED), name);
+}
+
+MiddleburyCalib ReadMiddleburyCalib(std::istream& in, const std::string& path) {
     std::map<std::string, std::pair<std::string, std::string>> values;  // key -> value, where
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
@@ -119,26 +121,35 @@ MiddleburyCalib LoadMiddleburyCalib(const std::string& path) {
     return c;
 }
 
-std::vector<TrackRow> LoadTrackRows(const std::string& path) {
+MiddleburyCalib LoadMiddleburyCalib(const std::string& path) {
+    return ReadCappedFile(path, kMaxTextBytes, ReadMiddleburyCalib);
+}
+
+std::vector<TrackRow> ReadTrackRows(std::istream& in, const std::string& name) {
     std::vector<TrackRow> rows;
-    ForEachCsvRow(path, TracksCsvWriter::kHeader, [&](const Fields& f, const std::string& where) {
-        TrackRow r;
-        r.frame = ParseIntField(f[0], where, "frame");
-        r.time_s = ParseNumberField(f[1], where, "time");
-        r.track_id = ParseIntField(f[2], where, "track_id");
-        r.object_class = f[3];
-        r.position = {ParseNumberField(f[4], where, "x"), ParseNumberField(f[5], where, "y"),
-                      ParseNumberField(f[6], where, "z")};
-        r.velocity = {ParseNumberField(f[7], where, "vx"), ParseNumberField(f[8], where, "vy")};
-        r.num_points = ParseIntField(f[9], where, "num_points");
-        rows.push_back(r);
-    });
+    ForEachCsvRow(
+        in, name, TracksCsvWriter::kHeader, [&](const Fields& f, const std::string& where) {
+            TrackRow r;
+            r.frame = ParseIntField(f[0], where, "frame");
+            r.time_s = ParseNumberField(f[1], where, "time");
+            r.track_id = ParseIntField(f[2], where, "track_id");
+            r.object_class = f[3];
+            r.position = {ParseNumberField(f[4], where, "x"), ParseNumberField(f[5], where, "y"),
+                          ParseNumberField(f[6], where, "z")};
+            r.velocity = {ParseNumberField(f[7], where, "vx"), ParseNumberField(f[8], where, "vy")};
+            r.num_points = ParseIntField(f[9], where, "num_points");
+            rows.push_back(r);
+        });
     return rows;
 }
 
-std::vector<GtAgentRow> LoadGtAgents(const std::string& path) {
+std::vector<TrackRow> LoadTrackRows(const std::string& path) {
+    return ReadCappedFile(path, kMaxTableBytes, ReadTrackRows);
+}
+
+std::vector<GtAgentRow> ReadGtAgents(std::istream& in, const std::string& name) {
     std::vector<GtAgentRow> rows;
-    ForEachCsvRow(path, kObjectsCsvHeader, [&](const Fields& f, const std::string& where) {
+    ForEachCsvRow(in, name, kObjectsCsvHeader, [&](const Fields& f, const std::string& where) {
         GtAgentRow r;
         r.frame = ParseIntField(f[0], where, "frame");
         r.time_s = ParseNumberField(f[1], where, "time");
@@ -156,6 +167,10 @@ std::vector<GtAgentRow> LoadGtAgents(const std::string& path) {
         rows.push_back(r);
     });
     return rows;
+}
+
+std::vector<GtAgentRow> LoadGtAgents(const std::string& path) {
+    return ReadCappedFile(path, kMaxTableBytes, ReadGtAgents);
 }
 
 }  // namespace dynobs

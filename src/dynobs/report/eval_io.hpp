@@ -4,6 +4,7 @@
 /// gt/objects.csv. Every reader throws InputError "file:line: ..." (or "file: ...") for bad input.
 #include <array>
 #include <cstdint>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,9 @@ namespace dynobs {
 /// non-positive values are invalid, as in DisparityImage.
 DisparityImage LoadPfmDisparity(const std::string& path);
 
+/// LoadPfmDisparity of the file's bytes (cv::imdecode); `name` stands for the file in messages.
+DisparityImage DecodePfmDisparity(const std::string& bytes, const std::string& name);
+
 /// Middlebury / ETH3D calib.txt: `key=value` lines, cam0=[fx 0 cx; 0 fy cy; 0 0 1].
 struct MiddleburyCalib {
     double fx{0.0}, fy{0.0}, cx{0.0}, cy{0.0};  ///< left camera (cam0) [px]
@@ -27,12 +31,18 @@ struct MiddleburyCalib {
 
 /// Reads calib.txt; cam0 and baseline are required, unknown keys are ignored.
 MiddleburyCalib LoadMiddleburyCalib(const std::string& path);
+/// LoadMiddleburyCalib of a stream; `name` stands for the file in messages.
+MiddleburyCalib ReadMiddleburyCalib(std::istream& in, const std::string& name);
 
 /// A run's tracks.csv with the header TracksCsvWriter::kHeader.
 std::vector<TrackRow> LoadTrackRows(const std::string& path);
+/// LoadTrackRows of a stream; `name` stands for the file in messages.
+std::vector<TrackRow> ReadTrackRows(std::istream& in, const std::string& name);
 
 /// A simulated dataset's gt/objects.csv with the header
 /// `frame,time,id,class,x,y,z,vx,vy,visible_fraction,in_fov`.
 std::vector<GtAgentRow> LoadGtAgents(const std::string& path);
+/// LoadGtAgents of a stream; `name` stands for the file in messages.
+std::vector<GtAgentRow> ReadGtAgents(std::istream& in, const std::string& name);
 
 }  // namespace dynobs

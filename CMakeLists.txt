@@ -8,6 +8,7 @@ endif()
 option(DYNOBS_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(DYNOBS_BUILD_BENCH "Build the Google Benchmark micro-benchmarks (bench/)" OFF)
 option(DYNOBS_USE_ASAN "Build with AddressSanitizer and UBSan" OFF)
+option(DYNOBS_BUILD_FUZZERS "Build the libFuzzer harnesses (fuzz/; clang only, with ASan+UBSan)" OFF)
 
 include(cmake/CompilerOptions.cmake)
 
@@ -216,4 +217,8 @@ endif()
 
 if(DYNOBS_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(DYNOBS_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

@@ -1,0 +1,27 @@
+# libFuzzer harnesses, one per parser (fuzz/README.md): DYNOBS_BUILD_FUZZERS=ON, clang only.
+# Each executable is build/fuzz/fuzz_NAME; its seeds are fuzz/corpus/NAME/, its dictionary (if
+# any) fuzz/dict/NAME.dict. `dynobs_fuzzers` builds them all.
+add_custom_target(dynobs_fuzzers)
+
+function(dynobs_fuzzer name)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE ${ARGN})
+  dynobs_target_options(fuzz_${name})
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+  add_dependencies(dynobs_fuzzers fuzz_${name})
+endfunction()
+
+dynobs_fuzzer(calibration dynobs_io)
+dynobs_fuzzer(poses dynobs_io)
+dynobs_fuzzer(times dynobs_io)
+dynobs_fuzzer(config_yaml dynobs_config)
+dynobs_fuzzer(scenario_yaml dynobs_sim_io)
+dynobs_fuzzer(ply dynobs_io)
+dynobs_fuzzer(mot_csv dynobs_io)
+dynobs_fuzzer(detections_csv dynobs_io)
+dynobs_fuzzer(tracks_csv dynobs_report)
+dynobs_fuzzer(gt_objects_csv dynobs_report)
+dynobs_fuzzer(middlebury_calib dynobs_report)
+dynobs_fuzzer(pfm dynobs_report)

@@ -1,0 +1,7 @@
+// A simulated dataset's gt/objects.csv, read by dynobs eval.
+#include "dynobs/report/eval_io.hpp"
+#include "fuzz_parser.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    return dynobs::fuzz::ParseStream(data, size, "objects.csv", dynobs::ReadGtAgents);
+}

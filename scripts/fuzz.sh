@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses of fuzz/ (clang, ASan + UBSan) and runs each for SECONDS on a
+# copy of its seed corpus (fuzz/corpus/NAME/ is never written to). Prints, per harness, the runs,
+# execs/s, coverage (cov = edges, ft = features) and the grown corpus; exits 1 on any finding
+# (crash, sanitizer report, escaped exception, timeout, memory limit), naming the saved input.
+# Usage: scripts/fuzz.sh [SECONDS=60] [BUILD_DIR=build-fuzz]        (CI: scripts/fuzz.sh 20)
+set -euo pipefail
+seconds="${1:-60}"
+build="${2:-build-fuzz}"
+cd "$(dirname "$0")/.."
+
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+      -DDYNOBS_BUILD_FUZZERS=ON -DDYNOBS_BUILD_TESTS=OFF "${launcher[@]}" >/dev/null
+cmake --build "$build" --target dynobs_fuzzers -j "$(nproc)"
+
+# The value after "KEY: " in a libFuzzer log ("-" when absent).
+stat() { grep -o "$1 *[0-9]*" "$2" | tail -1 | grep -o '[0-9]*$' || echo -; }
+
+export UBSAN_OPTIONS="print_stacktrace=1:${UBSAN_OPTIONS:-}"
+findings=()
+printf '%-18s %10s %8s %7s %7s %7s\n' harness runs exec/s cov ft corpus
+for seeds in fuzz/corpus/*/; do
+    name="$(basename "$seeds")"
+    work="$build/fuzz-runs/$name"
+    rm -rf "$work"
+    mkdir -p "$work/corpus" "$work/findings"
+    cp "$seeds"* "$work/corpus/"
+    options=(-max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -malloc_limit_mb=1024
+             -print_final_stats=1 -artifact_prefix="$work/findings/")
+    [ -f "fuzz/dict/$name.dict" ] && options+=(-dict="fuzz/dict/$name.dict")
+    status=0
+    "$build/fuzz/fuzz_$name" "${options[@]}" "$work/corpus" >"$work/log" 2>&1 || status=$?
+    printf '%-18s %10s %8s %7s %7s %7s\n' "$name" \
+        "$(stat 'stat::number_of_executed_units:' "$work/log")" \
+        "$(stat 'stat::average_exec_per_sec:' "$work/log")" \
+        "$(stat ' cov:' "$work/log")" "$(stat ' ft:' "$work/log")" \
+        "$(find "$work/corpus" -type f | wc -l)"
+    if [ "$status" -ne 0 ] || [ -n "$(ls -A "$work/findings")" ]; then
+        findings+=("$name (exit $status, log $work/log): $(ls -d "$work"/findings/* 2>/dev/null |
+                                                          tr '\n' ' ')")
+    fi
+done
+
+if [ ${#findings[@]} -gt 0 ]; then
+    echo "fuzz: findings (rerun one with: $build/fuzz/fuzz_NAME FILE):" >&2
+    printf '  %s\n' "${findings[@]}" >&2
+    exit 1
+fi
+echo "fuzz: no findings in ${seconds} s per harness"

@@ -156,6 +156,13 @@ TEST(EvalIo, StreamReadersNameTheGivenName) {
               "mem.ply: the vertex element has no property 'x'");
 }
 
+TEST(EvalIo, PfmWithANegativeWidthIsAnInputErrorNotAnOpenCvException) {
+    // fuzz/corpus/pfm/crash-negative-width.pfm: cv::imread threw cv::Exception (size.width > 0).
+    const std::string path = Write(TempDir() / "d.pfm", "Pf\n-1.0\n2 2\n1.0\nA(\0\0A");
+    EXPECT_NE(ErrorOf([&] { LoadPfmDisparity(path); }).find("d.pfm: not a readable PFM image"),
+              std::string::npos);
+}
+
 TEST(EvalIo, MiddleburyCalibInMillimetres) {
     const std::string path = Write(TempDir() / "calib.txt",
                                    "cam0=[542.019 0 541.836; 0 542.019 255.198; 0 0 1]\n"

@@ -50,8 +50,17 @@ void ForEachCsvRow(std::istream& in, const std::string& name, const std::string&
         throw InputError(name + ": empty file (expected the header '" + header + "')");
 }
 
-/// A disparity image decoded by OpenCV as a DisparityImage; `name` names it in errors.
-DisparityImage ToDisparity(const cv::Mat& image, const std::string& name) {
+/// The image of decode() (cv::imread or cv::imdecode) as a DisparityImage; `name` names it in
+/// errors. OpenCV throws for some malformed files (a negative width, found by fuzz/fuzz_pfm):
+/// that is bad input too.
+template <typename Decode>
+DisparityImage DecodeDisparity(Decode decode, const std::string& name) {
+    cv::Mat image;
+    try {
+        image = decode();
+    } catch (const cv::Exception& e) {
+        throw InputError(name + ": not a readable PFM image (OpenCV: " + Excerpt(e.err) + ")");
+    }
     if (image.empty() || image.type() != CV_32FC1)
         throw InputError(name + ": not a one-channel float PFM image");
     DisparityImage d;
@@ -70,14 +79,14 @@ DisparityImage ToDisparity(const cv::Mat& image, const std::string& name) {
 
 DisparityImage LoadPfmDisparity(const std::string& path) {
     if (!fs::is_regular_file(path)) throw InputError(path + ": cannot open file (missing)");
-    return ToDisparity(cv::imread(path, cv::IMREAD_UNCHANGED), path);
+    return DecodeDisparity([&] { return cv::imread(path, cv::IMREAD_UNCHANGED); }, path);
 }
 
 DisparityImage DecodePfmDisparity(const std::string& bytes, const std::string& name) {
     if (bytes.empty()) throw InputError(name + ": empty file");  // imdecode asserts on it
     const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1,
                          const_cast<char*>(bytes.data()));  // imdecode only reads it
-    return ToDisparity(cv::imdecode(buffer, cv::IMREAD_UNCHANGED), name);
+    return DecodeDisparity([&] { return cv::imdecode(buffer, cv::IMREAD_UNCHANGED); }, name);
 }
 
 MiddleburyCalib ReadMiddleburyCalib(std::istream& in, const std::string& path) {

@@ -136,9 +136,10 @@ TEST(EvalIo, DecodesPfmBytesAsLoadReadsTheFile) {
     std::ifstream in(path, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_EQ(DecodePfmDisparity(bytes, "mem.pfm").values, LoadPfmDisparity(path).values);
-    EXPECT_EQ(ErrorOf([] { DecodePfmDisparity("", "mem.pfm"); }), "mem.pfm: empty file");
+    EXPECT_EQ(ErrorOf([] { DecodePfmDisparity("", "mem.pfm"); }),
+              "mem.pfm: not a PFM image: it does not start with 'Pf' or 'PF'");
     EXPECT_EQ(ErrorOf([] { DecodePfmDisparity("P5\n1 1\n255\n\x01", "mem.pfm"); }),
-              "mem.pfm: not a one-channel float PFM image");
+              "mem.pfm: not a PFM image: it does not start with 'Pf' or 'PF'");
 }
 
 TEST(EvalIo, StreamReadersNameTheGivenName) {
@@ -159,8 +160,21 @@ TEST(EvalIo, StreamReadersNameTheGivenName) {
 TEST(EvalIo, PfmWithANegativeWidthIsAnInputErrorNotAnOpenCvException) {
     // fuzz/corpus/pfm/crash-negative-width.pfm: cv::imread threw cv::Exception (size.width > 0).
     const std::string path = Write(TempDir() / "d.pfm", "Pf\n-1.0\n2 2\n1.0\nA(\0\0A");
-    EXPECT_NE(ErrorOf([&] { LoadPfmDisparity(path); }).find("d.pfm: not a readable PFM image"),
-              std::string::npos);
+    EXPECT_EQ(ErrorOf([&] { LoadPfmDisparity(path); }),
+              path + ": not a PFM image: width and height must be integers in [1, 999999], got "
+                     "'-1.0'");
+}
+
+TEST(EvalIo, PfmDeclaringMorePixelsThanItHoldsIsRejectedBeforeDecoding) {
+    // fuzz/corpus/pfm/oom-huge-size.pfm: 30 bytes made OpenCV allocate 2.4 GB.
+    EXPECT_EQ(ErrorOf([] { DecodePfmDisparity("Pf\n777 777777\n-1\n\x01\x02", "mem.pfm"); }),
+              "mem.pfm: not a PFM image: the header declares 777 x 777777 pixels (2417330916 "
+              "bytes), the file holds 2");
+    EXPECT_EQ(ErrorOf([] { DecodePfmDisparity("Pf\n2 1\n0\n12345678", "mem.pfm"); }),
+              "mem.pfm: not a PFM image: the scale is 0");
+    EXPECT_EQ(ErrorOf([] { DecodePfmDisparity("Pf\n1 -1\n-1\n1234", "mem.pfm"); }),
+              "mem.pfm: not a PFM image: width and height must be integers in [1, 999999], got "
+              "'-1'");
 }
 
 TEST(EvalIo, MiddleburyCalibInMillimetres) {

@@ -50,14 +50,55 @@ void ForEachCsvRow(std::istream& in, const std::string& name, const std::string&
         throw InputError(name + ": empty file (expected the header '" + header + "')");
 }
 
-/// The image of decode() (cv::imread or cv::imdecode) as a DisparityImage; `name` names it in
-/// errors. OpenCV throws for some malformed files (a negative width, found by fuzz/fuzz_pfm):
-/// that is bad input too.
-template <typename Decode>
-DisparityImage DecodeDisparity(Decode decode, const std::string& name) {
+/// Checks the PFM header of `bytes` ("Pf" or "PF", width, height, scale) against the pixel data
+/// after it. cv::imdecode allocates the declared size before it reads (a 30-byte file once asked
+/// for 2.4 GB: fuzz/corpus/pfm/oom-huge-size.pfm), and it would decode any other image format.
+void CheckPfmHeader(const std::string& bytes, const std::string& name) {
+    const auto fail = [&](const std::string& what) {
+        throw InputError(name + ": not a PFM image: " + what);
+    };
+    std::istringstream in(bytes);
+    std::string magic, width, height, scale;
+    in >> magic >> width >> height >> scale;
+    if (magic != "Pf" && magic != "PF") fail("it does not start with 'Pf' or 'PF'");
+    const auto side = [&](const std::string& text) {
+        if (text.empty() || text.size() > 6 || text.find_first_not_of("0123456789") != text.npos ||
+            std::stoul(text) == 0)
+            fail("width and height must be integers in [1, 999999], got '" + Excerpt(text) + "'");
+        return std::stoul(text);
+    };
+    const size_t pixels = side(width) * side(height);
+    if (ParseNumberField(scale, name + ": PFM header", "scale") == 0.0) fail("the scale is 0");
+    if (!in.good()) fail("no pixel data after the header");
+    const size_t data_bytes = pixels * (magic == "PF" ? 3 : 1) * sizeof(float);
+    const size_t header_bytes = static_cast<size_t>(in.tellg()) + 1;  // one blank after the scale
+    if (bytes.size() < header_bytes + data_bytes)
+        fail("the header declares " + width + " x " + height + " pixels (" +
+             std::to_string(data_bytes) + " bytes), the file holds " +
+             std::to_string(bytes.size() - std::min(bytes.size(), header_bytes)));
+}
+
+}  // namespace
+
+DisparityImage LoadPfmDisparity(const std::string& path) {
+    if (!fs::is_regular_file(path)) throw InputError(path + ": cannot open file (missing)");
+    return ReadCappedFile(
+        path, kMaxTableBytes,
+        [](std::istream& in, const std::string& name) {
+            std::ostringstream bytes;
+            bytes << in.rdbuf();
+            return DecodePfmDisparity(bytes.str(), name);
+        },
+        std::ios::binary);
+}
+
+DisparityImage DecodePfmDisparity(const std::string& bytes, const std::string& name) {
+    CheckPfmHeader(bytes, name);
+    const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1,
+                         const_cast<char*>(bytes.data()));  // imdecode only reads it
     cv::Mat image;
-    try {
-        image = decode();
+    try {  // OpenCV throws for some malformed images (fuzz_pfm: a negative width): bad input
+        image = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
     } catch (const cv::Exception& e) {
         throw InputError(name + ": not a readable PFM image (OpenCV: " + Excerpt(e.err) + ")");
     }
@@ -73,20 +114,6 @@ DisparityImage DecodeDisparity(Decode decode, const std::string& name) {
             d.values.push_back(std::isfinite(value) && value > 0.f ? value : 0.f);
         }
     return d;
-}
-
-}  // namespace
-
-DisparityImage LoadPfmDisparity(const std::string& path) {
-    if (!fs::is_regular_file(path)) throw InputError(path + ": cannot open file (missing)");
-    return DecodeDisparity([&] { return cv::imread(path, cv::IMREAD_UNCHANGED); }, path);
-}
-
-DisparityImage DecodePfmDisparity(const std::string& bytes, const std::string& name) {
-    if (bytes.empty()) throw InputError(name + ": empty file");  // imdecode asserts on it
-    const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1,
-                         const_cast<char*>(bytes.data()));  // imdecode only reads it
-    return DecodeDisparity([&] { return cv::imdecode(buffer, cv::IMREAD_UNCHANGED); }, name);
 }
 
 MiddleburyCalib ReadMiddleburyCalib(std::istream& in, const std::string& path) {

@@ -13,11 +13,13 @@
 
 namespace dynobs {
 
-/// A PFM disparity image (cv::imread IMREAD_UNCHANGED, one channel float); non-finite and
+/// A PFM disparity image (one channel float, at most kMaxTableBytes); non-finite and
 /// non-positive values are invalid, as in DisparityImage.
 DisparityImage LoadPfmDisparity(const std::string& path);
 
-/// LoadPfmDisparity of the file's bytes (cv::imdecode); `name` stands for the file in messages.
+/// LoadPfmDisparity of the file's bytes: the header ("Pf", width, height, scale) must match the
+/// pixel data after it, then cv::imdecode (IMREAD_UNCHANGED) decodes it; `name` stands for the
+/// file in messages.
 DisparityImage DecodePfmDisparity(const std::string& bytes, const std::string& name);
 
 /// Middlebury / ETH3D calib.txt: `key=value` lines, cam0=[fx 0 cx; 0 fy cy; 0 0 1].

@@ -298,6 +298,15 @@ TEST(ConfigYaml, UnknownKeySuggestsTheClosest) {
                     "did you mean 'motion.kalman.process_noise'?");
 }
 
+TEST(ConfigYaml, AHugeUnknownKeyIsQuotedShortAndStillGetsASuggestion) {
+    // An explicit 512 kB key: the message once quoted all of it, after 40 s of edit distances.
+    const std::string m =
+        LoadError("? stereo.block_sizes" + std::string(512 << 10, 'x') + "\n: 1\n");
+    EXPECT_LT(m.size(), 400u) << m.size();
+    EXPECT_CONTAINS(m, "test.yaml:1: stereo.block_sizesxxx");
+    EXPECT_CONTAINS(m, "did you mean 'stereo.block_size'?");
+}
+
 TEST(ConfigYaml, KeyInTheWrongSectionSuggestsItsSection) {
     EXPECT_CONTAINS(LoadError("filter:\n  eps_m: 0.2\n"), "did you mean 'clustering.eps_m'?");
     EXPECT_CONTAINS(LoadError("kalman:\n  process_noise: 1.0\n"), "did you mean 'motion.kalman'?");

@@ -102,7 +102,10 @@ std::vector<std::string> KnownPaths() {
 }
 
 /// The known path closest to `path`; a key under the wrong section matches by its last part.
-std::string ClosestPath(const std::string& path) {
+/// Only the first kMaxQuotedChars characters count: no known path is near that long, and the
+/// edit distance of a 1 MB key to every known path took 40 s.
+std::string ClosestPath(const std::string& full_path) {
+    const std::string path = full_path.substr(0, kMaxQuotedChars);
     std::string best;
     size_t best_score = std::numeric_limits<size_t>::max();
     for (const std::string& known : KnownPaths()) {
@@ -159,7 +162,7 @@ public:
         std::ostringstream text;
         text << file_;
         if (!node.Mark().is_null()) text << ":" << node.Mark().line + 1;
-        text << ": " << (path.empty() ? "(top level)" : path) << ": " << message;
+        text << ": " << (path.empty() ? "(top level)" : Excerpt(path)) << ": " << message;
         throw InputError(text.str());
     }
 

@@ -335,6 +335,18 @@ TEST(Calibration, UnknownOrMixedKeysAreRejected) {
     ExpectCalibError(Rig() + "K3: [1]\n", "unknown key 'K3'");
 }
 
+TEST(Calibration, AHugeUnknownKeyIsQuotedCut) {
+    const TempDir dir("calibration");
+    const std::string key = "? fx_" + std::string(100000, 'x') + "\n: 1\n";
+    try {
+        LoadCalibration(WriteCalib(dir, std::string(kPinhole) + key));
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("unknown key 'fx_xxx"), std::string::npos);
+        EXPECT_LT(std::string(e.what()).size(), 1000u);
+    }
+}
+
 TEST(Calibration, RigNeedsAnIntegerImageSize) {
     ExpectCalibError(Replace(Rig(), "width: 640", "width: 0"),
                      "field 'width': must be a positive integer");

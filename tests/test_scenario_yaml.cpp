@@ -117,6 +117,13 @@ TEST(ScenarioYaml, ErrorsNameFileLineAndKey) {
     EXPECT_THROW(LoadScenario("/nonexistent/x.yaml"), InputError);
 }
 
+TEST(ScenarioYaml, AHugeUnknownKeyIsQuotedCut) {
+    // An explicit key has no length limit in YAML; the message once quoted all of it.
+    const std::string m = ErrorOf("? rig_" + std::string(100000, 'x') + "\n: 1\n");
+    EXPECT_EQ(m.rfind("s.yaml:1: key 'rig_xxx", 0), 0u) << m.substr(0, 200);
+    EXPECT_LT(m.size(), 1000u);
+}
+
 TEST(ScenarioYaml, EndlessOrHugeScenariosAreErrorsNamingTheFieldAndRange) {
     const std::string long_run = ErrorOf("duration_s: 1e6\n");
     EXPECT_NE(long_run.find("s.yaml:"), std::string::npos) << long_run;

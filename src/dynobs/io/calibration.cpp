@@ -83,7 +83,7 @@ public:
         for (const auto& item : root_) {
             const std::string key = item.first.IsScalar() ? item.first.Scalar() : "(not text)";
             if (!allowed.count(key))
-                throw InputError(path_ + ": unknown key '" + key + "' for the " + form +
+                throw InputError(path_ + ": unknown key '" + Excerpt(key) + "' for the " + form +
                                  " form (see docs/dataset-format.md)");
         }
     }

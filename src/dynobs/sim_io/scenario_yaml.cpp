@@ -111,7 +111,7 @@ public:
     }
     [[noreturn]] void Fail(const YAML::Node& at, const std::string& key,
                            const std::string& message) const {
-        throw InputError(Line(file_, at) + ": key '" + (key.empty() ? "<top>" : key) +
+        throw InputError(Line(file_, at) + ": key '" + (key.empty() ? "<top>" : Excerpt(key)) +
                          "': " + message);
     }
 

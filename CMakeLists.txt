@@ -12,6 +12,10 @@ option(DYNOBS_USE_TSAN "Build with ThreadSanitizer" OFF)
 if(DYNOBS_USE_ASAN AND DYNOBS_USE_TSAN)
   message(FATAL_ERROR "DYNOBS_USE_ASAN and DYNOBS_USE_TSAN exclude each other: one build each")
 endif()
+option(DYNOBS_BUILD_FUZZERS "Build the libFuzzer harnesses (fuzz/; clang only, with ASan+UBSan)" OFF)
+if(DYNOBS_BUILD_FUZZERS AND DYNOBS_USE_TSAN)
+  message(FATAL_ERROR "DYNOBS_BUILD_FUZZERS (ASan) and DYNOBS_USE_TSAN exclude each other")
+endif()
 
 include(cmake/CompilerOptions.cmake)
 
@@ -212,7 +216,7 @@ if(PCL_FOUND)
   # Under AddressSanitizer, Eigen turns its glibc shortcut off (__SANITIZE_ADDRESS__) and frees
   # with its own aligned free what PCL's uninstrumented libraries malloc'ed: a heap overflow.
   # ASan's malloc aligns to 16 bytes on x86-64 as glibc's does, so the shortcut holds there too.
-  if(DYNOBS_CXX_HAS_AVX OR DYNOBS_USE_ASAN)
+  if(DYNOBS_CXX_HAS_AVX OR DYNOBS_USE_ASAN OR DYNOBS_BUILD_FUZZERS)
     target_compile_definitions(dynobs_core PUBLIC EIGEN_MAX_ALIGN_BYTES=16
                                                   EIGEN_MALLOC_ALREADY_ALIGNED=1)
   endif()
@@ -233,4 +237,8 @@ endif()
 
 if(DYNOBS_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(DYNOBS_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

@@ -66,6 +66,16 @@ TEST(Calibration, ReadsThePinholeForm) {
     EXPECT_TRUE(calib.R_rect_raw.isIdentity());
 }
 
+TEST(Calibration, ParsesTextAndNamesTheGivenNameInErrors) {
+    EXPECT_EQ(ParseCalibration(kPinhole, "mem.yaml").camera.fx, 500.5);
+    try {
+        ParseCalibration(Replace(kPinhole, "fx: 500.5", "fx: -1"), "mem.yaml");
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("mem.yaml: field 'fx'", 0), 0u) << e.what();
+    }
+}
+
 TEST(Calibration, PinholeSizeIsOptional) {
     const TempDir dir("calibration");
     const Calibration calib =
@@ -323,6 +333,18 @@ TEST(Calibration, UnknownOrMixedKeysAreRejected) {
     ExpectCalibError(std::string(kPinhole) + "baseline: 0.1\n", "unknown key 'baseline'");
     ExpectCalibError(Rig() + "fx: 400\n", "either the pinhole keys");
     ExpectCalibError(Rig() + "K3: [1]\n", "unknown key 'K3'");
+}
+
+TEST(Calibration, AHugeUnknownKeyIsQuotedCut) {
+    const TempDir dir("calibration");
+    const std::string key = "? fx_" + std::string(100000, 'x') + "\n: 1\n";
+    try {
+        LoadCalibration(WriteCalib(dir, std::string(kPinhole) + key));
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("unknown key 'fx_xxx"), std::string::npos);
+        EXPECT_LT(std::string(e.what()).size(), 1000u);
+    }
 }
 
 TEST(Calibration, RigNeedsAnIntegerImageSize) {

@@ -6,14 +6,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "dynobs/io/csv.hpp"
 #include "dynobs/io/errors.hpp"
-#include "dynobs/io/image_file.hpp"
 #include "dynobs/io/ground_truth.hpp"
 #include "dynobs/io/input_limits.hpp"
 #include "dynobs/io/writers.hpp"
@@ -24,22 +22,17 @@ namespace {
 namespace fs = std::filesystem;
 using Fields = std::vector<std::string>;
 
-
-
-
-/// Calls row(fields, "path:line") for each non-blank line after the header, which must equal
+/// Calls row(fields, "name:line") for each non-blank line after the header, which must equal
 /// `header`.
 template <typename Row>
-void ForEachCsvRow(const std::string& path, const std::string& header, Row row) {
-    CheckFileSize(path, kMaxTableBytes);
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
+void ForEachCsvRow(std::istream& in, const std::string& name, const std::string& header, Row row) {
+    const size_t num_fields = SplitFields(header, ',').size();
     std::string line;
     bool header_seen = false;
     for (int number = 1; std::getline(in, line); ++number) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (line.find_first_not_of(" \t") == std::string::npos) continue;
-        const std::string where = path + ":" + std::to_string(number);
+        const std::string where = name + ":" + std::to_string(number);
         if (!header_seen) {
             if (line != header)
                 throw InputError(where + ": expected the header '" + header + "', got '" +
@@ -48,22 +41,69 @@ void ForEachCsvRow(const std::string& path, const std::string& header, Row row) 
             continue;
         }
         const Fields f = SplitFields(line, ',');
-        if (f.size() != SplitFields(header, ',').size())
-            throw InputError(where + ": expected " + std::to_string(SplitFields(header, ',').size()) +
-                             " fields, got " + std::to_string(f.size()));
+        if (f.size() != num_fields)
+            throw InputError(where + ": expected " + std::to_string(num_fields) + " fields, got " +
+                             std::to_string(f.size()));
         row(f, where);
     }
     if (!header_seen)
-        throw InputError(path + ": empty file (expected the header '" + header + "')");
+        throw InputError(name + ": empty file (expected the header '" + header + "')");
+}
+
+/// Checks the PFM header of `bytes` ("Pf" or "PF", width, height, scale) against the pixel data
+/// after it. cv::imdecode allocates the declared size before it reads (a 30-byte file once asked
+/// for 2.4 GB: fuzz/corpus/pfm/oom-huge-size.pfm), and it would decode any other image format.
+void CheckPfmHeader(const std::string& bytes, const std::string& name) {
+    const auto fail = [&](const std::string& what) {
+        throw InputError(name + ": not a PFM image: " + what);
+    };
+    std::istringstream in(bytes);
+    std::string magic, width, height, scale;
+    in >> magic >> width >> height >> scale;
+    if (magic != "Pf" && magic != "PF") fail("it does not start with 'Pf' or 'PF'");
+    const auto side = [&](const std::string& text) {
+        if (text.empty() || text.size() > 6 || text.find_first_not_of("0123456789") != text.npos ||
+            std::stoul(text) == 0)
+            fail("width and height must be integers in [1, 999999], got '" + Excerpt(text) + "'");
+        return std::stoul(text);
+    };
+    const size_t pixels = side(width) * side(height);
+    if (ParseNumberField(scale, name + ": PFM header", "scale") == 0.0) fail("the scale is 0");
+    if (!in.good()) fail("no pixel data after the header");
+    const size_t data_bytes = pixels * (magic == "PF" ? 3 : 1) * sizeof(float);
+    const size_t header_bytes = static_cast<size_t>(in.tellg()) + 1;  // one blank after the scale
+    if (bytes.size() < header_bytes + data_bytes)
+        fail("the header declares " + width + " x " + height + " pixels (" +
+             std::to_string(data_bytes) + " bytes), the file holds " +
+             std::to_string(bytes.size() - std::min(bytes.size(), header_bytes)));
 }
 
 }  // namespace
 
 DisparityImage LoadPfmDisparity(const std::string& path) {
     if (!fs::is_regular_file(path)) throw InputError(path + ": cannot open file (missing)");
-    const cv::Mat image = ReadImageFile(path, cv::IMREAD_UNCHANGED);
-    if (image.type() != CV_32FC1)
-        throw InputError(path + ": not a one-channel float PFM image");
+    return ReadCappedFile(
+        path, kMaxTableBytes,
+        [](std::istream& in, const std::string& name) {
+            std::ostringstream bytes;
+            bytes << in.rdbuf();
+            return DecodePfmDisparity(bytes.str(), name);
+        },
+        std::ios::binary);
+}
+
+DisparityImage DecodePfmDisparity(const std::string& bytes, const std::string& name) {
+    CheckPfmHeader(bytes, name);
+    const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1,
+                         const_cast<char*>(bytes.data()));  // imdecode only reads it
+    cv::Mat image;
+    try {  // OpenCV throws for some malformed images (fuzz_pfm: a negative width): bad input
+        image = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
+    } catch (const cv::Exception& e) {
+        throw InputError(name + ": not a readable PFM image (OpenCV: " + Excerpt(e.err) + ")");
+    }
+    if (image.empty() || image.type() != CV_32FC1)
+        throw InputError(name + ": not a one-channel float PFM image");
     DisparityImage d;
     d.width = image.cols;
     d.height = image.rows;
@@ -76,10 +116,7 @@ DisparityImage LoadPfmDisparity(const std::string& path) {
     return d;
 }
 
-MiddleburyCalib LoadMiddleburyCalib(const std::string& path) {
-    CheckFileSize(path, kMaxTextBytes);
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open file (missing or unreadable)");
+MiddleburyCalib ReadMiddleburyCalib(std::istream& in, const std::string& path) {
     std::map<std::string, std::pair<std::string, std::string>> values;  // key -> value, where
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
@@ -120,26 +157,35 @@ MiddleburyCalib LoadMiddleburyCalib(const std::string& path) {
     return c;
 }
 
-std::vector<TrackRow> LoadTrackRows(const std::string& path) {
+MiddleburyCalib LoadMiddleburyCalib(const std::string& path) {
+    return ReadCappedFile(path, kMaxTextBytes, ReadMiddleburyCalib);
+}
+
+std::vector<TrackRow> ReadTrackRows(std::istream& in, const std::string& name) {
     std::vector<TrackRow> rows;
-    ForEachCsvRow(path, TracksCsvWriter::kHeader, [&](const Fields& f, const std::string& where) {
-        TrackRow r;
-        r.frame = ParseIntField(f[0], where, "frame");
-        r.time_s = ParseNumberField(f[1], where, "time");
-        r.track_id = ParseIntField(f[2], where, "track_id");
-        r.object_class = f[3];
-        r.position = {ParseNumberField(f[4], where, "x"), ParseNumberField(f[5], where, "y"),
-                      ParseNumberField(f[6], where, "z")};
-        r.velocity = {ParseNumberField(f[7], where, "vx"), ParseNumberField(f[8], where, "vy")};
-        r.num_points = ParseIntField(f[9], where, "num_points");
-        rows.push_back(r);
-    });
+    ForEachCsvRow(
+        in, name, TracksCsvWriter::kHeader, [&](const Fields& f, const std::string& where) {
+            TrackRow r;
+            r.frame = ParseIntField(f[0], where, "frame");
+            r.time_s = ParseNumberField(f[1], where, "time");
+            r.track_id = ParseIntField(f[2], where, "track_id");
+            r.object_class = f[3];
+            r.position = {ParseNumberField(f[4], where, "x"), ParseNumberField(f[5], where, "y"),
+                          ParseNumberField(f[6], where, "z")};
+            r.velocity = {ParseNumberField(f[7], where, "vx"), ParseNumberField(f[8], where, "vy")};
+            r.num_points = ParseIntField(f[9], where, "num_points");
+            rows.push_back(r);
+        });
     return rows;
 }
 
-std::vector<GtAgentRow> LoadGtAgents(const std::string& path) {
+std::vector<TrackRow> LoadTrackRows(const std::string& path) {
+    return ReadCappedFile(path, kMaxTableBytes, ReadTrackRows);
+}
+
+std::vector<GtAgentRow> ReadGtAgents(std::istream& in, const std::string& name) {
     std::vector<GtAgentRow> rows;
-    ForEachCsvRow(path, kObjectsCsvHeader, [&](const Fields& f, const std::string& where) {
+    ForEachCsvRow(in, name, kObjectsCsvHeader, [&](const Fields& f, const std::string& where) {
         GtAgentRow r;
         r.frame = ParseIntField(f[0], where, "frame");
         r.time_s = ParseNumberField(f[1], where, "time");
@@ -157,6 +203,10 @@ std::vector<GtAgentRow> LoadGtAgents(const std::string& path) {
         rows.push_back(r);
     });
     return rows;
+}
+
+std::vector<GtAgentRow> LoadGtAgents(const std::string& path) {
+    return ReadCappedFile(path, kMaxTableBytes, ReadGtAgents);
 }
 
 }  // namespace dynobs

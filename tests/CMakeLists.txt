@@ -53,6 +53,7 @@ dynobs_test(test_disparity_metrics dynobs_eval dynobs_report opencv_imgcodecs)
 dynobs_test(test_run_clouds dynobs_report)
 dynobs_test(test_suite_report dynobs_report)
 dynobs_test(test_process_memory dynobs_report)
+dynobs_test(test_frame_sample dynobs_report)
 dynobs_test(test_scenario_yaml dynobs_sim_io dynobs_io)
 dynobs_test(test_sim_writer dynobs_sim_io dynobs_io opencv_imgcodecs)
 # faults/

@@ -13,6 +13,7 @@
 
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/writers.hpp"
+#include "dynobs/report/frame_sample.hpp"
 #include "dynobs/report/process_memory.hpp"
 #include "dynobs/report/run_clouds.hpp"
 #include "dynobs/viz/birds_eye.hpp"
@@ -115,8 +116,14 @@ struct RunRecorder::Impl {
     AppendOnlyFile memory;
     BirdsEyeTrails trails;
     std::optional<VideoSink> video;
-    std::vector<ModuleTimes> times;
-    std::vector<double> latencies_ms;
+    /// The frames the timing medians come from: all of a run of up to kTimedFrames, a uniform
+    /// sample of that many of a longer one (memory stays flat on long runs).
+    static constexpr size_t kTimedFrames = 8192;
+    struct FrameTimes {
+        ModuleTimes modules;
+        double latency_ms{0.0};
+    };
+    FrameSample<FrameTimes> timed{kTimedFrames};
     double process_ms_sum{0.0};
     std::chrono::steady_clock::time_point first_add;
     /// Frames per class for every track id.
@@ -152,10 +159,9 @@ RunRecorder::~RunRecorder() = default;
 void RunRecorder::Add(int index, const StereoFrame& frame, const FrameResult& result,
                       const CostGrid& grid, const FrameTiming& timing) {
     Impl& s = *impl_;
-    if (s.times.empty()) s.first_add = std::chrono::steady_clock::now();
+    if (s.timed.seen() == 0) s.first_add = std::chrono::steady_clock::now();
     s.tracks.Write(index, result);
-    s.times.push_back(result.times);
-    s.latencies_ms.push_back(timing.latency_ms);
+    s.timed.Add({result.times, timing.latency_ms});
     s.process_ms_sum += timing.process_ms;
     s.last_index = index;
     s.last_time_s = result.time_s;
@@ -193,17 +199,19 @@ RunSummary RunRecorder::Finish(const CostGrid& grid, int stop_signal) {
     s.FinishVideo();
     RunSummary summary;
     summary.stop_signal = stop_signal;
-    summary.num_frames = static_cast<int>(s.times.size());
+    summary.num_frames = static_cast<int>(s.timed.seen());
+    for (const Impl::FrameTimes& f : s.timed.values()) {
+        summary.frame_times.push_back(f.modules);
+        summary.latencies_ms.push_back(f.latency_ms);
+    }
     summary.mean_process_hz =
         s.process_ms_sum > 0.0 ? 1000.0 * summary.num_frames / s.process_ms_sum : 0.0;
     // The first frame's add marks the start: num_frames - 1 intervals until now.
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - s.first_add).count();
     summary.throughput_hz = summary.num_frames > 1 && wall_s > 0.0 ? (summary.num_frames - 1) / wall_s : 0.0;
-    summary.median_latency_ms = Median(s.latencies_ms);
-    summary.timing = SummarizeTimes(s.times);
-    summary.frame_times = s.times;
-    summary.latencies_ms = s.latencies_ms;
+    summary.median_latency_ms = Median(summary.latencies_ms);
+    summary.timing = SummarizeTimes(summary.frame_times);
     summary.out_dir = s.out_dir;
     if (const auto memory = ReadProcessMemory()) summary.peak_rss_mb = memory->peak_rss_kb / 1024.0;
     summary.input_faults = s.input_faults;

@@ -36,8 +36,10 @@ struct RunSummary {
     /// Frames with each finding of the input checks (FrameResult::input), skipped ones included.
     InputFaultCounts input_faults;
     std::vector<TimingRow> timing;
-    std::vector<ModuleTimes> frame_times;  ///< per frame, for medians over several runs
-    std::vector<double> latencies_ms;      ///< per frame
+    /// Per frame, for medians over several runs: every frame of a run of up to 8192 frames, a
+    /// uniform sample of 8192 of a longer one (FrameSample).
+    std::vector<ModuleTimes> frame_times;
+    std::vector<double> latencies_ms;  ///< the same frames'
     double peak_rss_mb{0.0};  ///< the process's peak resident memory at the end (0: unknown) [MiB]
     std::string out_dir;
     int stop_signal{0};  ///< the signal that ended the run before its last frame, 0 if none

@@ -11,8 +11,12 @@ cd "$(dirname "$0")/.."
 
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# A new build folder gets no tests; one that scripts/sanitize.sh address configured keeps them
+# (the same instrumented libraries serve both).
+tests=()
+[ -f "$build/CMakeCache.txt" ] || tests=(-DDYNOBS_BUILD_TESTS=OFF)
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-      -DDYNOBS_BUILD_FUZZERS=ON -DDYNOBS_BUILD_TESTS=OFF "${launcher[@]}" >/dev/null
+      -DDYNOBS_BUILD_FUZZERS=ON "${tests[@]}" "${launcher[@]}" >/dev/null
 cmake --build "$build" --target dynobs_fuzzers -j "$(nproc)"
 
 # The value after "KEY: " in a libFuzzer log ("-" when absent).

@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # The tests under the sanitizers (issue 12, docs/RELIABILITY.md), in a build folder of their own:
 #   scripts/sanitize.sh address [BUILD_DIR]  AddressSanitizer + UndefinedBehaviorSanitizer: every
-#                                            test but the golden suite (build-asan)
+#                                            test but the golden suite. Built with clang in the
+#                                            fuzzers' build folder (build-fuzz; libFuzzer's
+#                                            coverage hooks do not change what a test does), so
+#                                            that CI builds the instrumented libraries once for
+#                                            both: scripts/fuzz.sh then only links its harnesses.
 #   scripts/sanitize.sh thread [BUILD_DIR]   ThreadSanitizer: the tests of the threaded parts, the
 #                                            pipelined runner with its stereo worker and detector
 #                                            thread (what `dynobs run` runs) and the renderer's
@@ -14,8 +18,8 @@ kind=${1:-}
 jobs=$(nproc)
 case "$kind" in
   address)
-    build=${2:-build-asan}
-    flags=(-DDYNOBS_USE_ASAN=ON)
+    build=${2:-build-fuzz}
+    flags=(-DCMAKE_CXX_COMPILER=clang++ -DDYNOBS_BUILD_FUZZERS=ON -DDYNOBS_BUILD_TESTS=ON)
     targets=(all)
     select=(-E 'SuiteGolden')
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}

@@ -65,6 +65,7 @@ add_library(dynobs_pipeline STATIC
   src/dynobs/pipeline/track_states.cpp
   src/dynobs/pipeline/timing.cpp
   src/dynobs/pipeline/pipelined_runner.cpp
+  src/dynobs/pipeline/worker_thread.cpp
   src/dynobs/pipeline/cost_grid_input.cpp)
 target_link_libraries(dynobs_pipeline PUBLIC dynobs_core Threads::Threads)
 dynobs_target_options(dynobs_pipeline)

@@ -28,8 +28,8 @@ case "$kind" in
   thread)
     build=${2:-build-tsan}
     flags=(-DDYNOBS_USE_TSAN=ON)
-    targets=(test_pipelined_runner test_sim)
-    select=(-R '^(PipelinedRunner\.|Sim\.RenderIsDeterministic)')
+    targets=(test_worker_thread test_pipelined_runner test_sim)
+    select=(-R '^(WorkerThread\.|PipelinedRunner\.|Sim\.RenderIsDeterministic)')
     export TSAN_OPTIONS=${TSAN_OPTIONS:-second_deadlock_stack=1}
     ;;
   *)

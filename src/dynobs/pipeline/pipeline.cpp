@@ -7,6 +7,7 @@
 #include "dynobs/core/voting_history.hpp"
 #include "dynobs/pipeline/cost_grid_input.hpp"
 #include "dynobs/pipeline/track_states.hpp"
+#include "dynobs/pipeline/worker_thread.hpp"
 
 namespace dynobs {
 
@@ -94,6 +95,8 @@ struct Pipeline::State {
     PipelineConfig config;
     std::unique_ptr<DisparitySource> disparity;
     std::unique_ptr<PeopleDetector> detector;  ///< may be null
+    /// The detector's thread for the pipeline's life (with a detector only).
+    std::unique_ptr<WorkerThread> detector_thread;
     InputHealth input_health;
     BoxTracker box_tracker;
     TrackStates tracks;
@@ -105,6 +108,7 @@ struct Pipeline::State {
         : config((ThrowIfInvalid("", Validate(c)), c)),
           disparity(source ? std::move(source) : std::make_unique<SgbmDisparity>(c.stereo)),
           detector(std::move(people_detector)),
+          detector_thread(detector ? std::make_unique<WorkerThread>() : nullptr),
           input_health(c.input_health),
           box_tracker(c.box_tracking),
           tracks(c.tracking, c.classification, c.motion, c.fusion),
@@ -197,14 +201,17 @@ CameraCloud Pipeline::GenerateCloud(const StereoFrame& frame) {
     // The detector on its own thread, beside the matching; its boxes belong to this frame.
     std::future<std::vector<Box2D>> people;
     if (detector != nullptr && frame.people.empty())
-        people = std::async(std::launch::async, [&] {
+        people = state_->detector_thread->Run([&] {
             ScopedTimer t(out.times, Module::kPeopleDetector);
             return detector->DetectNamed(frame.left, frame.image_name);
         });
-    {
+    try {
         ScopedTimer t(out.times, Module::kPointCloudGeneration);
         out.camera = source.CameraAt(frame.camera);
         out.points = DisparityToCloud(source.Compute(frame.left, frame.right), out.camera);
+    } catch (...) {
+        if (people.valid()) people.wait();  // the detector reads `frame` and writes `out`
+        throw;
     }
     if (people.valid()) out.people = people.get();
     return out;

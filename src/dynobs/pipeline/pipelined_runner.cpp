@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <future>
+
+#include "dynobs/pipeline/worker_thread.hpp"
 #include <utility>
 
 namespace dynobs {
@@ -32,17 +34,19 @@ int RunPipelined(Pipeline& pipeline, const FrameSource& next, const ResultSink& 
         return Staged{std::move(*frame), std::move(cloud), read_at};
     };
     int count = 0;
-    std::future<std::optional<Staged>> ahead = std::async(std::launch::async, stage);
+    // One stage thread for the run (not one per frame). A sink that throws leaves `ahead`
+    // queued: the worker's destructor runs it to the end before `stage` goes.
+    WorkerThread worker;
+    std::future<std::optional<Staged>> ahead = worker.Run(stage);
     while (true) {
         std::optional<Staged> current = ahead.get();  // rethrows the worker's exception
         if (!current) break;
-        ahead = std::async(std::launch::async, stage);
+        ahead = worker.Run(stage);
         const double cloud_ms = current->cloud.times.total_ms();
         const Clock::time_point core_start = Clock::now();
         FrameResult result = pipeline.ProcessCloud(current->frame, std::move(current->cloud));
         const FrameTiming timing{MillisecondsSince(current->read_at),
                                  cloud_ms + MillisecondsSince(core_start)};
-        // A sink that throws leaves `ahead` running; its destructor waits for it.
         sink(current->frame, result, timing);
         ++count;
     }

@@ -423,8 +423,11 @@ c_out_unwritable() { dataset; mkdir out; chmod 500 out
     [[ $(id -u) -eq 0 ]] && SKIP="running as root: permissions do not apply"; run_ds; }
 c_out_locked() { dataset; (exec "$DYNOBS" run ds --out out --loop 100 --pictures-every 0 --grid-every 0 >bg.log 2>&1) &
     BG_PID=$!; wait_for out/tracks.csv; run_ds; }
+# A folder dynobs marked: sim replaces only a dataset's own entries, the user's file stays
+# (valid; checked after).
 c_out_marked_user_file_sim() { "$DYNOBS" run "$BASE/ds" --out out --pictures-every 0 --max-frames 2 >/dev/null 2>&1
-    echo "precious, my notes" > out/notes.txt; scenario; CMD=(sim s.yaml --out out --no-gt-images); POST="must_survive out/notes.txt"; }
+    echo "precious, my notes" > out/notes.txt; scenario; CMD=(sim s.yaml --out out --no-gt-images)
+    POST="must_survive out/notes.txt"; }
 c_out_dataset_as_sim_out() { scenario; dataset; echo "precious" > ds/notes.txt; CMD=(sim s.yaml --out ds --no-gt-images); POST="must_survive ds/notes.txt"; }
 c_bench_bad_scenario() { mkdir suite; scenario suite/a.yaml; scenario suite/b.yaml; edit suite/b.yaml 's/^duration_s: .*/duration_s: zero/'
     CMD=(bench suite --out rep --max-frames 3); }
@@ -588,8 +591,8 @@ output folders   | --out a link to a foreign folder                | link       
 output folders   | --out a foreign folder --force (moved aside)    | =valid              | c_out_force
 output folders   | --out an unwritable folder (chmod 500)          | out                 | c_out_unwritable
 output folders   | --out a folder another run holds                | out                 | c_out_locked
-output folders   | sim --out a dynobs run folder with a user file  | out                 | c_out_marked_user_file_sim
-output folders   | sim --out a dynobs dataset with a user file     | ds                  | c_out_dataset_as_sim_out
+output folders   | sim --out a dynobs run folder with a user file  | =valid              | c_out_marked_user_file_sim
+output folders   | sim --out a dynobs dataset with a user file     | =valid              | c_out_dataset_as_sim_out
 output folders   | bench: one scenario of the suite broken         | b.yaml              | c_bench_bad_scenario
 output folders   | bench: a suite folder without scenarios         | suite               | c_bench_empty_suite
 output folders   | bench --out a foreign folder                    | rep                 | c_bench_out_foreign

@@ -7,6 +7,7 @@
 #include "args.hpp"
 #include "bench_command.hpp"
 #include "command_specs.hpp"
+#include "front_end.hpp"
 #include "commands.hpp"
 #include "detect_command.hpp"
 #include "dynobs/core/config_error.hpp"
@@ -67,6 +68,7 @@ int main(int argc, char** argv) {
         return argc < 2 ? 2 : 0;
     }
     const char* command = argv[1];
+    KeepLargeBlocksOutOfTheHeap();
     try {
         for (const Command& c : kCommands)
             if (c.spec().name == command) return c.run(argc, argv);

@@ -2,6 +2,10 @@
 
 #include <csignal>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <opencv2/core/utility.hpp>
 
 namespace dynobs::cli {
@@ -15,6 +19,12 @@ void StoreStopSignal(int signal) { stop_signal.store(signal); }
 }  // namespace
 
 void UseProcessThreads(const PipelineConfig& config) { cv::setNumThreads(config.num_threads); }
+
+void KeepLargeBlocksOutOfTheHeap() {
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+#endif
+}
 
 const std::atomic<int>& StopOnInterrupt() {
     struct sigaction action {};

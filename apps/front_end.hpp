@@ -11,6 +11,14 @@ namespace dynobs::cli {
 /// after loading the config.
 void UseProcessThreads(const PipelineConfig& config);
 
+/// Fixes glibc's mmap threshold at 128 kB (no-op elsewhere). glibc raises it whenever a large
+/// block is freed (up to 32 MiB); blocks below it then come from the heap, where a freed one can
+/// stay resident, and a long run's memory steps up (docs/RELIABILITY.md, "Long runs": +7.2 %
+/// over 20,000 frames before, the per-frame clouds being such blocks). With it fixed, every
+/// block of 128 kB or more is a mapping of its own, returned to the system when freed. A
+/// process-wide setting: the program calls it once at start, the library never does.
+void KeepLargeBlocksOutOfTheHeap();
+
 /// Installs handlers for SIGINT and SIGTERM that only store the signal's number in the flag
 /// returned (0 until then), for RunLimits::stop_signal: the run finishes its frame, writes its
 /// summary and the command exits with 128 + the number (130 for SIGINT). A second such signal

@@ -47,9 +47,11 @@ add_library(dynobs_core STATIC
   src/dynobs/core/people_detector.cpp
   src/dynobs/core/box_tracker.cpp
   src/dynobs/core/people_fusion.cpp
-  src/dynobs/core/input_health.cpp)
+  src/dynobs/core/input_health.cpp
+  src/dynobs/core/feature_tracker.cpp
+  src/dynobs/core/stereo_odometry.cpp)
 target_link_libraries(dynobs_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d
-                                         opencv_ximgproc)
+                                         opencv_ximgproc opencv_video opencv_features2d)
 dynobs_target_options(dynobs_core)
 
 # Detectors: the concrete people detectors, on OpenCV dnn networks and OpenCV's HOG.

@@ -16,7 +16,7 @@ Sequence RenderSequence(const sim::Scene& scene, int first, int count, bool with
     seq.camera = sim.camera();
     for (int i = first; i < first + count; ++i) {
         const sim::RenderedFrame f = sim.Render(i);
-        Frame frame{StereoFrame{f.time_s, f.left, f.right, seq.camera, f.T_world_camera, {}, ""}, {}};
+        Frame frame{StereoFrame{f.time_s, f.left, f.right, seq.camera, f.T_world_camera, true, {}, ""}, {}};
         if (with_disparity) frame.disparity = sgbm.Compute(f.left, f.right);
         seq.frames.push_back(std::move(frame));
     }

@@ -3,6 +3,8 @@
 ///   dynobs_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <optional>
+
 #include <opencv2/core/utility.hpp>
 
 #include "bench_fixture.hpp"
@@ -12,6 +14,7 @@
 #include "dynobs/core/motion_classifier.hpp"
 #include "dynobs/core/point_cloud.hpp"
 #include "dynobs/core/stereo.hpp"
+#include "dynobs/core/stereo_odometry.hpp"
 
 namespace dynobs::bench {
 namespace {
@@ -125,6 +128,51 @@ void BM_CostGridUpdate(benchmark::State& state) {
     Size(state, "dynamic", in.dynamic.size());
 }
 
+/// Issue 13, the stereo worker's part: tracking the corners of one frame into the next of
+/// DemoSequence() (the robot drives, a person crosses) and reading their disparity.
+void BM_FeatureTracker(benchmark::State& state) {
+    const Sequence& seq = DemoSequence();
+    const PipelineConfig config;
+    FeatureTracker tracker(config.odometry.features);
+    size_t i = 0, features = 0;
+    for (auto _ : state) {
+        const Frame& f = seq.frames[i++ % seq.frames.size()];
+        features += tracker.Track(f.stereo.left, f.disparity, config.stereo.downsample_factor)
+                        .features.size();
+    }
+    Size(state, "features", features / std::max<size_t>(1, i));
+}
+
+/// Issue 13, the core's part: the pose of each frame of DemoSequence() from its tracked
+/// corners (PnP RANSAC, Gauss-Newton, keyframes), the tracking done beforehand.
+void BM_StereoOdometryPose(benchmark::State& state) {
+    const Sequence& seq = DemoSequence();
+    const PipelineConfig config;
+    FeatureTracker tracker(config.odometry.features);
+    std::vector<FeatureFrame> tracked;
+    std::vector<Cloud> clouds;
+    const PinholeCamera camera_d = seq.camera.Downsampled(config.stereo.downsample_factor);
+    for (const Frame& f : seq.frames) {
+        tracked.push_back(tracker.Track(f.stereo.left, f.disparity, config.stereo.downsample_factor));
+        clouds.push_back(DisparityToCloud(f.disparity, camera_d));
+    }
+    size_t i = 0;
+    std::optional<StereoOdometry> odometry;
+    for (auto _ : state) {
+        if (i % seq.frames.size() == 0) {  // the sequence again from its start, a new odometry
+            state.PauseTiming();
+            odometry.emplace(config.odometry, config.input_health);
+            state.ResumeTiming();
+        }
+        const size_t k = i++ % seq.frames.size();
+        OdometryStatus status;
+        benchmark::DoNotOptimize(odometry->Estimate(seq.frames[k].stereo.time_s, tracked[k], {},
+                                                    clouds[k], seq.camera, &status));
+    }
+}
+
+DYNOBS_BENCH(BM_FeatureTracker);
+DYNOBS_BENCH(BM_StereoOdometryPose);
 DYNOBS_BENCH(BM_Sgbm3WayWls);
 DYNOBS_BENCH(BM_SgbmDefaultModeWls);
 DYNOBS_BENCH(BM_SgbmNoWls);

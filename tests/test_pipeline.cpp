@@ -106,7 +106,7 @@ protected:
             const sim::RenderedFrame f = sim_.Render(i);
             const std::optional<StereoFrame> frame =
                 edit(i, StereoFrame{f.time_s, f.left, f.right, sim_.camera(), f.T_world_camera,
-                                    {}, ""});
+                                    true, {}, ""});
             if (!frame) continue;
             // The depth of the frame whose images are shown.
             const auto repeat = shown_.find(i);

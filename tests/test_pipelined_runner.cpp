@@ -20,7 +20,7 @@ struct Source {
         if (next_index >= num_frames) return std::nullopt;
         const sim::RenderedFrame f = sim.Render(next_index++);
         disparity->SetDepth(f.depth, sim.camera());
-        return StereoFrame{f.time_s, f.left, f.right, sim.camera(), f.T_world_camera, {}, ""};
+        return StereoFrame{f.time_s, f.left, f.right, sim.camera(), f.T_world_camera, true, {}, ""};
     }
 };
 

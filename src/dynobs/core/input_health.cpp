@@ -70,7 +70,8 @@ bool IsPoseJump(const Eigen::Isometry3d& previous, const Eigen::Isometry3d& curr
            angle_deg > c.max_turn_rate_dps * dt_s + c.pose_tolerance_deg;
 }
 
-InputCheck InputHealth::Check(double time_s, const Eigen::Isometry3d& T_world_camera,
+InputCheck InputHealth::Check(double time_s,
+                              const std::optional<Eigen::Isometry3d>& T_world_camera,
                               const cv::Mat& left, const cv::Mat& right) {
     InputCheck c;
     c.blank = IsBlank(left, config_.min_image_stddev) || IsBlank(right, config_.min_image_stddev);
@@ -87,7 +88,8 @@ InputCheck InputHealth::Check(double time_s, const Eigen::Isometry3d& T_world_ca
         c.desync = !c.blank && !c.frozen && IsSameImage(right, previous_right_);
         if (intervals_s_.size() >= kMinIntervals)
             c.time_gap = dt_s > config_.gap_factor * Median({intervals_s_.begin(), intervals_s_.end()});
-        c.pose_jump = IsPoseJump(previous_pose_, T_world_camera, dt_s, config_);
+        c.pose_jump = T_world_camera && previous_pose_ &&
+                      IsPoseJump(*previous_pose_, *T_world_camera, dt_s, config_);
         if (!c.time_gap) {
             intervals_s_.push_back(dt_s);
             if (intervals_s_.size() > kIntervalWindow) intervals_s_.pop_front();

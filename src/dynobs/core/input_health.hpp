@@ -3,6 +3,7 @@
 /// stereo pairing or a localisation can get wrong and the pipeline can see. The pipeline skips a
 /// frame it cannot use and keeps the comparisons of Section III-D from spanning a discontinuity.
 #include <deque>
+#include <optional>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -76,14 +77,15 @@ public:
     explicit InputHealth(const InputHealthConfig& config) : config_(config) {}
     /// Checks a frame against the previous one and remembers it, unless its time is not after
     /// the previous frame's (then the next frame is compared with the previous one again).
-    InputCheck Check(double time_s, const Eigen::Isometry3d& T_world_camera, const cv::Mat& left,
-                     const cv::Mat& right);
+    /// Without a pose (the pipeline estimates it) there is no pose-jump check.
+    InputCheck Check(double time_s, const std::optional<Eigen::Isometry3d>& T_world_camera,
+                     const cv::Mat& left, const cv::Mat& right);
 
 private:
     InputHealthConfig config_;
     bool has_previous_{false};
     double previous_time_s_{0.0};
-    Eigen::Isometry3d previous_pose_{Eigen::Isometry3d::Identity()};
+    std::optional<Eigen::Isometry3d> previous_pose_;
     cv::Mat previous_left_, previous_right_;
     std::deque<double> intervals_s_;  ///< the last intervals that were not gaps [s]
 };

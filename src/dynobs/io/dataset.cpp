@@ -192,10 +192,19 @@ StereoDataset StereoDataset::Open(const std::string& dir, const DatasetOptions& 
         data.messages_.push_back(RectificationNote(calib_path, data.camera_));
     }
     const std::string poses_path = (root / "poses.txt").string();
+    std::error_code ec;
+    if (!fs::exists(poses_path, ec) && !ec) {
+        // No external poses: the pipeline estimates them (odometry.source auto or stereo).
+        for (size_t i = 0; i < times.size(); ++i)
+            data.frames_.push_back(Entry{images.left[i], images.right[i], times[i],
+                                         Eigen::Isometry3d::Identity(), false});
+        data.messages_.push_back("no " + poses_path + ": the poses come from the stereo odometry");
+        return data;
+    }
     const auto poses = FramePoses(poses_path, calib, times, options);
     for (size_t i = 0; i < times.size(); ++i) {
         if (poses[i]) {
-            data.frames_.push_back(Entry{images.left[i], images.right[i], times[i], *poses[i]});
+            data.frames_.push_back(Entry{images.left[i], images.right[i], times[i], *poses[i], true});
         } else if (options.skip_frames_without_pose) {
             ++data.skipped_;
         } else {
@@ -231,6 +240,7 @@ StereoFrame StereoDataset::Frame(size_t i) const {
     frame.time_s = e.time_s;
     frame.camera = camera_;
     frame.T_world_camera = e.T_world_camera;
+    frame.has_pose = e.has_pose;
     frame.image_name = fs::path(e.left).filename().string();
     if (maps_) {
         cv::remap(left, frame.left, maps_->left1, maps_->left2, cv::INTER_LINEAR);

@@ -1,6 +1,7 @@
 #pragma once
 /// The dataset folder (docs/dataset-format.md): left/ and right/ PNG images, times.txt,
-/// calib.yaml and poses.txt. StereoDataset reads it (rectifying unrectified rigs), DatasetWriter
+/// calib.yaml and, optionally, poses.txt (without it the frames have no pose and the pipeline
+/// estimates them, issue 13). StereoDataset reads it (rectifying unrectified rigs), DatasetWriter
 /// writes one (pinhole form). Every bad input throws InputError naming the file and field/line.
 #include <opencv2/core.hpp>
 #include <optional>
@@ -47,6 +48,8 @@ public:
     const PinholeCamera& camera() const { return camera_; }
     /// True when the images are remapped (calib.yaml gives an unrectified rig).
     bool rectifies() const { return maps_.has_value(); }
+    /// True when the dataset has poses.txt (its frames have has_pose).
+    bool has_poses() const { return frames_.empty() || frames_.front().has_pose; }
     /// Frames dropped for lack of a pose (skip_frames_without_pose).
     size_t skipped_frames() const { return skipped_; }
     /// What Open decided, for the CLI to print (rectification, skipped frames).
@@ -57,6 +60,7 @@ private:
         std::string left, right;  ///< image paths
         double time_s{0.0};
         Eigen::Isometry3d T_world_camera{Eigen::Isometry3d::Identity()};  ///< rectified camera
+        bool has_pose{true};  ///< false without poses.txt
     };
     PinholeCamera camera_;
     std::string size_source_;  ///< where camera_'s size came from, for error messages

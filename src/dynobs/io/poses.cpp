@@ -98,18 +98,20 @@ PoseTrack LoadPoses(const std::string& path) {
     return ReadCappedFile(path, kMaxTextBytes, ReadPoses);
 }
 
+std::string PoseLine(const StampedPose& p) {
+    const Eigen::Quaterniond q(p.pose.rotation());
+    const Eigen::Vector3d& t = p.pose.translation();
+    std::string line = ShortestText(p.time_s);
+    for (const double v : {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()})
+        line += ' ' + ShortestText(v);
+    return line + '\n';
+}
+
 void WritePoses(const std::string& path, const PoseTrack& track) {
     std::ofstream out(path);
     if (!out) throw InputError(path + ": cannot open file for writing");
-    out << "# time tx ty tz qx qy qz qw\n";
-    for (const StampedPose& p : track.poses) {
-        const Eigen::Quaterniond q(p.pose.rotation());
-        const Eigen::Vector3d& t = p.pose.translation();
-        out << ShortestText(p.time_s);
-        for (const double v : {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()})
-            out << ' ' << ShortestText(v);
-        out << '\n';
-    }
+    out << kPosesHeader;
+    for (const StampedPose& p : track.poses) out << PoseLine(p);
     out.flush();
     if (!out) throw InputError(path + ": write error");
 }

@@ -32,6 +32,12 @@ PoseTrack LoadPoses(const std::string& path);
 /// LoadPoses of a stream; `name` stands for the file in messages.
 PoseTrack ReadPoses(std::istream& in, const std::string& name);
 
+/// The first line of a TUM file as dynobs writes it.
+inline constexpr const char* kPosesHeader = "# time tx ty tz qx qy qz qw\n";
+
+/// One pose as a TUM line (`time tx ty tz qx qy qz qw\n`) with round-trip precision.
+std::string PoseLine(const StampedPose& pose);
+
 /// Writes a track in the TUM format with round-trip precision (InputError if it cannot write).
 void WritePoses(const std::string& path, const PoseTrack& track);
 

@@ -83,7 +83,8 @@ std::string Validate(const PipelineConfig& c) {
                                  Prefixed("people_detector", Validate(c.people_detector)),
                                  Prefixed("box_tracking", Validate(c.box_tracking)),
                                  Prefixed("fusion", Validate(c.fusion)),
-                                 Prefixed("input_health", Validate(c.input_health))}) {
+                                 Prefixed("input_health", Validate(c.input_health)),
+                                 Prefixed("odometry", Validate(c.odometry))}) {
         if (!e.empty()) return e;
     }
     if (c.num_threads < 1 || c.num_threads > 64) return "num_threads must be in [1, 64]";
@@ -102,6 +103,14 @@ struct Pipeline::State {
     TrackStates tracks;
     VotingHistory voting;  ///< h^d, h^s and track ids of the last 2 delta, for the vote
     CostGrid cost_grid;
+    /// Issue 13. The corner tracker works on the stereo worker (GenerateCloud), the pose on
+    /// the core (ProcessCloud): they share nothing.
+    FeatureTracker features;
+    StereoOdometry odometry;
+    /// Decided at the first frame the core sees: the poses are the stereo odometry's.
+    std::optional<bool> estimate_poses;
+    /// The corners the next frame's pose must not use, from this frame's classes.
+    FeatureExclusion left_out;
 
     State(const PipelineConfig& c, std::unique_ptr<DisparitySource> source,
           std::unique_ptr<PeopleDetector> people_detector)
@@ -113,7 +122,24 @@ struct Pipeline::State {
           box_tracker(c.box_tracking),
           tracks(c.tracking, c.classification, c.motion, c.fusion),
           voting(c.classification.delta_s),
-          cost_grid(c.cost_grid) {}
+          cost_grid(c.cost_grid),
+          features(c.odometry.features),
+          odometry(c.odometry, c.input_health) {}
+
+    /// odometry.source resolved for a frame: stereo, or auto for a frame without a pose.
+    bool WantsStereoOdometry(const StereoFrame& frame) const {
+        return config.odometry.source == "stereo" ||
+               (config.odometry.source == "auto" && !frame.has_pose);
+    }
+
+    /// Section III-A's frame pose (issue 13): the external one or the stereo odometry's.
+    /// False when there is none yet (the odometry is still fitting the ground).
+    bool EstimatePose(const StereoFrame& frame, const CameraCloud& cloud, FrameResult& r);
+
+    /// The corners of this frame on its moving and uncertain objects (their image boxes), left
+    /// out of the next frame's pose.
+    void RememberLeftOut(const CameraCloud& cloud, const PinholeCamera& camera,
+                         const FrameResult& r);
 
     /// Section III-C: clusters (III-C1) and their tracks (III-C2).
     FrameClusters ClusterAndTrack(double time_s, const Cloud& filtered,
@@ -179,7 +205,56 @@ void Pipeline::State::Output(FrameClusters& c, const std::vector<ClusterVotes>& 
     }
     r.lost = tracks.LostMoving();
     tracks.EndFrame(r.time_s, c.tracks.track_ids);
-    voting.Remember(std::move(frame));
+    // A frame at an uncertain pose would make every later frame's static points vote dynamic.
+    if (!r.odometry.uncertain()) voting.Remember(std::move(frame));
+}
+
+bool Pipeline::State::EstimatePose(const StereoFrame& frame, const CameraCloud& cloud,
+                                   FrameResult& r) {
+    if (!*estimate_poses) {
+        if (!frame.has_pose)
+            throw ConfigError("odometry.source: the frame at t = " + std::to_string(frame.time_s) +
+                              " s has no pose; use odometry.source stereo or auto");
+        r.T_world_camera = frame.T_world_camera;
+        return true;
+    }
+    FeatureExclusion left = std::move(left_out);
+    left_out = {};
+    // This frame's own people boxes, and the previous frame's moving and uncertain objects.
+    for (const int id : FeaturesInBoxes(cloud.features, frame.people.empty() ? cloud.people : frame.people,
+                                        config.odometry.exclusion_margin_px))
+        left.moving.insert(id);
+    r.T_world_camera = odometry.Estimate(frame.time_s, cloud.features, left, cloud.points,
+                                         frame.camera, &r.odometry);
+    // Landmarks started afresh at a predicted pose: the world frame moved under the
+    // remembered clouds.
+    if (r.odometry.reset) voting.Clear();
+    return !r.odometry.initialising;
+}
+
+void Pipeline::State::RememberLeftOut(const CameraCloud& cloud, const PinholeCamera& camera,
+                                      const FrameResult& r) {
+    if (!*estimate_poses || cloud.features.features.empty()) return;
+    const Eigen::Isometry3f T_camera_world = r.T_world_camera.inverse().cast<float>();
+    std::vector<Box2D> moving, uncertain;
+    for (const TrackedObject& o : r.objects) {
+        if (o.object_class == ObjectClass::kStatic) continue;
+        Eigen::Vector2f lo(1e9f, 1e9f), hi(-1e9f, -1e9f);
+        for (const int i : o.cluster.indices) {
+            const auto uv = camera.Project(T_camera_world * r.filtered[static_cast<size_t>(i)]);
+            if (!uv) continue;
+            lo = lo.cwiseMin(*uv);
+            hi = hi.cwiseMax(*uv);
+        }
+        if (lo.x() > hi.x()) continue;
+        const Box2D box{lo.x(), lo.y(), hi.x() - lo.x(), hi.y() - lo.y()};
+        (o.object_class == ObjectClass::kUncertain ? uncertain : moving).push_back(box);
+    }
+    const double margin = config.odometry.exclusion_margin_px;
+    for (const int id : FeaturesInBoxes(cloud.features, moving, margin)) left_out.moving.insert(id);
+    for (const int id : FeaturesInBoxes(cloud.features, r.people, margin)) left_out.moving.insert(id);
+    for (const int id : FeaturesInBoxes(cloud.features, uncertain, margin))
+        left_out.uncertain.insert(id);
 }
 
 Pipeline::Pipeline(const PipelineConfig& config, std::unique_ptr<DisparitySource> disparity,
@@ -189,6 +264,10 @@ Pipeline::Pipeline(const PipelineConfig& config, std::unique_ptr<DisparitySource
 Pipeline::~Pipeline() = default;
 
 const CostGrid& Pipeline::cost_grid() const { return state_->cost_grid; }
+
+bool Pipeline::estimates_poses() const { return state_->estimate_poses.value_or(false); }
+
+const GroundFit& Pipeline::ground_fit() const { return state_->odometry.ground(); }
 
 FrameResult Pipeline::Process(const StereoFrame& frame) {
     return ProcessCloud(frame, GenerateCloud(frame));
@@ -206,9 +285,19 @@ CameraCloud Pipeline::GenerateCloud(const StereoFrame& frame) {
             return detector->DetectNamed(frame.left, frame.image_name);
         });
     try {
-        ScopedTimer t(out.times, Module::kPointCloudGeneration);
-        out.camera = source.CameraAt(frame.camera);
-        out.points = DisparityToCloud(source.Compute(frame.left, frame.right), out.camera);
+        DisparityImage disparity;
+        {
+            ScopedTimer t(out.times, Module::kPointCloudGeneration);
+            out.camera = source.CameraAt(frame.camera);
+            disparity = source.Compute(frame.left, frame.right);
+            out.points = DisparityToCloud(disparity, out.camera);
+        }
+        if (state_->WantsStereoOdometry(frame)) {
+            ScopedTimer t(out.times, Module::kOdometry);
+            const int downsample =
+                std::max(1, static_cast<int>(std::lround(frame.camera.fx / out.camera.fx)));
+            out.features = state_->features.Track(frame.left, disparity, downsample);
+        }
     } catch (...) {
         if (people.valid()) people.wait();  // the detector reads `frame` and writes `out`
         throw;
@@ -221,20 +310,28 @@ FrameResult Pipeline::ProcessCloud(const StereoFrame& frame, CameraCloud cloud) 
     State& s = *state_;
     const PipelineConfig& cfg = s.config;
     const double time_s = frame.time_s;
-    const Eigen::Isometry3f T_wc = frame.T_world_camera.cast<float>();
+    if (!s.estimate_poses) s.estimate_poses = s.WantsStereoOdometry(frame);
     FrameResult r;
     r.time_s = time_s;
     r.times = cloud.times;
-    r.input = s.input_health.Check(time_s, frame.T_world_camera, frame.left, frame.right);
+    // The stereo odometry's poses are checked by its own inliers, not as an external pose.
+    r.input = s.input_health.Check(
+        time_s, *s.estimate_poses ? std::nullopt : std::optional(frame.T_world_camera), frame.left,
+        frame.right);
     // After a time gap the tracks were associated over a long interval, so the remembered
     // frames' track ids may name other objects; after a pose jump their points lie in another
     // world frame and every static point would vote dynamic. Section III-D starts afresh.
     if (r.input.discontinuity()) s.voting.Clear();
+    if (r.input.time_gap) s.odometry.ForgetVelocity();
     // A repeated, stale, blank or out-of-order frame shows no scene at its time: processing it
     // would place an old or empty view at the new pose (false votes, tracks missing a frame,
     // the cost grid cleared). Skipped, it leaves the state as the last good frame left it, and
     // the next frame votes and associates against that one.
     if (r.input.skip()) return r;
+    const bool has_pose =
+        Timed(r.times, Module::kOdometry, [&] { return s.EstimatePose(frame, cloud, r); });
+    if (!has_pose) return r;
+    const Eigen::Isometry3f T_wc = r.T_world_camera.cast<float>();
     // Section III-B: h^d (kept for the vote) and h^s; the static layer's clearing rays.
     FilteredClouds clouds = Timed(r.times, Module::kFiltering,
                                   [&] { return FilterCloud(cloud.points, T_wc, cfg.filter); });
@@ -248,8 +345,11 @@ FrameResult Pipeline::ProcessCloud(const StereoFrame& frame, CameraCloud cloud) 
         return s.ClusterAndTrack(time_s, r.filtered, r.people, frame.camera, T_wc);
     });
     // Section III-D: per-point votes against the frame of about delta earlier.
-    const std::vector<ClusterVotes> votes =
-        Timed(r.times, Module::kClassification, [&] { return s.Vote(time_s, r.filtered, c); });
+    // Not at a pose the odometry does not trust: the static world would vote dynamic.
+    const std::vector<ClusterVotes> votes = Timed(r.times, Module::kClassification, [&] {
+        return r.odometry.uncertain() ? std::vector<ClusterVotes>(c.clusters.size())
+                                      : s.Vote(time_s, r.filtered, c);
+    });
     // Section III-G: Kalman filters; a new track may continue a lost moving one.
     Timed(r.times, Module::kMotion,
           [&] { s.tracks.UpdateMotion(time_s, c.clusters, c.tracks.is_new, c.tracks.track_ids); });
@@ -264,6 +364,7 @@ FrameResult Pipeline::ProcessCloud(const StereoFrame& frame, CameraCloud cloud) 
           [&] { s.Output(c, votes, classes, std::move(clouds.dense), cloud.camera, T_wc, r); });
     // Section III-H: the three cost layers.
     Timed(r.times, Module::kCostGrid, [&] { s.UpdateCostGrid(r, T_wc.translation(), clearing); });
+    Timed(r.times, Module::kOdometry, [&] { s.RememberLeftOut(cloud, frame.camera, r); });
     return r;
 }
 

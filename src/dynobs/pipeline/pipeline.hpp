@@ -20,6 +20,7 @@
 #include "dynobs/core/people_detector.hpp"
 #include "dynobs/core/people_fusion.hpp"
 #include "dynobs/core/stereo.hpp"
+#include "dynobs/core/stereo_odometry.hpp"
 #include "dynobs/core/tracker.hpp"
 #include "dynobs/pipeline/timing.hpp"
 
@@ -41,6 +42,8 @@ struct PipelineConfig {
     FusionConfig fusion;
     /// Issue 12: the checks of each frame against the previous one, before its cloud is used.
     InputHealthConfig input_health;
+    /// Issue 13: where the camera pose comes from, and the stereo odometry that estimates it.
+    OdometryConfig odometry;
     /// Run the people detector (off: the paper's 13.5 Hz mode; boxes given in StereoFrame::people
     /// are used either way).
     bool detect_people{false};
@@ -61,7 +64,11 @@ struct StereoFrame {
     double time_s{0.0};
     cv::Mat left, right;  ///< rectified, same size, CV_8UC1 or CV_8UC3
     PinholeCamera camera;  ///< full-resolution left camera
+    /// The external pose (poses.txt, tf); used when the pipeline's odometry source is external.
     Eigen::Isometry3d T_world_camera{Eigen::Isometry3d::Identity()};
+    /// false: there is no external pose (a dataset without poses.txt); with odometry.source
+    /// auto the pipeline then estimates every pose itself.
+    bool has_pose{true};
     /// People boxes for this frame (rectified left image pixels) given by the caller; when empty
     /// and the pipeline has a detector, it detects them.
     std::vector<Box2D> people;
@@ -84,6 +91,10 @@ struct FrameResult {
     /// What the input checks found. A frame they skip has no cloud and no objects: the tracks,
     /// the voting history and the cost grid stay as the last used frame left them.
     InputCheck input;
+    /// The pose the frame was processed at: the external one, or the stereo odometry's
+    /// (meaningless while odometry.initialising and for a skipped frame).
+    Eigen::Isometry3d T_world_camera{Eigen::Isometry3d::Identity()};
+    OdometryStatus odometry;
     /// h^s. (h^d of the frame is kept inside the pipeline, for the voting delta later.)
     Cloud filtered;
     std::vector<int> point_labels;  ///< index into `objects` per point of `filtered`, -1 none
@@ -98,6 +109,7 @@ struct CameraCloud {
     Cloud points;          ///< camera frame [m]
     PinholeCamera camera;  ///< the camera at the disparity resolution
     std::vector<Box2D> people;  ///< boxes of the pipeline's detector (none without one)
+    FeatureFrame features;  ///< the odometry's corners (none when the pose is external)
     ModuleTimes times;     ///< point-cloud generation and detector times
 };
 
@@ -119,6 +131,11 @@ public:
     /// Everything after Section III-A; frames must come in time order.
     FrameResult ProcessCloud(const StereoFrame& frame, CameraCloud cloud);
     const CostGrid& cost_grid() const;
+    /// True when the poses come from the stereo odometry (decided at the first frame for
+    /// odometry.source auto: stereo when it has no pose).
+    bool estimates_poses() const;
+    /// The stereo odometry's ground fit (not ok before it succeeded, or with external poses).
+    const GroundFit& ground_fit() const;
 
 private:
     struct State;

@@ -19,6 +19,7 @@ const char* ToString(Module m) {
         case Module::kOutput:
             return "Objects and Voting History";
         case Module::kCostGrid: return "2D Cost Grid";
+        case Module::kOdometry: return "Stereo Odometry";
         case Module::kCount: break;
     }
     return "unknown";

@@ -17,6 +17,7 @@ enum class Module : int {
     kFusion,          ///< people boxes to cluster tracks, association frequency (III-F)
     kOutput,          ///< the frame's objects and labels, the voting history kept
     kCostGrid,
+    kOdometry,  ///< corner tracking (stereo worker) and the pose (core), issue 13
     kCount
 };
 const char* ToString(Module m);

@@ -75,7 +75,8 @@ RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& conf
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             bar.Update(done, done / s);
         });
-    return recorder.Finish(pipeline->cost_grid(), done < total ? stop_signal() : 0);
+    return recorder.Finish(pipeline->cost_grid(), done < total ? stop_signal() : 0,
+                           pipeline->ground_fit());
 }
 
 }  // namespace dynobs

@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/poses.hpp"
 #include "dynobs/io/writers.hpp"
 #include "dynobs/report/frame_sample.hpp"
 #include "dynobs/report/process_memory.hpp"
@@ -77,6 +78,15 @@ std::string SummaryJson(const RunSummary& summary) {
         out << sep << "\"" << key << "\": " << n;
         sep = ", ";
     }
+    const OdometrySummary& o = summary.odometry;
+    const GroundFit& g = o.ground;
+    out << "},\n  \"odometry\": {\"source\": \"" << (o.estimated ? "stereo" : "external")
+        << "\", \"frames\": " << o.frames << ", \"initialising_frames\": " << o.initialising_frames
+        << ", \"flagged_frames\": " << o.flagged_frames << ", \"resets\": " << o.resets
+        << ", \"keyframes\": " << o.keyframes << ", \"median_inliers\": " << o.median_inliers
+        << ", \"ground_fit\": {\"ok\": " << (g.ok ? "true" : "false")
+        << ", \"camera_height_m\": " << g.camera_height_m << ", \"pitch_deg\": " << g.pitch_deg
+        << ", \"roll_deg\": " << g.roll_deg << ", \"inliers\": " << g.inliers << "}";
     out << "},\n  \"timing_median_ms\": {";
     sep = "";
     for (const TimingRow& r : summary.timing) {
@@ -114,6 +124,10 @@ struct RunRecorder::Impl {
     RecorderOptions options;
     TracksCsvWriter tracks;
     AppendOnlyFile memory;
+    AppendOnlyFile poses;
+    std::optional<AppendOnlyFile> odometry_csv;  ///< created at the first estimated pose
+    OdometrySummary odometry;
+    std::map<int, int> inlier_counts;  ///< frames by inlier count, for the median
     BirdsEyeTrails trails;
     std::optional<VideoSink> video;
     /// The frames the timing medians come from: all of a run of up to kTimedFrames, a uniform
@@ -136,7 +150,30 @@ struct RunRecorder::Impl {
         : out_dir(dir),
           options(o),
           tracks(dir),
-          memory(Dir("memory.csv"), "frame,time,rss_kb,peak_rss_kb\n") {}
+          memory(Dir("memory.csv"), "frame,time,rss_kb,peak_rss_kb\n"),
+          poses(Dir("poses_estimated.txt"), kPosesHeader) {}
+    void AddOdometry(int index, const FrameResult& r) {
+        const OdometryStatus& o = r.odometry;
+        if (!r.input.skip() && !o.initialising) poses.Append(PoseLine({r.time_s, r.T_world_camera}));
+        if (!o.estimated) return;
+        if (!odometry_csv)
+            odometry_csv.emplace(Dir("odometry.csv"),
+                                 "frame,time,initialising,flagged,reset,keyframe,correspondences,"
+                                 "excluded,kept_uncertain,inliers,reprojection_rms_px\n");
+        char row[160];
+        std::snprintf(row, sizeof row, "%d,%.4f,%d,%d,%d,%d,%d,%d,%d,%d,%.3f\n", index, r.time_s,
+                      o.initialising, o.flagged, o.reset, o.keyframe, o.correspondences, o.excluded,
+                      o.kept_uncertain, o.inliers, o.reprojection_rms_px);
+        odometry_csv->Append(row);
+        odometry.estimated = true;
+        odometry.initialising_frames += o.initialising;
+        if (o.initialising) return;
+        ++odometry.frames;
+        odometry.flagged_frames += o.flagged;
+        odometry.resets += o.reset;
+        odometry.keyframes += o.keyframe;
+        if (!o.flagged) ++inlier_counts[o.inliers];
+    }
     std::string Dir(const char* sub) const { return (fs::path(out_dir) / sub).string(); }
     /// The video's name until it is finished (VideoSink wants a name ending in .mp4).
     std::string PartialVideo() const { return Dir(".video.partial.mp4"); }
@@ -166,6 +203,7 @@ void RunRecorder::Add(int index, const StereoFrame& frame, const FrameResult& re
     s.last_index = index;
     s.last_time_s = result.time_s;
     s.input_faults.Add(result.input);
+    s.AddOdometry(index, result);
     for (const TrackedObject& o : result.objects) ++s.class_counts[o.track_id][o.object_class];
     s.trails.Add(result);
 
@@ -176,10 +214,10 @@ void RunRecorder::Add(int index, const StereoFrame& frame, const FrameResult& re
         WriteClassifiedPly(Numbered(s.Dir("clouds"), "cloud", index, ".ply"), result);
     const bool pictures = every(s.options.pictures_every);
     if (!pictures && !s.options.video) return;
-    const cv::Mat overlay = DrawImageOverlay(frame.left, result, frame.camera, frame.T_world_camera,
+    const cv::Mat overlay = DrawImageOverlay(frame.left, result, frame.camera, result.T_world_camera,
                                              result.people);
     const cv::Mat birds_eye = DrawBirdsEye(result, grid.Aggregate(result.time_s),
-                                           frame.T_world_camera, s.trails, frame.camera,
+                                           result.T_world_camera, s.trails, frame.camera,
                                            s.options.birds_eye);
     if (pictures) {
         WritePng(Numbered(s.Dir("images"), "overlay", index, ".png"), overlay);
@@ -193,7 +231,7 @@ void RunRecorder::Add(int index, const StereoFrame& frame, const FrameResult& re
     }
 }
 
-RunSummary RunRecorder::Finish(const CostGrid& grid, int stop_signal) {
+RunSummary RunRecorder::Finish(const CostGrid& grid, int stop_signal, const GroundFit& ground) {
     Impl& s = *impl_;
     if (s.last_index >= 0) WriteGridLayers(s.Dir("grid"), s.last_index, s.last_time_s, grid);
     s.FinishVideo();
@@ -215,6 +253,17 @@ RunSummary RunRecorder::Finish(const CostGrid& grid, int stop_signal) {
     summary.out_dir = s.out_dir;
     if (const auto memory = ReadProcessMemory()) summary.peak_rss_mb = memory->peak_rss_kb / 1024.0;
     summary.input_faults = s.input_faults;
+    summary.odometry = s.odometry;
+    summary.odometry.ground = ground;
+    int counted = 0, total = 0;
+    for (const auto& [inliers, n] : s.inlier_counts) total += n;
+    for (const auto& [inliers, n] : s.inlier_counts) {
+        counted += n;
+        if (2 * counted >= total) {
+            summary.odometry.median_inliers = inliers;
+            break;
+        }
+    }
     for (const auto& [id, counts] : s.class_counts) {
         auto best = counts.begin();
         for (auto it = counts.begin(); it != counts.end(); ++it)
@@ -248,6 +297,17 @@ std::string FormatSummary(const RunSummary& s) {
     out += "\ninput checks (frames):";
     for (const auto& [key, n] : InputFaultFields(s.input_faults))
         out += std::string(" ") + key + " " + std::to_string(n);
+    if (s.odometry.estimated) {
+        char odometry[256];
+        std::snprintf(odometry, sizeof odometry,
+                      "\nstereo odometry: %d frames, %d flagged, %d resets, %d keyframes, median "
+                      "%.0f inliers; ground fit: camera %.3f m above it, pitch %.2f deg, roll %.2f deg",
+                      s.odometry.frames, s.odometry.flagged_frames, s.odometry.resets,
+                      s.odometry.keyframes, s.odometry.median_inliers,
+                      s.odometry.ground.camera_height_m, s.odometry.ground.pitch_deg,
+                      s.odometry.ground.roll_deg);
+        out += odometry;
+    }
     out += "\nper-module median times (paper Table I layout):\n" + FormatTimingTable(s.timing);
     return out + "results in " + s.out_dir + "/\n";
 }

@@ -26,6 +26,18 @@ struct RecorderOptions {
 };
 
 /// What a run found, for the summary printed at the end.
+/// Where a run's poses came from and how the stereo odometry did (issue 13).
+struct OdometrySummary {
+    bool estimated{false};       ///< the stereo odometry's poses (false: external)
+    int frames{0};               ///< frames with a pose of the odometry
+    int initialising_frames{0};  ///< frames before the ground fit succeeded (not used)
+    int flagged_frames{0};       ///< too few inliers: a constant-velocity prediction
+    int resets{0};               ///< new keyframes at a predicted pose
+    int keyframes{0};
+    double median_inliers{0.0};  ///< over the frames that were not flagged
+    GroundFit ground;            ///< the world frame's fit to the ground
+};
+
 struct RunSummary {
     int num_frames{0};
     double throughput_hz{0.0};  ///< frames / wall time of the whole run (reading and writing included)
@@ -35,6 +47,7 @@ struct RunSummary {
     std::map<ObjectClass, int> tracks_by_class;
     /// Frames with each finding of the input checks (FrameResult::input), skipped ones included.
     InputFaultCounts input_faults;
+    OdometrySummary odometry;
     std::vector<TimingRow> timing;
     /// Per frame, for medians over several runs: every frame of a run of up to 8192 frames, a
     /// uniform sample of 8192 of a longer one (FrameSample).
@@ -52,11 +65,13 @@ public:
     /// (WriteFile), tracks.csv a frame at a time, video.mp4 under a hidden name until finished.
     RunRecorder(const OutputFolder& out, const RecorderOptions& options);
     ~RunRecorder();
-    /// Records frame `index` with its wall-clock timing.
+    /// Records frame `index` with its wall-clock timing; the pose of a frame the pipeline used
+    /// goes to poses_estimated.txt (TUM), whatever its source.
     void Add(int index, const StereoFrame& frame, const FrameResult& result, const CostGrid& grid,
              const FrameTiming& timing);
-    /// Writes the last grid and summary.json (`stop_signal`: see RunSummary); returns the summary.
-    RunSummary Finish(const CostGrid& grid, int stop_signal = 0);
+    /// Writes the last grid and summary.json (`stop_signal`: see RunSummary; `ground`: the
+    /// pipeline's ground fit when it estimated the poses); returns the summary.
+    RunSummary Finish(const CostGrid& grid, int stop_signal = 0, const GroundFit& ground = {});
 
 private:
     struct Impl;

@@ -47,7 +47,8 @@ add_library(dynobs_core STATIC
   src/dynobs/core/people_detector.cpp
   src/dynobs/core/box_tracker.cpp
   src/dynobs/core/people_fusion.cpp
-  src/dynobs/core/input_health.cpp)
+  src/dynobs/core/input_health.cpp
+  src/dynobs/core/pose_track.cpp)
 target_link_libraries(dynobs_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d
                                          opencv_ximgproc)
 dynobs_target_options(dynobs_core)

@@ -76,7 +76,8 @@ add_library(dynobs_eval STATIC
   src/dynobs/eval/clear_mot.cpp
   src/dynobs/eval/cloud_metrics.cpp
   src/dynobs/eval/disparity_metrics.cpp
-  src/dynobs/eval/run_metrics.cpp)
+  src/dynobs/eval/run_metrics.cpp
+  src/dynobs/eval/trajectory_metrics.cpp)
 target_link_libraries(dynobs_eval PUBLIC dynobs_core PRIVATE nanoflann::nanoflann)
 dynobs_target_options(dynobs_eval)
 

@@ -31,7 +31,7 @@ endforeach()
 # sim/, eval/, detectors/
 dynobs_test(test_sim dynobs_sim)
 dynobs_test(test_simulated_detector dynobs_sim)
-foreach(name test_clear_mot test_cloud_metrics test_run_metrics)
+foreach(name test_clear_mot test_cloud_metrics test_run_metrics test_trajectory_metrics)
   dynobs_test(${name} dynobs_eval)
 endforeach()
 dynobs_test(test_people_detector dynobs_detectors dynobs_io opencv_imgcodecs)

@@ -75,6 +75,14 @@ inline void RequireValidFlag(const std::string& flag, const std::string& error) 
     if (!error.empty()) throw UsageError("--" + flag + ": " + error);
 }
 
+/// `field` of `config` set to the number of --flag (kept when absent), then RequireValidFlag
+/// with Validate(config): a flag that overrides one config field.
+template <typename Config>
+void OverrideFromFlag(const Args& args, const std::string& flag, Config& config, double& field) {
+    field = args.GetDouble(flag, field);
+    RequireValidFlag(flag, Validate(config));
+}
+
 /// One option of a command: `--name VALUE` (value_name set) or a `--switch` (value_name empty).
 struct OptionSpec {
     std::string name;        ///< as typed, without the dashes

@@ -22,11 +22,8 @@ int EvalRunCommand(int argc, char** argv) {
     const Args args = Parse(argc, argv, 2, EvalRunSpec());
     args.RequirePositional(2, "DATASET RUN_DIR");
     GtSelectionConfig selection;
-    selection.max_depth_m = args.GetDouble("max-depth", selection.max_depth_m);
-    RequireValidFlag("max-depth", Validate(selection));
-    selection.min_visible_fraction =
-        args.GetDouble("min-visible", selection.min_visible_fraction);
-    RequireValidFlag("min-visible", Validate(selection));
+    OverrideFromFlag(args, "max-depth", selection, selection.max_depth_m);
+    OverrideFromFlag(args, "min-visible", selection, selection.min_visible_fraction);
     const RunEvaluation e = EvaluateRunFolder(args.positional[0], args.positional[1], selection);
     std::fputs((args.Has("json") ? RunEvaluationJson(e) : RunEvaluationTable(e)).c_str(), stdout);
     return 0;

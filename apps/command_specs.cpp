@@ -6,6 +6,7 @@
 #include "dynobs/core/people_detector.hpp"
 #include "dynobs/eval/clear_mot.hpp"
 #include "dynobs/eval/run_metrics.hpp"
+#include "dynobs/eval/trajectory_metrics.hpp"
 #include "dynobs/faults/dataset_faults.hpp"
 #include "dynobs/report/run_recorder.hpp"
 #include "dynobs/sim/renderer.hpp"
@@ -134,6 +135,24 @@ const CommandSpec& EvalDisparitySpec() {
           "Middlebury calib.txt to check the size against (default DIR/calib.txt)"},
          {"config", "FILE", "YAML whose stereo section is used (default: the built-in defaults)"},
          kJson}};
+    return spec;
+}
+
+const CommandSpec& EvalOdometrySpec() {
+    static const CommandSpec spec = [] {
+        const TrajectoryEvalConfig d;
+        return CommandSpec{
+            "eval-odometry",
+            "GT_POSES EST_POSES",
+            "ATE after a rigid alignment and RPE over --delta seconds of an estimated trajectory\n"
+            "against ground truth, both TUM pose files (docs/evaluation.md).",
+            {{"delta", "S", "the RPE's time interval [s] " + Default(d.rpe_delta_s)},
+             {"max-dt", "S",
+              "ground truth is interpolated at each estimated time, else taken from a pose at "
+              "most S away [s] " +
+                  Default(d.max_dt_s)},
+             kJson}};
+    }();
     return spec;
 }
 

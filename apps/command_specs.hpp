@@ -16,6 +16,7 @@ const CommandSpec& ConfigSpec();
 const CommandSpec& EvalMotSpec();
 const CommandSpec& EvalRunSpec();
 const CommandSpec& EvalDisparitySpec();
+const CommandSpec& EvalOdometrySpec();
 const CommandSpec& DetectSpec();
 const CommandSpec& SimSpec();
 const CommandSpec& BenchSpec();

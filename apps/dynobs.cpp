@@ -34,6 +34,7 @@ const Command kCommands[] = {{RunSpec, RunCommand},
                              {EvalMotSpec, EvalMotCommand},
                              {EvalRunSpec, EvalRunCommand},
                              {EvalDisparitySpec, EvalDisparityCommand},
+                             {EvalOdometrySpec, EvalOdometryCommand},
                              {DetectSpec, DetectCommand},
                              {BenchSpec, BenchCommand},
                              {FaultSpec, FaultCommand}};

@@ -4,13 +4,18 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "args.hpp"
 #include "command_specs.hpp"
 #include "dynobs/eval/clear_mot.hpp"
+#include "dynobs/eval/trajectory_metrics.hpp"
+#include "dynobs/io/errors.hpp"
 #include "dynobs/io/mot_csv.hpp"
+#include "dynobs/io/poses.hpp"
+#include "dynobs/report/eval_report.hpp"
 
 namespace dynobs::cli {
 
@@ -45,6 +50,31 @@ int EvalMotCommand(int argc, char** argv) {
             std::printf("CLEAR MOT, ground plane, match when distance <= %g m\n", threshold);
         }
         std::fputs(MotResultTable(result, boxes ? "(1 - IoU)" : "m").c_str(), stdout);
+    }
+    return 0;
+}
+
+int EvalOdometryCommand(int argc, char** argv) {
+    const Args args = Parse(argc, argv, 2, EvalOdometrySpec());
+    args.RequirePositional(2, "GT_POSES EST_POSES");
+    TrajectoryEvalConfig config;
+    OverrideFromFlag(args, "delta", config, config.rpe_delta_s);
+    OverrideFromFlag(args, "max-dt", config, config.max_dt_s);
+    const std::string& gt_path = args.positional[0];
+    const std::string& est_path = args.positional[1];
+    const PoseTrack gt = LoadPoses(gt_path);  // the ground truth is read first
+    const PoseTrack estimate = LoadPoses(est_path);
+    TrajectoryEvaluation e;
+    try {
+        e = EvaluateTrajectory(gt, estimate, config);
+    } catch (const std::invalid_argument& error) {  // too few poses, no RPE pair
+        throw InputError(est_path + " against " + gt_path + ": " + error.what());
+    }
+    if (args.Has("json")) {
+        std::fputs(TrajectoryJson(e).c_str(), stdout);
+    } else {
+        std::printf("%s against %s\n", est_path.c_str(), gt_path.c_str());
+        std::fputs(TrajectoryTable(e).c_str(), stdout);
     }
     return 0;
 }

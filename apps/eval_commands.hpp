@@ -6,4 +6,8 @@ namespace dynobs::cli {
 /// (CLEAR MOT, docs/evaluation.md). Throws UsageError on bad usage, InputError on bad files.
 int EvalMotCommand(int argc, char** argv);
 
+/// dynobs eval-odometry GT_POSES EST_POSES [--delta S] [--max-dt S] [--json] (ATE and RPE,
+/// docs/evaluation.md). Throws UsageError on bad usage, InputError on bad files.
+int EvalOdometryCommand(int argc, char** argv);
+
 }  // namespace dynobs::cli

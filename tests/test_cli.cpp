@@ -230,7 +230,8 @@ TEST_F(Cli, EverySubcommandPrintsItsOwnHelpWithOptionsAndDefaults) {
     const std::vector<std::pair<std::string, std::string>> commands = {
         {"run", "--skip-missing-poses"}, {"demo", "--seed N"},         {"sim", "--preview PNG"},
         {"config", "--check FILE"},      {"eval-mot", "--boxes"},      {"eval", "--min-visible F"},
-        {"eval-disparity", "--calib"},   {"detect", "--backend NAME"}, {"bench", "--timing"}};
+        {"eval-disparity", "--calib"},   {"detect", "--backend NAME"}, {"bench", "--timing"},
+        {"eval-odometry", "--delta S"}};
     for (const auto& [command, option] : commands) {
         for (const char* flag : {"--help", "-h"}) {
             const CliResult r = RunCli(command + " " + flag);
@@ -252,7 +253,8 @@ TEST_F(Cli, TopLevelUsageListsEveryCommandAndUnknownOptionsPointToHelp) {
     EXPECT_EQ(help.exit_code, 0);
     for (const char* command :
          {"run DATASET", "demo", "sim SCENARIO.yaml", "config", "eval-mot", "eval DATASET RUN_DIR",
-          "eval-disparity", "detect IMAGE_DIR", "bench SUITE_DIR"})
+          "eval-disparity", "eval-odometry GT_POSES EST_POSES", "detect IMAGE_DIR",
+          "bench SUITE_DIR"})
         EXPECT_NE(help.output.find(std::string("\n  ") + command), std::string::npos) << command;
     const CliResult bad = RunCli("run --bogus");
     EXPECT_EQ(bad.exit_code, 2);

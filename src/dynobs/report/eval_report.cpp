@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
+#include <vector>
 #include <opencv2/imgproc.hpp>
 
 #include "dynobs/io/mot_csv.hpp"
@@ -178,6 +179,52 @@ std::string DisparityJson(const DisparityMetrics& m) {
            ", \"bad1\": " + JsonNumber(m.bad1) + ", \"bad2\": " + JsonNumber(m.bad2) +
            ", \"bad3\": " + JsonNumber(m.bad3) + ", \"mae_px\": " + JsonNumber(m.mae_px) +
            ", \"density\": " + JsonNumber(m.density) + "}\n";
+}
+
+std::string TrajectoryTable(const TrajectoryEvaluation& e) {
+    const AteResult& a = e.ate;
+    const RpeResult& r = e.rpe;
+    char buffer[160];
+    std::snprintf(buffer, sizeof(buffer), "%.4f m, %.2f deg", e.path.length_m, e.path.rotation_deg);
+    std::string t = Row("matched poses", std::to_string(e.num_matched) + " (" +
+                                             std::to_string(e.num_unmatched) + " unmatched)") +
+                    Row("ground-truth path", buffer);
+    std::snprintf(buffer, sizeof(buffer), "%.4f / %.4f / %.4f / %.4f m", a.rmse_m, a.mean_m,
+                  a.median_m, a.max_m);
+    t += Row("ATE rmse / mean / median / max", buffer);
+    t += Row("ATE rmse / path length",
+             e.ate_percent_of_path ? Percent(*e.ate_percent_of_path / 100.0) : "n/a");
+    std::snprintf(buffer, sizeof(buffer), "%d over %g s", r.num_pairs, r.delta_s);
+    t += Row("RPE pairs", buffer);
+    t += Row("RPE translation", Metres(r.trans_rmse_m) + " rmse, " +
+                                    (r.trans_percent ? Percent(*r.trans_percent / 100.0) : "n/a") +
+                                    " of the distance travelled");
+    std::snprintf(buffer, sizeof(buffer), "%.4f deg/s rmse", r.rot_rmse_deg_per_s);
+    return t + Row("RPE rotation", buffer);
+}
+
+std::string TrajectoryJson(const TrajectoryEvaluation& e) {
+    const auto field = [](const char* key, const std::string& value) {
+        return "\"" + std::string(key) + "\": " + value;
+    };
+    const std::vector<std::string> fields = {
+        field("matched", std::to_string(e.num_matched)),
+        field("unmatched", std::to_string(e.num_unmatched)),
+        field("path_length_m", JsonNumber(e.path.length_m)),
+        field("rotation_deg", JsonNumber(e.path.rotation_deg)),
+        field("ate_rmse_m", JsonNumber(e.ate.rmse_m)),
+        field("ate_mean_m", JsonNumber(e.ate.mean_m)),
+        field("ate_median_m", JsonNumber(e.ate.median_m)),
+        field("ate_max_m", JsonNumber(e.ate.max_m)),
+        field("ate_percent_of_path", JsonNumber(e.ate_percent_of_path)),
+        field("rpe_delta_s", JsonNumber(e.rpe.delta_s)),
+        field("rpe_pairs", std::to_string(e.rpe.num_pairs)),
+        field("rpe_trans_rmse_m", JsonNumber(e.rpe.trans_rmse_m)),
+        field("rpe_trans_percent", JsonNumber(e.rpe.trans_percent)),
+        field("rpe_rot_deg_per_s", JsonNumber(e.rpe.rot_rmse_deg_per_s))};
+    std::string j = "{";
+    for (size_t i = 0; i < fields.size(); ++i) j += (i ? ",\n " : "") + fields[i];
+    return j + "}\n";
 }
 
 }  // namespace dynobs

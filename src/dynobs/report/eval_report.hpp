@@ -1,6 +1,7 @@
 #pragma once
-/// The outputs of `dynobs eval` and `dynobs eval-disparity` (docs/evaluation.md): readable
-/// tables, one JSON object each, and the nearest-neighbour histogram as CSV and PNG (Fig. 9).
+/// The outputs of `dynobs eval`, `dynobs eval-disparity` and `dynobs eval-odometry`
+/// (docs/evaluation.md): readable tables, one JSON object each, and the nearest-neighbour
+/// histogram as CSV and PNG (Fig. 9).
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
@@ -8,6 +9,7 @@
 #include "dynobs/eval/cloud_metrics.hpp"
 #include "dynobs/eval/disparity_metrics.hpp"
 #include "dynobs/eval/run_metrics.hpp"
+#include "dynobs/eval/trajectory_metrics.hpp"
 
 namespace dynobs {
 
@@ -42,5 +44,11 @@ cv::Mat PlotHistogram(const Histogram& histogram, const std::string& title, doub
 std::string DisparityTable(const DisparityMetrics& m);
 /// {"num_gt_valid", "num_estimated", "bad1", "bad2", "bad3", "mae_px", "density"}.
 std::string DisparityJson(const DisparityMetrics& m);
+
+std::string TrajectoryTable(const TrajectoryEvaluation& e);
+/// {"matched", "unmatched", "path_length_m", "rotation_deg", "ate_rmse_m", "ate_mean_m",
+/// "ate_median_m", "ate_max_m", "ate_percent_of_path", "rpe_delta_s", "rpe_pairs",
+/// "rpe_trans_rmse_m", "rpe_trans_percent", "rpe_rot_deg_per_s"}; undefined values are null.
+std::string TrajectoryJson(const TrajectoryEvaluation& e);
 
 }  // namespace dynobs

@@ -48,6 +48,7 @@ add_library(dynobs_core STATIC
   src/dynobs/core/box_tracker.cpp
   src/dynobs/core/people_fusion.cpp
   src/dynobs/core/input_health.cpp
+  src/dynobs/core/pose_track.cpp
   src/dynobs/core/feature_tracker.cpp
   src/dynobs/core/stereo_odometry.cpp)
 target_link_libraries(dynobs_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d
@@ -77,7 +78,8 @@ add_library(dynobs_eval STATIC
   src/dynobs/eval/clear_mot.cpp
   src/dynobs/eval/cloud_metrics.cpp
   src/dynobs/eval/disparity_metrics.cpp
-  src/dynobs/eval/run_metrics.cpp)
+  src/dynobs/eval/run_metrics.cpp
+  src/dynobs/eval/trajectory_metrics.cpp)
 target_link_libraries(dynobs_eval PUBLIC dynobs_core PRIVATE nanoflann::nanoflann)
 dynobs_target_options(dynobs_eval)
 

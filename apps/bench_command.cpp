@@ -29,14 +29,25 @@ std::string CommandLine(int argc, char** argv) {
     return s;
 }
 
-/// The variants of --detector on, off, both or config (the simulated detector as configured).
-std::vector<BenchVariant> Variants(const std::string& detector) {
+/// The variants of --detector on, off, both or config (the simulated detector as configured),
+/// each on the dataset's poses and, for --odometry stereo, on the stereo odometry beside it.
+std::vector<BenchVariant> Variants(const std::string& detector, const std::string& odometry) {
     std::vector<BenchVariant> variants;
-    if (detector == "config") variants.push_back({"as configured", std::nullopt});
-    if (detector == "on" || detector == "both") variants.push_back({"detector on", true});
-    if (detector == "off" || detector == "both") variants.push_back({"detector off", false});
+    if (detector == "config") variants.push_back({"as configured", std::nullopt, ""});
+    if (detector == "on" || detector == "both") variants.push_back({"detector on", true, ""});
+    if (detector == "off" || detector == "both") variants.push_back({"detector off", false, ""});
     if (variants.empty())
         throw UsageError("--detector expects on, off, both or config, got '" + detector + "'");
+    if (odometry != "external" && odometry != "stereo")
+        throw UsageError("--odometry expects external or stereo, got '" + odometry + "'");
+    if (odometry == "stereo") {
+        std::vector<BenchVariant> both;
+        for (const BenchVariant& v : variants) {
+            both.push_back({v.label + ", true poses", v.detector, "external"});
+            both.push_back({v.label + ", stereo odometry", v.detector, "stereo"});
+        }
+        variants = both;
+    }
     return variants;
 }
 
@@ -84,9 +95,13 @@ int BenchCommand(int argc, char** argv) {
     const fs::path out = args.options.at("out");
     const fs::path data = args.Get("data", (out / "data").string());
     SuiteBenchOptions o;
-    o.variants = Variants(args.Get("detector", args.Has("timing") ? "off" : "both"));
+    const std::string odometry = args.Get("odometry", "external");
+    o.variants = Variants(args.Get("detector", args.Has("timing") ? "off" : "both"),
+                          args.Has("timing") ? "external" : odometry);
     o.base = args.options.count("config") ? LoadConfig(args.options.at("config"))
                                           : PipelineConfig{};
+    // --timing times one variant: the odometry the flag names.
+    if (args.Has("timing") && args.options.count("odometry")) o.base.odometry.source = odometry;
     o.max_frames = args.GetInt("max-frames", 1 << 30, 1);
     o.out_dir = out.string();
     o.command = CommandLine(argc, argv);

@@ -206,6 +206,10 @@ const CommandSpec& BenchSpec() {
          {"detector", "MODE",
           "on, off, both or config (the --config's own detector settings) (default both; off "
           "with --timing)"},
+         {"odometry", "SOURCE",
+          "external (the datasets' poses) or stereo: each variant also on the stereo odometry, "
+          "side by side, with its trajectory errors; with --timing, time that source (default "
+          "external)"},
          kMaxFrames,
          {"timing", "", "time the pipeline per module instead, PCL side by side"},
          kJson,

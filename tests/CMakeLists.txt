@@ -17,7 +17,7 @@ endfunction()
 foreach(name test_types test_point_grid test_stereo test_point_cloud test_filters test_dbscan
              test_box_association test_tracker test_kalman test_motion test_motion_classifier
              test_class_history test_voting_history test_cost_grid test_box_tracker
-             test_people_fusion test_input_health)
+             test_people_fusion test_input_health test_feature_tracker test_stereo_odometry)
   dynobs_test(${name} dynobs_core)
 endforeach()
 dynobs_test(test_wls_filter dynobs_core dynobs_sim)
@@ -25,7 +25,7 @@ dynobs_test(test_wls_filter dynobs_core dynobs_sim)
 dynobs_test(test_timing dynobs_pipeline)
 dynobs_test(test_track_states dynobs_pipeline)
 dynobs_test(test_worker_thread dynobs_pipeline)
-foreach(name test_pipeline test_pipelined_runner test_end_to_end)
+foreach(name test_pipeline test_pipelined_runner test_end_to_end test_pipeline_odometry)
   dynobs_test(${name} dynobs_pipeline dynobs_sim)
 endforeach()
 # sim/, eval/, detectors/

@@ -77,7 +77,7 @@ inline SceneScore RunScene(const sim::Simulator& sim, PipelineConfig config, boo
     for (int i = 0; i < sim.num_frames(); ++i) {
         const sim::RenderedFrame f = sim.Render(i);
         if (gt) gt->SetDepth(f.depth, camera);
-        StereoFrame frame{f.time_s, f.left, f.right, camera, f.T_world_camera, {}, ""};
+        StereoFrame frame{f.time_s, f.left, f.right, camera, f.T_world_camera, true, {}, ""};
         const FrameResult r = pipeline.Process(frame);
         if (f.time_s < warmup_s) continue;
         const bool late = i >= sim.num_frames() / 2;

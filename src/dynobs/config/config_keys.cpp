@@ -160,6 +160,7 @@ std::vector<ConfigKey> BuildKeys() {
         DYNOBS_KEY(odometry, exclusion_margin_px),
         DYNOBS_KEY(odometry, refine_iterations),
         DYNOBS_KEY(odometry, huber_px),
+        DYNOBS_KEY(odometry, velocity_window_s),
         DYNOBS_KEY(odometry, disparity_weight),
         DYNOBS_KEY(odometry, ground_inlier_m),
         DYNOBS_KEY(odometry, ground_iterations),

@@ -85,6 +85,8 @@ std::string Validate(const OdometryConfig& c) {
     if (c.refine_iterations < 0 || c.refine_iterations > 100)
         return "refine_iterations must be in [0, 100]";
     if (!(c.huber_px > 0.0 && c.huber_px <= 100.0)) return "huber_px must be in (0, 100]";
+    if (!(c.velocity_window_s > 0.0 && c.velocity_window_s <= 10.0))
+        return "velocity_window_s must be in (0, 10]";
     if (!(c.disparity_weight >= 0.0 && c.disparity_weight <= 100.0))
         return "disparity_weight must be in [0, 100]";
     if (!(c.ground_inlier_m > 0.0 && c.ground_inlier_m <= 1.0))
@@ -276,6 +278,7 @@ Eigen::Isometry3d StereoOdometry::Estimate(double time_s, const FeatureFrame& fr
         has_pose_ = true;
         last_pose_ = ground_.T_world_camera;
         last_time_s_ = time_s;
+        trusted_.assign(1, {time_s, last_pose_});
         s.keyframe = true;
         s.inliers = static_cast<int>(landmarks_.size());
         if (status) *status = s;
@@ -329,7 +332,7 @@ Eigen::Isometry3d StereoOdometry::Estimate(double time_s, const FeatureFrame& fr
         const bool solved = cv::solvePnPRansac(object, image, K, cv::noArray(), rvec, tvec, true,
                                                config_.ransac_iterations,
                                                static_cast<float>(config_.ransac_threshold_px),
-                                               0.99, inliers, cv::SOLVEPNP_ITERATIVE);
+                                               0.99, inliers, cv::SOLVEPNP_AP3P);
         if (solved && static_cast<int>(inliers.size()) >= config_.min_inliers) {
             cv::Rodrigues(rvec, R_cv);
             Eigen::Matrix3d R;
@@ -373,10 +376,15 @@ Eigen::Isometry3d StereoOdometry::Estimate(double time_s, const FeatureFrame& fr
             MakeKeyframe(frame, pose, camera);
             s.keyframe = true;
         }
-        const double dt = time_s - last_time_s_;
+        // The velocity over the last velocity_window_s of trusted poses.
+        trusted_.push_back({time_s, pose});
+        while (trusted_.size() > 2 && time_s - trusted_[1].time_s >= config_.velocity_window_s)
+            trusted_.pop_front();
+        const StampedPose& oldest = trusted_.front();
+        const double dt = time_s - oldest.time_s;
         if (dt > 0.0) {
-            velocity_ = (pose.translation() - last_pose_.translation()) / dt;
-            angular_velocity_ = Log(pose.linear() * last_pose_.linear().transpose()) / dt;
+            velocity_ = (pose.translation() - oldest.pose.translation()) / dt;
+            angular_velocity_ = Log(pose.linear() * oldest.pose.linear().transpose()) / dt;
             has_velocity_ = true;
         }
     }

@@ -5,6 +5,7 @@
 /// refined by Gauss-Newton on the stereo reprojection error (left pixel and disparity). Corners
 /// the pipeline saw on moving, person or uncertain clusters, or inside people boxes, are left out.
 /// When too few inliers remain the frame is flagged and its pose predicted at constant velocity.
+#include <deque>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -14,6 +15,7 @@
 
 #include "dynobs/core/feature_tracker.hpp"
 #include "dynobs/core/input_health.hpp"
+#include "dynobs/core/pose_track.hpp"
 #include "dynobs/core/types.hpp"
 
 namespace dynobs {
@@ -44,6 +46,9 @@ struct OdometryConfig {
     /// Gauss-Newton refinement: iterations and the Huber threshold of the residuals [px].
     int refine_iterations{10};
     double huber_px{1.5};
+    /// The constant-velocity prediction's velocity is the mean over the trusted poses of about
+    /// this long (one frame's pose noise divided by one frame interval would dominate) [s].
+    double velocity_window_s{0.25};
     /// Largest disparity error the refinement weighs like a pixel error: the weight of the
     /// disparity residual relative to the pixel residuals [share].
     double disparity_weight{1.0};
@@ -124,7 +129,10 @@ public:
                                const Cloud& points_camera, const PinholeCamera& camera,
                                OdometryStatus* status);
     /// Forgets the motion (after a time gap the constant-velocity prediction is stale).
-    void ForgetVelocity() { has_velocity_ = false; }
+    void ForgetVelocity() {
+        has_velocity_ = false;
+        trusted_.clear();
+    }
     const GroundFit& ground() const { return ground_; }
 
 private:
@@ -138,6 +146,7 @@ private:
     std::unordered_map<int, Eigen::Vector3d> landmarks_;  ///< feature id -> world point
     Eigen::Isometry3d keyframe_pose_{Eigen::Isometry3d::Identity()};
     bool has_pose_{false}, has_velocity_{false};
+    std::deque<StampedPose> trusted_;  ///< the last velocity_window_s of estimated poses
     double last_time_s_{0.0};
     Eigen::Isometry3d last_pose_{Eigen::Isometry3d::Identity()};
     Eigen::Vector3d velocity_{Eigen::Vector3d::Zero()};  ///< world [m/s]

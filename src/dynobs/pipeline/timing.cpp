@@ -74,6 +74,7 @@ PaperTiming SummarizePaperTiming(const std::vector<ModuleTimes>& frames) {
     t.classification =
         median_of([&](const ModuleTimes& f) { return ms(f, Module::kClassification); });
     t.remaining = median_of(remaining);
+    t.odometry = median_of([&](const ModuleTimes& f) { return ms(f, Module::kOdometry); });
     t.core = median_of(core);
     t.total = median_of([](const ModuleTimes& f) { return f.total_ms(); });
     return t;

@@ -65,6 +65,8 @@ struct PaperTiming {
     double classification{0.0};
     /// clustering + 3-D tracking, motion estimation, fusion, output, cost grid
     double remaining{0.0};
+    /// The stereo odometry's corner tracking and pose (issue 13; the paper's poses are external)
+    double odometry{0.0};
     double core{0.0};       ///< filtering + classification + remaining (paper: 21 ms)
     double total{0.0};      ///< every module
 };

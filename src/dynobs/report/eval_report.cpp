@@ -65,6 +65,9 @@ std::string RunEvaluationTable(const RunEvaluation& e) {
     t += Row("excluded: occluded", std::to_string(s.occluded));
     t += Row("excluded: no true pose", std::to_string(s.no_pose));
     t += Row("hypotheses ignored (near excluded only)", std::to_string(e.ignored_hypotheses));
+    t += Row("run's world frame", e.aligned_to_truth
+                                      ? "its stereo odometry's, first pose put on the true one"
+                                      : "the dataset's");
     t += MotResultTable(e.mot, "m");
     t += Row("velocity RMSE (" + std::to_string(e.velocity.num_matches) + " matches)",
              Metres(e.velocity.rmse_mps, "m/s"));
@@ -92,6 +95,7 @@ std::string RunEvaluationJson(const RunEvaluation& e) {
          ", \"occluded\": " + std::to_string(s.occluded) +
          ", \"no_pose\": " + std::to_string(s.no_pose) + "},\n";
     j += "\"ignored_hypotheses\": " + std::to_string(e.ignored_hypotheses) + ",\n";
+    j += std::string("\"aligned_to_truth\": ") + (e.aligned_to_truth ? "true" : "false") + ",\n";
     j += "\"max_depth_m\": " + JsonNumber(e.selection_config.max_depth_m) +
          ",\n\"min_visible_fraction\": " + JsonNumber(e.selection_config.min_visible_fraction) + ",\n";
     j += "\"velocity_rmse_mps\": " + JsonNumber(e.velocity.rmse_mps) +

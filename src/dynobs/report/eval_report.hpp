@@ -26,6 +26,9 @@ struct RunEvaluation {
     std::optional<DistanceSummary> static_precision;  ///< static points -> static map
     std::optional<CloudComparison> camera_vs_map;     ///< all classified points <-> static map
     std::string cloud_note;  ///< why the cloud metrics are missing, empty when present
+    /// The run's poses were its own stereo odometry's: its tracks and clouds were moved into the
+    /// ground truth's frame by the transform that puts its first pose on the true one.
+    bool aligned_to_truth{false};
 };
 
 std::string RunEvaluationTable(const RunEvaluation& e);

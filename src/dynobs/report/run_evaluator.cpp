@@ -8,6 +8,7 @@
 #include "dynobs/io/ply_reader.hpp"
 #include "dynobs/io/poses.hpp"
 #include "dynobs/io/writers.hpp"
+#include "dynobs/io/yaml_file.hpp"
 #include "dynobs/report/eval_io.hpp"
 #include "dynobs/report/run_clouds.hpp"
 
@@ -32,15 +33,53 @@ std::map<int, Eigen::Isometry3d> TruePoses(const std::vector<GtAgentRow>& rows,
     return poses;
 }
 
+/// The transform from the run's world frame to the ground truth's, or nullopt when they are the
+/// same: a run on external poses (summary.json's odometry.source "external", or no summary)
+/// works in the dataset's frame. The stereo odometry's world is fitted to the ground below its
+/// first camera; the transform puts that first camera pose on the true one, so that the
+/// odometry's drift over the run counts against it.
+std::optional<Eigen::Isometry3d> RunToTruth(const fs::path& run, const PoseTrack& truth) {
+    const fs::path summary = run / "summary.json";
+    if (!fs::is_regular_file(summary)) return std::nullopt;
+    const YAML::Node source = LoadYamlFile(summary.string())["odometry"]["source"];
+    if (!source || source.as<std::string>() != "stereo") return std::nullopt;
+    const fs::path estimated = run / "poses_estimated.txt";
+    const PoseTrack poses = LoadPoses(estimated.string());
+    if (poses.poses.empty()) throw InputError(estimated.string() + ": no pose");
+    const StampedPose& first = poses.poses.front();
+    const auto T_truth = PoseAt(truth, first.time_s, 1e-3);
+    if (!T_truth)
+        throw InputError(estimated.string() + ": no true pose at its first time " +
+                         std::to_string(first.time_s) + " s");
+    return *T_truth * first.pose.inverse();
+}
+
+void Transform(const Eigen::Isometry3d& T, std::vector<TrackRow>& tracks) {
+    for (TrackRow& r : tracks) {
+        r.position = T * r.position;
+        r.velocity = (T.linear() * Eigen::Vector3d(r.velocity.x(), r.velocity.y(), 0.0)).head<2>();
+    }
+}
+
+void Transform(const Eigen::Isometry3d& T, Cloud& cloud) {
+    const Eigen::Isometry3f Tf = T.cast<float>();
+    for (Eigen::Vector3f& p : cloud) p = Tf * p;
+}
+
 /// Static precision and accuracy/completeness against gt/static_map.ply, with the histograms
 /// written to RUN_DIR/eval/.
-void EvaluateClouds(const fs::path& dataset, const fs::path& run, RunEvaluation& e) {
+void EvaluateClouds(const fs::path& dataset, const fs::path& run,
+                    const std::optional<Eigen::Isometry3d>& run_to_truth, RunEvaluation& e) {
     const fs::path map_path = dataset / "gt" / "static_map.ply";
     if (!fs::is_regular_file(map_path)) {
         e.cloud_note = "skipped: no " + map_path.string();
         return;
     }
-    const RunClouds clouds = LoadRunClouds(run.string());
+    RunClouds clouds = LoadRunClouds(run.string());
+    if (run_to_truth) {
+        Transform(*run_to_truth, clouds.all);
+        Transform(*run_to_truth, clouds.static_points);
+    }
     e.num_cloud_files = clouds.num_files;
     e.num_static_points = static_cast<int>(clouds.static_points.size());
     if (clouds.num_files == 0) {
@@ -79,7 +118,10 @@ RunEvaluation EvaluateRunFolder(const std::string& dataset_dir, const std::strin
     e.selection_config = selection;
     const std::vector<GtAgentRow> agents = LoadGtAgents((dataset / "gt" / "objects.csv").string());
     const PoseTrack poses = LoadPoses((dataset / "gt" / "poses_gt.txt").string());
-    const std::vector<TrackRow> tracks = LoadTrackRows((run / "tracks.csv").string());
+    std::vector<TrackRow> tracks = LoadTrackRows((run / "tracks.csv").string());
+    const std::optional<Eigen::Isometry3d> run_to_truth = RunToTruth(run, poses);
+    if (run_to_truth) Transform(*run_to_truth, tracks);
+    e.aligned_to_truth = run_to_truth.has_value();
     e.selection = SelectGroundTruth(agents, TruePoses(agents, poses), selection);
     const ClearMotConfig mot;  // 0.4 m, the paper's matching distance
     const ScoredHypotheses hyp =
@@ -87,7 +129,7 @@ RunEvaluation EvaluateRunFolder(const std::string& dataset_dir, const std::strin
     e.ignored_hypotheses = hyp.num_ignored;
     e.mot = EvaluateGroundPlane(e.selection.points, hyp.scored, mot);
     e.velocity = VelocityRmse(e.mot.matches, agents, tracks);
-    EvaluateClouds(dataset, run, e);
+    EvaluateClouds(dataset, run, run_to_truth, e);
     return e;
 }
 

@@ -57,9 +57,12 @@ std::string Machine() {
 ScenarioResult RunScenario(const fs::path& dataset, const BenchVariant& variant, bool plot,
                            const SuiteBenchOptions& o) {
     const std::string name = dataset.filename().string();
-    const fs::path run = dataset / (!variant.detector  ? "run_as_configured"
-                                    : *variant.detector ? "run_detector_on"
-                                                        : "run_detector_off");
+    const fs::path run = dataset / (std::string(!variant.detector  ? "run_as_configured"
+                                                : *variant.detector ? "run_detector_on"
+                                                                    : "run_detector_off") +
+                                    (variant.odometry == "stereo" ? "_stereo_odometry" : ""));
+    PipelineConfig config = VariantConfig(o.base, variant.detector, dataset.string());
+    if (!variant.odometry.empty()) config.odometry.source = variant.odometry;
     // Inside the dataset's own (marked) folder: an earlier bench's run folder or a new one.
     const OutputFolder out(run.string(), {"dynobs bench", false, {}});
     RecorderOptions recorder;
@@ -69,9 +72,13 @@ ScenarioResult RunScenario(const fs::path& dataset, const BenchVariant& variant,
     std::fprintf(stderr, "bench: %s, %s\n", name.c_str(), variant.label.c_str());
     ScenarioResult r;
     r.name = name;
-    r.run = RunDataset(dataset.string(), VariantConfig(o.base, variant.detector, dataset.string()),
-                       out, recorder, DatasetOptions{}, RunLimits{o.max_frames, nullptr});
+    r.run = RunDataset(dataset.string(), config, out, recorder, DatasetOptions{},
+                       RunLimits{o.max_frames, nullptr});
     r.eval = EvaluateRunFolder(dataset.string(), run.string(), GtSelectionConfig{});
+    if (r.run.odometry.estimated)
+        r.odometry = EvaluateTrajectory(LoadPoses((dataset / "gt" / "poses_gt.txt").string()),
+                                        LoadPoses((run / "poses_estimated.txt").string()),
+                                        TrajectoryEvalConfig{});
     if (plot) {
         r.plot = "plots/" + name + ".png";
         std::vector<unsigned char> bytes;

@@ -16,6 +16,9 @@ namespace dynobs {
 struct BenchVariant {
     std::string label;
     std::optional<bool> detector;  ///< the simulated detector on / off; nullopt: as configured
+    /// odometry.source for the variant ("external": the dataset's poses, "stereo"); empty: as
+    /// configured.
+    std::string odometry;
 };
 
 /// What RunSuiteBench runs and where it writes.
@@ -35,8 +38,9 @@ PipelineConfig VariantConfig(PipelineConfig config, std::optional<bool> detector
                              const std::string& dataset_dir);
 
 /// Runs every dataset in every variant into DATASET/run_detector_{on,off} (or
-/// run_as_configured; classified clouds every 10 frames, no pictures or grids), scores each run
-/// (EvaluateRunFolder), writes OUT_DIR/plots/NAME.png of the first variant, RESULTS.md and
+/// run_as_configured; a suffix _stereo_odometry for the stereo odometry's variants; classified
+/// clouds every 10 frames, no pictures or grids), scores each run (EvaluateRunFolder, and the
+/// estimated poses against the true ones when the run estimated them), writes OUT_DIR/plots/NAME.png of the first variant, RESULTS.md and
 /// results.json. Returns the variants' results, as the report has them.
 std::vector<SuiteVariant> RunSuiteBench(const SuiteBenchOptions& options);
 

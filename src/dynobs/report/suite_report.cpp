@@ -82,6 +82,34 @@ std::string TotalJson(const SuiteTotal& t) {
            ", \"timing_ms\": " + PaperTimingJson(t.timing) + "}";
 }
 
+/// The stereo odometry's trajectory errors and flagged frames, null for external poses.
+std::string OdometryJson(const ScenarioResult& s) {
+    if (!s.odometry) return "null";
+    std::string j = TrajectoryJson(*s.odometry);
+    j.erase(j.find_last_not_of("\n }") + 1);
+    return j + ", \"flagged_frames\": " + std::to_string(s.run.odometry.flagged_frames) +
+           ", \"resets\": " + std::to_string(s.run.odometry.resets) + "}";
+}
+
+/// Per scenario the odometry's path, ATE and RPE (docs/evaluation.md), for a variant on it.
+std::string OdometryTable(const SuiteVariant& v) {
+    std::string out =
+        "| scenario | path [m] | turned [deg] | ATE RMSE [m] | ATE [% of path] | RPE 1 s [%] | "
+        "RPE 1 s [deg/s] | flagged frames | resets |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const ScenarioResult& s : v.scenarios) {
+        if (!s.odometry) continue;
+        const TrajectoryEvaluation& e = *s.odometry;
+        out += "| " + s.name + " | " + Format("%.2f", e.path.length_m) + " | " +
+               Format("%.1f", e.path.rotation_deg) + " | " + Format("%.3f", e.ate.rmse_m) + " | " +
+               (e.ate_percent_of_path ? Format("%.2f", *e.ate_percent_of_path) : "n/a") + " | " +
+               (e.rpe.trans_percent ? Format("%.2f", *e.rpe.trans_percent) : "n/a") + " | " +
+               Format("%.3f", e.rpe.rot_rmse_deg_per_s) + " | " +
+               std::to_string(s.run.odometry.flagged_frames) + " | " +
+               std::to_string(s.run.odometry.resets) + " |\n";
+    }
+    return out;
+}
+
 std::string ScenarioJson(const ScenarioResult& s) {
     const ClearMotResult& m = s.eval.mot;
     return "{\"name\": \"" + s.name + "\", \"mota\": " + JsonNumber(m.mota) +
@@ -98,7 +126,8 @@ std::string ScenarioJson(const ScenarioResult& s) {
            ", \"velocity_rmse\": " + JsonNumber(s.eval.velocity.rmse_mps) +
            ", \"hz\": " + JsonNumber(s.run.throughput_hz) +
            ", \"median_latency_ms\": " + JsonNumber(s.run.median_latency_ms) +
-           ", \"num_frames\": " + std::to_string(s.run.num_frames) + "}";
+           ", \"num_frames\": " + std::to_string(s.run.num_frames) +
+           ", \"odometry\": " + OdometryJson(s) + "}";
 }
 
 std::string VariantJson(const SuiteVariant& v) {
@@ -115,7 +144,8 @@ std::string PaperTimingJson(const PaperTiming& t) {
            ", \"people_detector\": " + JsonNumber(t.people_detector) +
            ", \"filtering\": " + JsonNumber(t.filtering) +
            ", \"classification\": " + JsonNumber(t.classification) +
-           ", \"remaining\": " + JsonNumber(t.remaining) + ", \"core\": " + JsonNumber(t.core) +
+           ", \"remaining\": " + JsonNumber(t.remaining) +
+           ", \"odometry\": " + JsonNumber(t.odometry) + ", \"core\": " + JsonNumber(t.core) +
            ", \"total\": " + JsonNumber(t.total) + "}";
 }
 
@@ -127,9 +157,11 @@ std::string PaperTimingTable(const PaperTiming& t) {
         {"Classification as Dynamic or Static", t.classification},
         {"Remaining modules (clustering and 3-D tracking, Kalman filters, 2D-3D fusion, objects, "
          "cost grid)",
-         t.remaining}};
-    const std::pair<const char*, double> paper[] = {
-        {"55.2", 46.4}, {"42.4", 35.6}, {"9.9", 8.3}, {"8.2", 6.9}, {"3.3", 2.8}};
+         t.remaining},
+        {"Stereo Odometry (issue 13; the paper's poses are external)", t.odometry}};
+    const std::pair<const char*, const char*> paper[] = {{"55.2", "46.4"}, {"42.4", "35.6"},
+                                                         {"9.9", "8.3"},   {"8.2", "6.9"},
+                                                         {"3.3", "2.8"},   {"-", "-"}};
     double sum = 0.0;
     for (const auto& r : rows) sum += r.second;
     std::string out =
@@ -138,7 +170,7 @@ std::string PaperTimingTable(const PaperTiming& t) {
     for (size_t i = 0; i < std::size(rows); ++i)
         out += std::string("| ") + rows[i].first + " | " + Format("%.2f", rows[i].second) + " | " +
                Format("%.1f", sum > 0.0 ? 100.0 * rows[i].second / sum : 0.0) + " | " +
-               paper[i].first + " | " + Format("%.1f", paper[i].second) + " |\n";
+               paper[i].first + " | " + paper[i].second + " |\n";
     out += "| core (filtering + classification + remaining), median of per-frame sums | " +
            Format("%.2f", t.core) + " | | 21 | |\n";
     out += "| all modules, median of per-frame sums | " + Format("%.2f", t.total) +
@@ -210,6 +242,9 @@ std::string SuiteResultsMarkdown(const std::vector<SuiteVariant>& variants,
         totals.push_back(SuiteTotalOf(v.scenarios));
         out += "\n## " + v.label + "\n\n" + ScenarioTable(v, totals.back());
         out += "\n" + SuiteTotalLine(totals.back()) + ".\n";
+        if (!v.scenarios.empty() && v.scenarios.front().odometry)
+            out += "\nThe stereo odometry against the true poses (ATE after a rigid alignment, RPE "
+                   "over 1 s; docs/evaluation.md):\n\n" + OdometryTable(v);
     }
     if (variants.size() >= 2) {
         out += "\n## Side by side\n\n| scenario |";

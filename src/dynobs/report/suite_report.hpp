@@ -19,6 +19,8 @@ struct ScenarioResult {
     RunEvaluation eval;
     RunSummary run;
     std::string plot;  ///< the top-down plot's path relative to the report, empty when none
+    /// The run's estimated poses against the true ones, when it ran on its stereo odometry.
+    std::optional<TrajectoryEvaluation> odometry;
 };
 
 /// The suite's totals.

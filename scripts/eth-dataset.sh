@@ -2,6 +2,7 @@
 # Turns the ETH BAHNHOF stereo frames (../shared/data/eth-bahnhof-stereo/) into a dynobs dataset
 # folder (docs/dataset-format.md) without copying any image:
 #   scripts/eth-dataset.sh SRC_DIR OUT_DIR [--height M] [--pitch DEG] [--roll DEG] [--speed MPS]
+#                          [--no-poses]
 # OUT_DIR/left and OUT_DIR/right are symlinks to SRC_DIR/left and SRC_DIR/right; calib.yaml is the
 # unrectified-rig form, parsed from SRC_DIR/calibration/stereo_calibration_bahnhof.proto.txt;
 # times.txt holds one time per frame at the sequence's frame rate; poses.txt one pose per frame.
@@ -15,10 +16,13 @@
 # sees it move at the pushing speed; only the people detector fusion (III-F) separates the people
 # from it. --speed V > 0 moves the camera along world x at V m/s instead (a constant-velocity
 # guess, not odometry). Defaults: see docs/people-detector.md, "The whole pipeline on real frames".
+# --no-poses writes no poses.txt: `dynobs run` then estimates the poses with its own stereo
+# odometry (docs/odometry.md), and the pose options are not used.
 set -euo pipefail
 
 usage() {
-  echo "usage: $0 SRC_DIR OUT_DIR [--height M] [--pitch DEG] [--roll DEG] [--speed MPS]" >&2
+  echo "usage: $0 SRC_DIR OUT_DIR [--height M] [--pitch DEG] [--roll DEG] [--speed MPS]" \
+    "[--no-poses]" >&2
   exit 2
 }
 [ $# -ge 2 ] || usage
@@ -31,7 +35,13 @@ height=0.97   # [m] camera height above the ground (0.966..0.977 over the frames
 pitch=0.95    # [deg] downward pitch of the raw left camera (1.43 at frame 1 .. 0.50 at frame 10)
 roll=-1.7     # [deg] roll about the viewing direction (-1.54 .. -1.83)
 speed=0.0     # [m/s] forward speed of the constant-velocity guess (0: a fixed pose)
+poses=1
 while [ $# -gt 0 ]; do
+  if [ "$1" = "--no-poses" ]; then
+    poses=0
+    shift
+    continue
+  fi
   [ $# -ge 2 ] || usage
   case "$1" in
     --height) height="$2" ;;
@@ -117,6 +127,17 @@ mv "$out/calib.yaml.tmp" "$out/calib.yaml"
 
 frames=$(find "$src_abs/left/" -maxdepth 1 -iname '*.png' | wc -l)
 [ "$frames" -gt 0 ] || { echo "$0: $src/left: no PNG images" >&2; exit 1; }
+
+if [ "$poses" = 0 ]; then
+  if [ -e "$out/poses.txt" ]; then
+    echo "$0: $out/poses.txt exists; --no-poses needs a folder without one" >&2
+    exit 1
+  fi
+  awk -v n="$frames" -v fps="$fps" 'BEGIN { for (i = 0; i < n; ++i) printf "%.9f\n", i / fps }' \
+    > "$out/times.txt"
+  echo "$out: $frames frames at $fps frames/s; no poses.txt (the stereo odometry's poses)"
+  exit 0
+fi
 
 # The camera pose R = Ry(pitch) * Rx(roll) * R0 with R0 the level forward-looking camera
 # (z_cam = x_world, x_cam = -y_world, y_cam = -z_world; quaternion x y z w = -0.5 0.5 -0.5 0.5).

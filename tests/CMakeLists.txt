@@ -8,7 +8,8 @@ function(dynobs_test name)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     DYNOBS_CLI="$<TARGET_FILE:dynobs>"
-    DYNOBS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    DYNOBS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    DYNOBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   dynobs_target_options(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -45,7 +46,7 @@ dynobs_test(test_input_limits dynobs_io)
 dynobs_test(test_writers dynobs_io yaml-cpp)
 dynobs_test(test_output_folder dynobs_io)
 dynobs_test(test_config_yaml dynobs_config dynobs_io)
-dynobs_test(test_real_pipeline dynobs_config dynobs_io)
+dynobs_test(test_real_pipeline dynobs_config dynobs_io opencv_calib3d)
 dynobs_test(test_visualization dynobs_viz)
 dynobs_test(test_track_plot dynobs_viz)
 # report/, sim_io/
@@ -70,7 +71,6 @@ foreach(name test_cli test_cli_bench test_cli_output test_cli_faults test_cli_od
 endforeach()
 # The whole suite against tests/golden/results.json: refactors change no output (a few minutes).
 dynobs_test(test_suite_golden)
-target_compile_definitions(test_suite_golden PRIVATE DYNOBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_suite_golden dynobs)
 
 # PCL baseline (issue 6): dynobs vs PCL on the same frame. Without PCL the same test binary

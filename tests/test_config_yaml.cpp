@@ -408,7 +408,7 @@ TEST(ConfigYaml, EveryKeyIsDocumentedByItsFieldComment) {
 }
 
 std::filesystem::path ConfigDir() {
-    return std::filesystem::path(__FILE__).parent_path().parent_path() / "config";
+    return std::filesystem::path(DYNOBS_SOURCE_DIR) / "config";
 }
 
 TEST(ConfigYaml, ReadmeDocumentsEveryKeyWithItsCurrentDefault) {

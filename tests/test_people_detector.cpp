@@ -16,6 +16,7 @@
 #include "dynobs/detectors/hog_detector.hpp"
 #include "dynobs/io/detector_factory.hpp"
 #include "dynobs/io/errors.hpp"
+#include "eth_annotations.hpp"
 #include "temp_dir.hpp"
 
 namespace dynobs {
@@ -272,24 +273,7 @@ TEST(DetectorFactory, MissingOrUnreadableModelFilesAreNamed) {
     EXPECT_NE(MakePeopleDetector(c), nullptr);
 }
 
-/// ETH annotation boxes ("left/image_%08d_0.png": (x1, y1, x2, y2), ...;), corners sorted.
-std::map<std::string, std::vector<cv::Rect2f>> ReadIdl(const std::string& path) {
-    std::map<std::string, std::vector<cv::Rect2f>> boxes;
-    std::ifstream in(path);
-    const std::regex name("\"([^\"]+)\"");
-    const std::regex box(R"(\(\s*(-?\d+),\s*(-?\d+),\s*(-?\d+),\s*(-?\d+)\s*\))");
-    for (std::string line; std::getline(in, line);) {
-        std::smatch m;
-        if (!std::regex_search(line, m, name)) continue;
-        auto& frame = boxes[m[1]];
-        for (std::sregex_iterator it(line.begin(), line.end(), box), end; it != end; ++it) {
-            const float a = std::stof((*it)[1]), b = std::stof((*it)[2]);
-            const float c = std::stof((*it)[3]), d = std::stof((*it)[4]);
-            frame.emplace_back(std::min(a, c), std::min(b, d), std::abs(c - a), std::abs(d - b));
-        }
-    }
-    return boxes;
-}
+using test::ReadIdl;
 
 float IoU(const cv::Rect2f& a, const Box2D& b) {
     const cv::Rect2f r(b.x, b.y, b.w, b.h);

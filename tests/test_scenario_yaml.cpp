@@ -15,7 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path ScenarioDir() { return fs::path(__FILE__).parent_path().parent_path() / "scenarios"; }
+fs::path ScenarioDir() { return fs::path(DYNOBS_SOURCE_DIR) / "scenarios"; }
 
 /// The InputError message of parsing `text`, or "" when it parses.
 std::string ErrorOf(const std::string& text) {

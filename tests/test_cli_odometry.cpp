@@ -1,5 +1,5 @@
 /// `dynobs eval-odometry` as a user runs it on two small TUM files: the JSON result and the
-/// errors for a bad file and for too few poses.
+/// errors for a bad file and for too few poses; `dynobs run` on a dataset without poses.txt.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +7,10 @@
 #include <sstream>
 #include <string>
 
+#include <filesystem>
+
 #include "cli_runner.hpp"
+#include "dynobs/sim_io/sim_writer.hpp"
 #include "temp_dir.hpp"
 
 namespace dynobs {
@@ -71,6 +74,52 @@ TEST(CliOdometry, BadFileAndTooFewPosesAreErrorsNamingTheFile) {
     EXPECT_NE(few.output.find("at least 3"), std::string::npos) << few.output;
     EXPECT_EQ(RunCli("eval-odometry " + gt + " " + gt + " --delta 0").exit_code, 2);
     EXPECT_EQ(RunCli("eval-odometry " + gt).exit_code, 2);
+}
+
+/// The lines of a TUM file that are poses.
+int PoseLines(const std::string& text) {
+    std::istringstream in(text);
+    int n = 0;
+    for (std::string line; std::getline(in, line);) n += !line.empty() && line[0] != '#';
+    return n;
+}
+
+TEST(CliOdometry, RunWithoutPosesEstimatesThemAndWritesThemBesideTheTracks) {
+    namespace fs = std::filesystem;
+    const TempDir dir("cli_odometry_run");
+    const fs::path data = fs::path(dir.dir()) / "data";
+    sim::Scene scene = sim::EndToEndScene();
+    scene.duration_s = 1.5;
+    WriteSimulation(sim::Simulator(scene, 5), data.string());
+    // With poses.txt: the external poses are what the run used, and it says so.
+    const fs::path with = fs::path(dir.dir()) / "with_poses";
+    CliResult r = RunCli("run " + data.string() + " --out " + with.string() + " --pictures-every 0");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(test::ReadFile(with / "summary.json").find("\"source\": \"external\""), std::string::npos);
+    EXPECT_EQ(PoseLines(test::ReadFile(with / "poses_estimated.txt")), 30);
+    EXPECT_FALSE(fs::exists(with / "odometry.csv"));
+    // Without it: the stereo odometry's.
+    fs::remove(data / "poses.txt");
+    const fs::path own = fs::path(dir.dir()) / "own_poses";
+    r = RunCli("run " + data.string() + " --out " + own.string() + " --pictures-every 0");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("the poses come from the stereo odometry"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("stereo odometry: 30 frames, 0 flagged"), std::string::npos) << r.output;
+    const std::string summary = test::ReadFile(own / "summary.json");
+    EXPECT_NE(summary.find("\"source\": \"stereo\""), std::string::npos) << summary;
+    EXPECT_NE(summary.find("\"ground_fit\": {\"ok\": true"), std::string::npos) << summary;
+    EXPECT_EQ(PoseLines(test::ReadFile(own / "poses_estimated.txt")), 30);
+    EXPECT_TRUE(fs::exists(own / "odometry.csv"));
+    r = RunCli("eval-odometry " + (data / "gt" / "poses_gt.txt").string() + " " +
+               (own / "poses_estimated.txt").string() + " --json --delta 0.5");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_LT(JsonValue(r.output, "ate_rmse_m"), 0.02) << r.output;
+    // A source that needs poses the dataset lacks is refused, naming the key.
+    const std::string config = dir.Write("external.yaml", "odometry:\n  source: external\n");
+    r = RunCli("run " + data.string() + " --out " + (fs::path(dir.dir()) / "x").string() +
+               " --config " + config);
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_NE(r.output.find("odometry.source"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -18,17 +18,17 @@ struct FeatureTrackerConfig {
     int downsample_factor{2};
     /// Corners kept per frame: tracked ones first, new ones where the grid has room.
     int max_features{240};
-    /// Image cells across and down; new corners go to cells with fewer than their share, so
-    /// that the features cover the whole view (a PnP on one corner is ill-conditioned).
+    /// Image cells across: new corners go to cells with fewer than their share, so that the
+    /// features cover the whole view (a PnP on one corner is ill-conditioned).
     int grid_cols{8};
-    int grid_rows{5};
+    int grid_rows{5};  ///< image cells down (see grid_cols)
     /// FAST corner threshold [grey levels].
     int fast_threshold{12};
     /// No new corner within this distance of a tracked one, in pixels of the tracked image [px].
     double min_distance_px{6.0};
-    /// Lucas-Kanade window side in pixels of the tracked image [px], and pyramid levels above it.
+    /// Lucas-Kanade window side in pixels of the tracked image [px].
     int window_px{11};
-    int pyramid_levels{2};
+    int pyramid_levels{2};  ///< Lucas-Kanade pyramid levels above the tracked image
     /// Forward-backward check: a track whose backward track lands further than this from its
     /// start is dropped, in pixels of the tracked image [px].
     double max_forward_backward_px{0.5};

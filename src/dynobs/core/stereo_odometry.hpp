@@ -26,38 +26,40 @@ struct OdometryConfig {
     std::string source{"auto"};
     /// The image side: corner tracking.
     FeatureTrackerConfig features;
-    /// Corners nearer or farther than this get no landmark: stereo depth error grows with the
-    /// square of the depth, and the corners beyond l_d are mostly the far walls [m].
+    /// Corners nearer than this get no landmark (below the matcher's range) [m].
     double min_depth_m{0.3};
+    /// Corners farther than this get no landmark: stereo depth error grows with the square of
+    /// the depth [m].
     double max_depth_m{20.0};
-    /// PnP RANSAC: reprojection threshold [px], iterations, and the least inliers for a pose
-    /// that is trusted; below it the frame is flagged and predicted at constant velocity.
+    /// PnP RANSAC reprojection threshold of an inlier [px].
     double ransac_threshold_px{2.0};
-    int ransac_iterations{100};
+    int ransac_iterations{100};  ///< PnP RANSAC iterations (minimal samples of 4 corners, AP3P)
+    /// The least PnP inliers of a trusted pose; below it the frame is flagged and its pose
+    /// predicted at constant velocity.
     int min_inliers{20};
-    /// A new keyframe when fewer of its landmarks than this remain inliers, or when the camera
-    /// has moved more than keyframe_distance_m or turned more than keyframe_angle_deg from it.
+    /// A new keyframe when fewer of its landmarks than this remain inliers.
     int keyframe_min_inliers{80};
+    /// A new keyframe when the camera has moved farther than this from the keyframe [m].
     double keyframe_distance_m{1.0};
+    /// A new keyframe when the camera has turned more than this from the keyframe [deg].
     double keyframe_angle_deg{15.0};
     /// Pixels of the people boxes and of the image boxes of moving and uncertain clusters
     /// around which corners are left out [px].
     double exclusion_margin_px{4.0};
-    /// Gauss-Newton refinement: iterations and the Huber threshold of the residuals [px].
-    int refine_iterations{10};
-    double huber_px{1.5};
+    int refine_iterations{10};  ///< Gauss-Newton iterations of the refinement on the inliers
+    double huber_px{1.5};  ///< Huber threshold of the refinement's residuals [px]
     /// The constant-velocity prediction's velocity is the mean over the trusted poses of about
     /// this long (one frame's pose noise divided by one frame interval would dominate) [s].
     double velocity_window_s{0.25};
-    /// Largest disparity error the refinement weighs like a pixel error: the weight of the
-    /// disparity residual relative to the pixel residuals [share].
+    /// Weight of a disparity residual relative to a pixel residual in the refinement (0: the
+    /// left pixel only) [share].
     double disparity_weight{1.0};
-    /// Ground-plane fit of the first frame (the world frame: z up, the ground at z = 0): RANSAC
-    /// inlier distance [m], iterations, least inlier points, and the largest angle between the
-    /// plane's normal and the camera's up direction [deg].
+    /// Ground-plane fit of the first frame (it defines the world frame: z up, the ground at
+    /// z = 0): RANSAC inlier distance [m].
     double ground_inlier_m{0.03};
-    int ground_iterations{200};
-    int ground_min_points{300};
+    int ground_iterations{200};  ///< RANSAC iterations of the ground-plane fit
+    int ground_min_points{300};  ///< least inlier points of a ground-plane fit that counts
+    /// Largest angle between the ground plane's normal and the camera's up direction [deg].
     double ground_max_tilt_deg{35.0};
 };
 

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "dynobs/io/detector_factory.hpp"
+#include "dynobs/io/errors.hpp"
 #include "dynobs/pipeline/pipelined_runner.hpp"
 
 namespace dynobs {
@@ -46,6 +47,9 @@ RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& conf
     for (const std::string& m : dataset.messages()) std::fprintf(stderr, "dynobs: %s\n", m.c_str());
     RequireStereoFitsImages(config.stereo, dataset.camera().width, dataset.camera().height,
                             dataset_dir);
+    if (config.odometry.source == "external" && !dataset.has_poses())
+        throw InputError(dataset_dir + ": no poses.txt, and odometry.source is external (use "
+                         "stereo or auto to estimate the poses)");
     const std::unique_ptr<Pipeline> pipeline = MakePipeline(config);
     RecorderOptions fitted = options;  // the bird's-eye view shows the whole of l_d
     fitted.birds_eye.fov_range_m = config.filter.max_depth_m;

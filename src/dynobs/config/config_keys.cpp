@@ -157,6 +157,7 @@ std::vector<ConfigKey> BuildKeys() {
         DYNOBS_KEY(odometry, keyframe_min_inliers),
         DYNOBS_KEY(odometry, keyframe_distance_m),
         DYNOBS_KEY(odometry, keyframe_angle_deg),
+        DYNOBS_KEY(odometry, leave_out_moving),
         DYNOBS_KEY(odometry, exclusion_margin_px),
         DYNOBS_KEY(odometry, refine_iterations),
         DYNOBS_KEY(odometry, huber_px),

@@ -43,6 +43,9 @@ struct OdometryConfig {
     double keyframe_distance_m{1.0};
     /// A new keyframe when the camera has turned more than this from the keyframe [deg].
     double keyframe_angle_deg{15.0};
+    /// Leave out the corners the pipeline saw on dynamic, person and uncertain clusters and
+    /// inside people boxes (false: use every corner, to measure what the feedback buys).
+    bool leave_out_moving{true};
     /// Pixels of the people boxes and of the image boxes of moving and uncertain clusters
     /// around which corners are left out [px].
     double exclusion_margin_px{4.0};

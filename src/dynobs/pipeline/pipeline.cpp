@@ -221,9 +221,11 @@ bool Pipeline::State::EstimatePose(const StereoFrame& frame, const CameraCloud& 
     FeatureExclusion left = std::move(left_out);
     left_out = {};
     // This frame's own people boxes, and the previous frame's moving and uncertain objects.
-    for (const int id : FeaturesInBoxes(cloud.features, frame.people.empty() ? cloud.people : frame.people,
-                                        config.odometry.exclusion_margin_px))
-        left.moving.insert(id);
+    if (config.odometry.leave_out_moving)
+        for (const int id :
+             FeaturesInBoxes(cloud.features, frame.people.empty() ? cloud.people : frame.people,
+                             config.odometry.exclusion_margin_px))
+            left.moving.insert(id);
     r.T_world_camera = odometry.Estimate(frame.time_s, cloud.features, left, cloud.points,
                                          frame.camera, &r.odometry);
     // Landmarks started afresh at a predicted pose: the world frame moved under the
@@ -234,7 +236,8 @@ bool Pipeline::State::EstimatePose(const StereoFrame& frame, const CameraCloud& 
 
 void Pipeline::State::RememberLeftOut(const CameraCloud& cloud, const PinholeCamera& camera,
                                       const FrameResult& r) {
-    if (!*estimate_poses || cloud.features.features.empty()) return;
+    if (!*estimate_poses || !config.odometry.leave_out_moving || cloud.features.features.empty())
+        return;
     const Eigen::Isometry3f T_camera_world = r.T_world_camera.inverse().cast<float>();
     std::vector<Box2D> moving, uncertain;
     for (const TrackedObject& o : r.objects) {

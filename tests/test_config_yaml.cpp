@@ -93,7 +93,8 @@ TEST(ConfigYaml, TableMapsEachFieldOfEachSectionExactlyOnce) {
         {"motion", Span(c, c.motion)},         {"motion.kalman", Span(c, c.motion.kalman)},
         {"cost_grid", Span(c, c.cost_grid)},   {"people_detector", Span(c, c.people_detector)},
         {"box_tracking", Span(c, c.box_tracking)}, {"fusion", Span(c, c.fusion)},
-        {"input_health", Span(c, c.input_health)}};
+        {"input_health", Span(c, c.input_health)}, {"odometry", Span(c, c.odometry)},
+        {"odometry.features", Span(c, c.odometry.features)}};
     std::set<std::string> paths;
     std::set<size_t> offsets;
     std::map<std::string, size_t> keys_per_section;
@@ -122,7 +123,9 @@ TEST(ConfigYaml, TableMapsEachFieldOfEachSectionExactlyOnce) {
     EXPECT_EQ(keys_per_section["box_tracking"], CountFields<BoxTrackerConfig>());
     EXPECT_EQ(keys_per_section["fusion"], CountFields<FusionConfig>());
     EXPECT_EQ(keys_per_section["input_health"], CountFields<InputHealthConfig>());
-    EXPECT_EQ(keys_per_section[""] + 12, CountFields<PipelineConfig>());
+    EXPECT_EQ(keys_per_section["odometry"] + 1, CountFields<OdometryConfig>());
+    EXPECT_EQ(keys_per_section["odometry.features"], CountFields<FeatureTrackerConfig>());
+    EXPECT_EQ(keys_per_section[""] + 13, CountFields<PipelineConfig>());
 }
 
 TEST(ConfigYaml, KeysHaveTypeUnitAndDescription) {

@@ -162,12 +162,31 @@ TEST(Dataset, MissingFoldersAndFilesAreNamed) {
         fs::create_directories(dir.path / "right");
         ExpectOpenError(dir, {"left: no PNG images"});
     }
-    for (const char* file : {"times.txt", "calib.yaml", "poses.txt"}) {
+    for (const char* file : {"times.txt", "calib.yaml"}) {
         const TempDir dir("dataset");
         WriteSmallDataset(dir, 2);
         fs::remove(dir.path / file);
         ExpectOpenError(dir, {dir.dir() + "/" + file});
     }
+}
+
+TEST(Dataset, WithoutPosesTxtItsFramesHaveNoPoseAndItSaysSo) {
+    const TempDir dir("dataset");
+    WriteSmallDataset(dir, 3);
+    EXPECT_TRUE(StereoDataset::Open(dir.dir()).has_poses());
+    EXPECT_TRUE(StereoDataset::Open(dir.dir()).Frame(0).has_pose);
+    fs::remove(dir.path / "poses.txt");
+    const StereoDataset data = StereoDataset::Open(dir.dir());
+    EXPECT_FALSE(data.has_poses());
+    ASSERT_EQ(data.size(), 3u);
+    for (size_t i = 0; i < data.size(); ++i) EXPECT_FALSE(data.Frame(i).has_pose);
+    ASSERT_EQ(data.messages().size(), 1u);
+    EXPECT_NE(data.messages()[0].find("poses.txt: the poses come from the stereo odometry"),
+              std::string::npos)
+        << data.messages()[0];
+    // A poses.txt that is there but not a file is still an error, not "no poses".
+    fs::create_directories(dir.path / "poses.txt");
+    ExpectOpenError(dir, {dir.dir() + "/poses.txt"});
 }
 
 TEST(Dataset, ALeftImageWithoutItsRightOneIsNamed) {

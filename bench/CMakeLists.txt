@@ -16,3 +16,11 @@ if(DYNOBS_HAVE_PCL)
   target_sources(dynobs_bench PRIVATE bench_pcl.cpp)
   target_link_libraries(dynobs_bench PRIVATE dynobs_pcl_baseline)
 endif()
+
+# Issue 13: the stereo odometry side by side with OpenCV contrib's RGB-D odometries (cv::rgbd)
+# on rendered datasets with ground truth: dynobs_odometry_comparison DATASET... [--max-frames N].
+add_executable(dynobs_odometry_comparison odometry_comparison.cpp odometry_methods.cpp)
+target_link_libraries(dynobs_odometry_comparison PRIVATE dynobs_io dynobs_eval opencv_rgbd)
+dynobs_target_options(dynobs_odometry_comparison)
+set_target_properties(dynobs_odometry_comparison PROPERTIES
+                      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

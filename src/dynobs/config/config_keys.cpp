@@ -145,6 +145,7 @@ std::vector<ConfigKey> BuildKeys() {
         DYNOBS_KEY(odometry.features, grid_cols),
         DYNOBS_KEY(odometry.features, grid_rows),
         DYNOBS_KEY(odometry.features, fast_threshold),
+        DYNOBS_KEY(odometry.features, min_fast_threshold),
         DYNOBS_KEY(odometry.features, min_distance_px),
         DYNOBS_KEY(odometry.features, window_px),
         DYNOBS_KEY(odometry.features, pyramid_levels),

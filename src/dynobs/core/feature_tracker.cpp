@@ -45,6 +45,8 @@ std::string Validate(const FeatureTrackerConfig& c) {
     if (c.grid_cols < 1 || c.grid_cols > 64) return "grid_cols must be in [1, 64]";
     if (c.grid_rows < 1 || c.grid_rows > 64) return "grid_rows must be in [1, 64]";
     if (c.fast_threshold < 1 || c.fast_threshold > 255) return "fast_threshold must be in [1, 255]";
+    if (c.min_fast_threshold < 1 || c.min_fast_threshold > c.fast_threshold)
+        return "min_fast_threshold must be in [1, fast_threshold]";
     if (!(c.min_distance_px >= 1.0 && c.min_distance_px <= 200.0))
         return "min_distance_px must be in [1, 200]";
     if (c.window_px < 5 || c.window_px > 101 || c.window_px % 2 == 0)
@@ -121,8 +123,14 @@ FeatureFrame FeatureTracker::Track(const cv::Mat& left, const DisparityImage& di
         cv::Mat mask(grey.size(), CV_8UC1, cv::Scalar(255));
         const int radius = static_cast<int>(std::lround(config_.min_distance_px));
         for (const cv::Point2f& p : points) cv::circle(mask, p, radius, cv::Scalar(0), -1);
+        // Twice the corners wanted, for the grid and the distance rule to choose from.
+        const size_t wanted = 2 * static_cast<size_t>(config_.max_features - static_cast<int>(points.size()));
         std::vector<cv::KeyPoint> corners;
-        cv::FAST(grey, corners, config_.fast_threshold, true);
+        for (int threshold = config_.fast_threshold;; threshold = std::max(threshold / 2, config_.min_fast_threshold)) {
+            corners.clear();
+            cv::FAST(grey, corners, threshold, true);
+            if (corners.size() >= wanted || threshold == config_.min_fast_threshold) break;
+        }
         std::sort(corners.begin(), corners.end(),
                   [](const cv::KeyPoint& a, const cv::KeyPoint& b) { return a.response > b.response; });
         const int border = config_.window_px / 2 + 1;

@@ -22,8 +22,11 @@ struct FeatureTrackerConfig {
     /// features cover the whole view (a PnP on one corner is ill-conditioned).
     int grid_cols{8};
     int grid_rows{5};  ///< image cells down (see grid_cols)
-    /// FAST corner threshold [grey levels].
+    /// FAST corner threshold; where it finds fewer corners than the grid has room for (low
+    /// texture), the search is repeated at half the threshold, down to min_fast_threshold
+    /// [grey levels].
     int fast_threshold{12};
+    int min_fast_threshold{3};  ///< the lowest FAST threshold of that search [grey levels]
     /// No new corner within this distance of a tracked one, in pixels of the tracked image [px].
     double min_distance_px{6.0};
     /// Lucas-Kanade window side in pixels of the tracked image [px].

@@ -267,6 +267,8 @@ Eigen::Isometry3d StereoOdometry::Estimate(double time_s, const FeatureFrame& fr
                                            OdometryStatus* status) {
     OdometryStatus s;
     s.estimated = true;
+    s.features = static_cast<int>(frame.features.size());
+    for (const Feature& f : frame.features) s.with_depth += f.disparity > 0.f;
     if (!ground_.ok) {
         ground_ = FitGround(points_camera, config_);
         if (!ground_.ok) {

@@ -62,8 +62,10 @@ struct OdometryConfig {
     double ground_inlier_m{0.03};
     int ground_iterations{200};  ///< RANSAC iterations of the ground-plane fit
     int ground_min_points{300};  ///< least inlier points of a ground-plane fit that counts
-    /// Largest angle between the ground plane's normal and the camera's up direction [deg].
-    double ground_max_tilt_deg{35.0};
+    /// Largest angle between the ground plane's normal and the camera's up direction: a robot's
+    /// camera looks about level, and a steeper plane is a ramp, a wall or a stereo artefact
+    /// (a shiny floor's reflections) [deg].
+    double ground_max_tilt_deg{20.0};
 };
 
 /// Empty string if valid, else a message naming the bad field.
@@ -87,6 +89,8 @@ struct OdometryStatus {
     bool flagged{false};       ///< too few inliers: the pose is a constant-velocity prediction
     bool reset{false};         ///< the landmarks were lost: a new keyframe at the prediction
     bool keyframe{false};      ///< this frame became a keyframe
+    int features{0};           ///< corners of the frame
+    int with_depth{0};         ///< of them, with a disparity (landmarks if it is a keyframe)
     int correspondences{0};    ///< landmarks seen in this frame and not left out
     int excluded{0};           ///< correspondences left out (moving, uncertain, people boxes)
     bool kept_uncertain{false};  ///< the uncertain corners were used (too few without them)

@@ -158,12 +158,14 @@ struct RunRecorder::Impl {
         if (!o.estimated) return;
         if (!odometry_csv)
             odometry_csv.emplace(Dir("odometry.csv"),
-                                 "frame,time,initialising,flagged,reset,keyframe,correspondences,"
-                                 "excluded,kept_uncertain,inliers,reprojection_rms_px\n");
-        char row[160];
-        std::snprintf(row, sizeof row, "%d,%.4f,%d,%d,%d,%d,%d,%d,%d,%d,%.3f\n", index, r.time_s,
-                      o.initialising, o.flagged, o.reset, o.keyframe, o.correspondences, o.excluded,
-                      o.kept_uncertain, o.inliers, o.reprojection_rms_px);
+                                 "frame,time,initialising,flagged,reset,keyframe,features,with_depth,"
+                                 "correspondences,excluded,kept_uncertain,inliers,"
+                                 "reprojection_rms_px\n");
+        char row[192];
+        std::snprintf(row, sizeof row, "%d,%.4f,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%.3f\n", index,
+                      r.time_s, o.initialising, o.flagged, o.reset, o.keyframe, o.features,
+                      o.with_depth, o.correspondences, o.excluded, o.kept_uncertain, o.inliers,
+                      o.reprojection_rms_px);
         odometry_csv->Append(row);
         odometry.estimated = true;
         odometry.initialising_frames += o.initialising;

@@ -1,16 +1,43 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The renderings that several test processes read (test_data.hpp): ctest renders each once
+# into test-data/NAME (the fixture setup TestData.Render.NAME) and checks after the tests that
+# read it that none changed it (the fixture cleanup TestData.Unchanged.NAME).
+set(DYNOBS_TEST_DATA_DIR "${CMAKE_BINARY_DIR}/test-data")
+add_executable(dynobs_test_data test_data_tool.cpp)
+target_link_libraries(dynobs_test_data PRIVATE dynobs_sim_io)
+target_compile_definitions(dynobs_test_data PRIVATE
+  DYNOBS_TEST_DATA_DIR="${DYNOBS_TEST_DATA_DIR}"
+  DYNOBS_TEST_DATA_TOOL="$<TARGET_FILE:dynobs_test_data>")
+dynobs_target_options(dynobs_test_data)
+foreach(data cli crossing_376x240 end_to_end_3)
+  add_test(NAME TestData.Render.${data} COMMAND dynobs_test_data render ${data})
+  add_test(NAME TestData.Unchanged.${data} COMMAND dynobs_test_data check ${data})
+  set_tests_properties(TestData.Render.${data} PROPERTIES FIXTURES_SETUP test_data_${data})
+  set_tests_properties(TestData.Unchanged.${data} PROPERTIES FIXTURES_CLEANUP test_data_${data})
+endforeach()
+
 # One test binary per module, test_<module>.cpp mirroring src/dynobs/, linking only the
-# targets whose headers it includes: dynobs_test(NAME TARGET...).
+# targets whose headers it includes: dynobs_test(NAME TARGET... [DATA NAME]), DATA the shared
+# rendering its tests read (each then requires that fixture and fails without it).
 function(dynobs_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "DATA" "")
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     DYNOBS_CLI="$<TARGET_FILE:dynobs>"
-    DYNOBS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    DYNOBS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    DYNOBS_TEST_DATA_DIR="${DYNOBS_TEST_DATA_DIR}"
+    DYNOBS_TEST_DATA_TOOL="$<TARGET_FILE:dynobs_test_data>")
   dynobs_target_options(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  set(properties)
+  if(arg_DATA)
+    add_dependencies(${name} dynobs_test_data)
+    set(properties PROPERTIES FIXTURES_REQUIRED test_data_${arg_DATA}
+                              ENVIRONMENT DYNOBS_TEST_DATA_REQUIRED=1)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${properties})
 endfunction()
 
 # core/

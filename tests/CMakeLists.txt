@@ -87,10 +87,10 @@ dynobs_test(test_sim_writer dynobs_sim_io dynobs_io opencv_imgcodecs)
 # faults/
 dynobs_test(test_dataset_faults dynobs_faults dynobs_io opencv_imgcodecs)
 # the program, run as a user does
-dynobs_test(test_cli dynobs_sim_io opencv_imgcodecs)
+dynobs_test(test_cli dynobs_sim_io opencv_imgcodecs DATA cli)
 dynobs_test(test_cli_bench)
-dynobs_test(test_cli_output dynobs_sim_io opencv_imgcodecs yaml-cpp)
-dynobs_test(test_cli_faults dynobs_sim_io)
+dynobs_test(test_cli_output dynobs_sim_io opencv_imgcodecs yaml-cpp DATA crossing_376x240)
+dynobs_test(test_cli_faults dynobs_sim_io DATA crossing_376x240)
 foreach(name test_cli test_cli_bench test_cli_output test_cli_faults)
   add_dependencies(${name} dynobs)
 endforeach()

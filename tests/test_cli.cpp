@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
-#include "dynobs/sim_io/sim_writer.hpp"
+#include "shared_dataset.hpp"
 
 namespace dynobs {
 namespace {
@@ -22,23 +22,23 @@ using test::CliResult;
 using test::ReadFile;
 using test::RunCli;
 
-/// A short rendered dataset shared by the tests of this file (written once).
+/// A short rendered dataset shared by the tests of this file (the shared rendering "cli",
+/// test_data.hpp; read only) and a folder of this process for what they write.
 class Cli : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
         root_ = fs::temp_directory_path() / ("dynobs_cli_" + std::to_string(::getpid()));
-        sim::Scene scene = sim::EndToEndScene();
-        scene.duration_s = 1.0;
-        WriteSimulation(sim::Simulator(scene, 5), (root_ / "data").string());
+        fs::create_directories(root_);
+        data_ = test::DatasetFolder("cli", root_ / "data");
     }
     static void TearDownTestSuite() { fs::remove_all(root_); }
-    static fs::path root_;
+    static fs::path root_, data_;
 };
-fs::path Cli::root_;
+fs::path Cli::root_, Cli::data_;
 
 TEST_F(Cli, RunWritesTracksGridPicturesAndSummary) {
     const fs::path out = root_ / "out";
-    const CliResult r = RunCli("run " + (root_ / "data").string() + " --out " + out.string() +
+    const CliResult r = RunCli("run " + data_.string() + " --out " + out.string() +
                          " --pictures-every 5 --ply-every 10");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("Point Cloud Generation"), std::string::npos) << r.output;
@@ -60,7 +60,7 @@ TEST_F(Cli, MissingDatasetFolderIsNamed) {
 
 TEST_F(Cli, CorruptImageIsNamed) {
     const fs::path data = root_ / "corrupt";
-    fs::copy(root_ / "data", data, fs::copy_options::recursive);
+    fs::copy(data_, data, fs::copy_options::recursive);  // its own: it truncates an image
     const fs::path image = data / "left" / "000003.png";
     ASSERT_TRUE(fs::exists(image));
     fs::resize_file(image, 40);  // a truncated PNG
@@ -72,7 +72,7 @@ TEST_F(Cli, CorruptImageIsNamed) {
 TEST_F(Cli, UnknownConfigKeyIsNamed) {
     const fs::path config = root_ / "bad.yaml";
     std::ofstream(config) << "filter:\n  voxel_sise_m: 0.1\n";
-    const CliResult r = RunCli("run " + (root_ / "data").string() + " --config " + config.string() +
+    const CliResult r = RunCli("run " + data_.string() + " --config " + config.string() +
                          " --out " + (root_ / "o4").string());
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.output.find("voxel_sise_m"), std::string::npos) << r.output;
@@ -190,7 +190,7 @@ void ExpectUsageError(const std::string& arguments, const std::vector<std::strin
 }
 
 TEST_F(Cli, UsageErrorsNameTheFlagOrArgumentTheUserTyped) {
-    const std::string data = (root_ / "data").string();
+    const std::string data = data_.string();
     ExpectUsageError("run " + data + " --out " + (root_ / "o3").string() + " extra_arg",
                      {"expects one DATASET folder", "got 2 arguments", "'extra_arg'"});
     ExpectUsageError("eval " + data + " " + (root_ / "out").string() + " --min-visible 2",
@@ -209,14 +209,14 @@ TEST_F(Cli, UsageErrorsNameTheFlagOrArgumentTheUserTyped) {
 TEST_F(Cli, SearchRangeBeyondTheImagesIsAnErrorNamingTheKeyAndRange) {
     const fs::path config = root_ / "wide.yaml";
     std::ofstream(config) << "stereo:\n  num_disparities: 1600000\n";
-    CliResult r = RunCli("run " + (root_ / "data").string() + " --config " + config.string() +
+    CliResult r = RunCli("run " + data_.string() + " --config " + config.string() +
                          " --out " + (root_ / "o_wide").string());
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_NE(r.output.find("stereo.num_disparities must be a multiple of 16 in [16, 1024]"),
               std::string::npos)
         << r.output;
     std::ofstream(config) << "stereo:\n  num_disparities: 1008\n";  // valid, but not here
-    r = RunCli("run " + (root_ / "data").string() + " --config " + config.string() + " --out " +
+    r = RunCli("run " + data_.string() + " --config " + config.string() + " --out " +
                (root_ / "o_wide").string());
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_NE(r.output.find("stereo.num_disparities must be a multiple of 16 in [16, "),

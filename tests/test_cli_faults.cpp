@@ -8,7 +8,7 @@
 #include <string>
 
 #include "cli_runner.hpp"
-#include "dynobs/sim_io/sim_writer.hpp"
+#include "shared_dataset.hpp"
 
 namespace dynobs {
 namespace {
@@ -18,21 +18,21 @@ namespace fs = std::filesystem;
 using test::ReadFile;
 using test::RunCli;
 
-/// A 4 s dataset (80 frames of 376x240, an object crossing), shared by the tests of this file.
+/// A 4 s dataset (80 frames of 376x240, an object crossing), shared by the tests of this file
+/// (the shared rendering "crossing_376x240", test_data.hpp; read only: `dynobs fault` writes
+/// the faulted datasets into this process's folder).
 class CliFaults : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
         root_ = fs::temp_directory_path() / ("dynobs_cli_faults_" + std::to_string(::getpid()));
-        sim::Scene scene = sim::EndToEndScene();
-        scene.rig.width = 376;
-        scene.rig.height = 240;
-        WriteSimulation(sim::Simulator(scene, 5), (root_ / "clean").string());
+        fs::create_directories(root_);
+        clean_ = test::DatasetFolder("crossing_376x240", root_ / "clean");
     }
     static void TearDownTestSuite() { fs::remove_all(root_); }
     /// Faults the clean dataset with `fault` into NAME, runs it into NAME_run; the summary.json.
     static std::string FaultAndRun(const std::string& name, const std::string& fault) {
         const fs::path data = root_ / name, run = root_ / (name + "_run");
-        const test::CliResult f = RunCli("fault " + (root_ / "clean").string() + " " + fault +
+        const test::CliResult f = RunCli("fault " + clean_.string() + " " + fault +
                                          " --out " + data.string());
         EXPECT_EQ(f.exit_code, 0) << f.output;
         const test::CliResult r = RunCli("run " + data.string() + " --out " + run.string() +
@@ -41,9 +41,9 @@ protected:
         EXPECT_NE(r.output.find("input checks (frames):"), std::string::npos) << r.output;
         return ReadFile(run / "summary.json");
     }
-    static fs::path root_;
+    static fs::path root_, clean_;
 };
-fs::path CliFaults::root_;
+fs::path CliFaults::root_, CliFaults::clean_;
 
 /// The count of `key` in summary.json's input_faults, -1 when absent.
 int Count(const std::string& summary, const std::string& key) {
@@ -81,7 +81,7 @@ TEST_F(CliFaults, RefusesAFolderItDidNotWrite) {
     const fs::path foreign = root_ / "foreign";
     fs::create_directories(foreign);
     { std::ofstream(foreign / "notes.txt") << "mine"; }
-    const test::CliResult r = RunCli("fault " + (root_ / "clean").string() +
+    const test::CliResult r = RunCli("fault " + clean_.string() +
                                      " drop --out " + foreign.string());
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_EQ(ReadFile(foreign / "notes.txt"), "mine");
@@ -89,7 +89,7 @@ TEST_F(CliFaults, RefusesAFolderItDidNotWrite) {
 
 TEST_F(CliFaults, UnknownKindNamesTheKnownOnes) {
     const test::CliResult r =
-        RunCli("fault " + (root_ / "clean").string() + " gremlins --out " +
+        RunCli("fault " + clean_.string() + " gremlins --out " +
                (root_ / "x").string());
     EXPECT_NE(r.exit_code, 0);
     EXPECT_NE(r.output.find("drop-bursts"), std::string::npos) << r.output;

@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
-#include "dynobs/sim_io/sim_writer.hpp"
+#include "shared_dataset.hpp"
 
 namespace dynobs {
 namespace {
@@ -31,23 +31,23 @@ namespace fs = std::filesystem;
 using test::ReadFile;
 using test::RunCli;
 
-/// A 4 s dataset (80 frames of 376x240, an object crossing) shared by the tests of this file.
+/// A 4 s dataset (80 frames of 376x240, an object crossing) shared by the tests of this file
+/// (the shared rendering "crossing_376x240", test_data.hpp; read only) and a folder of this
+/// process for what they write.
 class CliOutput : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
         root_ = fs::temp_directory_path() / ("dynobs_cli_output_" + std::to_string(::getpid()));
-        sim::Scene scene = sim::EndToEndScene();
-        scene.rig.width = 376;
-        scene.rig.height = 240;
-        WriteSimulation(sim::Simulator(scene, 5), (root_ / "data").string());
+        fs::create_directories(root_);
+        data_ = test::DatasetFolder("crossing_376x240", root_ / "data");
     }
     static void TearDownTestSuite() { fs::remove_all(root_); }
     static std::string Run(const fs::path& out, const std::string& more) {
-        return "run " + (root_ / "data").string() + " --out " + out.string() + " " + more;
+        return "run " + data_.string() + " --out " + out.string() + " " + more;
     }
-    static fs::path root_;
+    static fs::path root_, data_;
 };
-fs::path CliOutput::root_;
+fs::path CliOutput::root_, CliOutput::data_;
 
 bool WaitFor(const fs::path& path, double timeout_s = 60.0) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);

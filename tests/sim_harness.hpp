@@ -12,6 +12,7 @@
 #include "dynobs/core/stereo.hpp"
 #include "dynobs/pipeline/pipeline.hpp"
 #include "dynobs/sim/renderer.hpp"
+#include "scene_frames.hpp"
 
 namespace dynobs::test {
 
@@ -65,17 +66,18 @@ struct SceneScore {
     int static_box_static{0};            ///< of those, classified static
 };
 
-/// Runs `sim` through a pipeline. With `gt_disparity` the depth image replaces stereo.
-/// `static_box` is the world x-y of a static object whose cluster must be static.
-/// Frames before warmup_s are processed but not scored (voting needs delta, the class tau).
-inline SceneScore RunScene(const sim::Simulator& sim, PipelineConfig config, bool gt_disparity,
+/// Runs the frames of a simulation through a pipeline. With `gt_disparity` the depth image
+/// replaces stereo. `static_box` is the world x-y of a static object whose cluster must be
+/// static. Frames before warmup_s are processed but not scored (voting needs delta, the class tau).
+inline SceneScore RunScene(const SceneFrames& frames, PipelineConfig config, bool gt_disparity,
                            const Eigen::Vector2d& static_box, double warmup_s) {
     auto* gt = gt_disparity ? new RenderedDepthDisparity : nullptr;
     Pipeline pipeline(config, std::unique_ptr<DisparitySource>(gt));
     SceneScore score;
+    const sim::Simulator& sim = frames.sim();
     const PinholeCamera camera = sim.camera();
     for (int i = 0; i < sim.num_frames(); ++i) {
-        const sim::RenderedFrame f = sim.Render(i);
+        const sim::RenderedFrame f = frames.Render(i);
         if (gt) gt->SetDepth(f.depth, camera);
         StereoFrame frame{f.time_s, f.left, f.right, camera, f.T_world_camera, {}, ""};
         const FrameResult r = pipeline.Process(frame);

@@ -8,10 +8,10 @@ namespace dynobs {
 namespace {
 
 TEST(EndToEnd, MovingObjectIsTheOnlyDynamicTrackAndItsVelocityIsRight) {
-    const sim::Simulator sim(sim::EndToEndScene(), 11);
-    const sim::StaticBox& box = sim.scene().boxes.front();
+    const test::SceneFrames frames(sim::Simulator(sim::EndToEndScene(), 11));
+    const sim::StaticBox& box = frames.sim().scene().boxes.front();
     const Eigen::Vector2d box_xy = (0.5 * (box.min + box.max)).head<2>();
-    const test::SceneScore score = test::RunScene(sim, PipelineConfig{}, false, box_xy, 1.0);
+    const test::SceneScore score = test::RunScene(frames, PipelineConfig{}, false, box_xy, 1.0);
     ASSERT_EQ(score.agents.size(), 1u);
     const test::ObjectScore& agent = score.agents.begin()->second;
     ASSERT_GT(agent.frames_scored, 20);

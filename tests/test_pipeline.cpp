@@ -3,15 +3,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <optional>
 #include <set>
+#include <utility>
 #include <opencv2/core/utility.hpp>
 
 #include "dynobs/core/config_error.hpp"
 #include "dynobs/pipeline/pipeline.hpp"
 #include "sim_harness.hpp"
+#include "temp_dir.hpp"
 
 namespace dynobs {
 namespace {
@@ -72,11 +75,11 @@ TEST(Pipeline, LeavesOpenCvsProcessWideThreadPoolAlone) {
 }
 
 TEST(Pipeline, MovingObjectIsOneDynamicTrackOnPerfectDepth) {
-    const sim::Simulator sim(sim::EndToEndScene(), 3);
-    ASSERT_FALSE(sim.scene().boxes.empty());
-    const sim::StaticBox& box = sim.scene().boxes.front();
+    const test::SceneFrames frames("end_to_end_3");  // the end-to-end scene, seed 3
+    ASSERT_FALSE(frames.sim().scene().boxes.empty());
+    const sim::StaticBox& box = frames.sim().scene().boxes.front();
     const Eigen::Vector2d box_xy = (0.5 * (box.min + box.max)).head<2>();
-    const test::SceneScore score = test::RunScene(sim, PipelineConfig{}, true, box_xy, 1.0);
+    const test::SceneScore score = test::RunScene(frames, PipelineConfig{}, true, box_xy, 1.0);
     ASSERT_EQ(score.agents.size(), 1u);
     const test::ObjectScore& agent = score.agents.begin()->second;
     ASSERT_GT(agent.frames_scored, 20);
@@ -92,26 +95,66 @@ TEST(Pipeline, MovingObjectIsOneDynamicTrackOnPerfectDepth) {
     EXPECT_GE(score.static_box_static, 0.9 * score.static_box_frames);
 }
 
+/// Every field of two rendered frames is the same, bit for bit.
+void ExpectSameFrame(const sim::RenderedFrame& a, const sim::RenderedFrame& b) {
+    EXPECT_EQ(a.time_s, b.time_s);
+    EXPECT_EQ(a.T_world_camera.matrix(), b.T_world_camera.matrix());
+    for (const auto& [x, y] : {std::pair(&a.left, &b.left), std::pair(&a.right, &b.right),
+                               std::pair(&a.depth, &b.depth),
+                               std::pair(&a.instance, &b.instance)}) {
+        ASSERT_EQ(x->type(), y->type());
+        ASSERT_EQ(x->size(), y->size());
+        EXPECT_EQ(std::memcmp(x->data, y->data, x->total() * x->elemSize()), 0);
+    }
+    ASSERT_EQ(a.agents.size(), b.agents.size());
+    for (size_t k = 0; k < a.agents.size(); ++k) {
+        EXPECT_EQ(a.agents[k].id, b.agents[k].id);
+        EXPECT_EQ(a.agents[k].kind, b.agents[k].kind);
+        EXPECT_EQ(a.agents[k].position, b.agents[k].position);
+        EXPECT_EQ(a.agents[k].velocity, b.agents[k].velocity);
+        EXPECT_EQ(a.agents[k].visible_fraction, b.agents[k].visible_fraction);
+        EXPECT_EQ(a.agents[k].in_fov, b.agents[k].in_fov);
+    }
+}
+
+// The tests on the shared rendering see exactly what the simulator renders: a frame file holds
+// a frame exactly, and the shared copy (under ctest) holds the frames of the simulator built now.
+TEST(SceneFrames, TheSharedRenderingIsExactlyWhatTheSimulatorRenders) {
+    const test::SceneFrames frames("end_to_end_3");
+    const sim::Simulator& sim = frames.sim();
+    const test::TempDir dir("scene_frames");
+    for (const int i : {0, 41, sim.num_frames() - 1}) {
+        SCOPED_TRACE(i);
+        const sim::RenderedFrame rendered = sim.Render(i);
+        ASSERT_FALSE(rendered.agents.empty());
+        ExpectSameFrame(frames.Render(i), rendered);
+        test::WriteFrameFile(dir.path / "f.frame", rendered);
+        ExpectSameFrame(test::ReadFrameFile(dir.path / "f.frame"), rendered);
+    }
+    EXPECT_THROW(test::ReadFrameFile(dir.Write("bad.frame", "DYNFRM01 short")), std::runtime_error);
+}
+
 /// Issue 12's reactions to faulty input, on perfect depth: frames 0..end-1 of the end-to-end
-/// scene, frame i replaced by edit(i, frame) (nullopt: the frame is lost).
+/// scene (seed 3, the shared rendering), frame i replaced by edit(i, frame) (nullopt: the frame
+/// is lost).
 class FaultyInput : public ::testing::Test {
 protected:
     using Edit = std::function<std::optional<StereoFrame>(int, StereoFrame)>;
-    FaultyInput() : sim_(sim::EndToEndScene(), 3) {}
+    FaultyInput() : frames_("end_to_end_3") {}
     std::vector<FrameResult> Run(int end, const Edit& edit) {
         auto* depth = new test::RenderedDepthDisparity;
         Pipeline pipeline(PipelineConfig{}, std::unique_ptr<DisparitySource>(depth));
         std::vector<FrameResult> results;
+        const PinholeCamera camera = frames_.sim().camera();
         for (int i = 0; i < end; ++i) {
-            const sim::RenderedFrame f = sim_.Render(i);
+            const sim::RenderedFrame f = frames_.Render(i);
             const std::optional<StereoFrame> frame =
-                edit(i, StereoFrame{f.time_s, f.left, f.right, sim_.camera(), f.T_world_camera,
-                                    {}, ""});
+                edit(i, StereoFrame{f.time_s, f.left, f.right, camera, f.T_world_camera, {}, ""});
             if (!frame) continue;
             // The depth of the frame whose images are shown.
             const auto repeat = shown_.find(i);
-            depth->SetDepth(repeat == shown_.end() ? f.depth : sim_.Render(repeat->second).depth,
-                            sim_.camera());
+            depth->SetDepth(repeat == shown_.end() ? f.depth : frames_.Render(repeat->second).depth,
+                            camera);
             results.push_back(pipeline.Process(*frame));
         }
         return results;
@@ -122,7 +165,7 @@ protected:
         for (const TrackedObject& o : r.objects) n += o.votes.num_static + o.votes.num_dynamic;
         return n;
     }
-    sim::Simulator sim_;
+    test::SceneFrames frames_;
     std::map<int, int> shown_;  ///< frame -> the earlier frame whose images it repeats
 };
 
@@ -130,7 +173,7 @@ TEST_F(FaultyInput, ARepeatedFrameIsSkippedAndTheTracksGoOn) {
     shown_[25] = 24;
     const std::vector<FrameResult> r = Run(27, [&](int i, StereoFrame f) -> std::optional<StereoFrame> {
         if (i == 25) {
-            const sim::RenderedFrame repeat = sim_.Render(24);
+            const sim::RenderedFrame repeat = frames_.Render(24);
             f.left = repeat.left;
             f.right = repeat.right;
         }

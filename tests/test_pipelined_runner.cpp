@@ -10,17 +10,19 @@
 namespace dynobs {
 namespace {
 
-/// Frames of the end-to-end scene with perfect depth, rendered on demand by the source.
+/// Frames of the end-to-end scene (seed 3, the shared rendering) with perfect depth, read or
+/// rendered on demand by the source.
 struct Source {
-    sim::Simulator sim{sim::EndToEndScene(), 3};
+    const test::SceneFrames* frames{nullptr};
     test::RenderedDepthDisparity* disparity{nullptr};
     int next_index{0};
     int num_frames{24};
     std::optional<StereoFrame> operator()() {
         if (next_index >= num_frames) return std::nullopt;
-        const sim::RenderedFrame f = sim.Render(next_index++);
-        disparity->SetDepth(f.depth, sim.camera());
-        return StereoFrame{f.time_s, f.left, f.right, sim.camera(), f.T_world_camera, {}, ""};
+        const sim::RenderedFrame f = frames->Render(next_index++);
+        const PinholeCamera camera = frames->sim().camera();
+        disparity->SetDepth(f.depth, camera);
+        return StereoFrame{f.time_s, f.left, f.right, camera, f.T_world_camera, {}, ""};
     }
 };
 
@@ -45,11 +47,12 @@ std::unique_ptr<PeopleDetector> DetectorIf(bool with_detector) {
     return std::make_unique<MeanLevelDetector>();
 }
 
-std::vector<FrameResult> RunSequential(int num_frames, bool with_detector = false) {
+std::vector<FrameResult> RunSequential(const test::SceneFrames& frames, int num_frames,
+                                       bool with_detector) {
     auto* disparity = new test::RenderedDepthDisparity;
     Pipeline pipeline(PipelineConfig{}, std::unique_ptr<DisparitySource>(disparity),
                       DetectorIf(with_detector));
-    Source source{sim::Simulator(sim::EndToEndScene(), 3), disparity, 0, num_frames};
+    Source source{&frames, disparity, 0, num_frames};
     std::vector<FrameResult> results;
     while (auto frame = source()) results.push_back(pipeline.Process(*frame));
     return results;
@@ -59,11 +62,12 @@ std::vector<FrameResult> RunSequential(int num_frames, bool with_detector = fals
 /// detector on its own thread when there is one) against the one-thread run; also the test
 /// that ThreadSanitizer runs (docs/RELIABILITY.md).
 void ExpectPipelinedEqualsSequential(bool with_detector) {
-    const std::vector<FrameResult> expected = RunSequential(24, with_detector);
+    const test::SceneFrames frames("end_to_end_3");
+    const std::vector<FrameResult> expected = RunSequential(frames, 24, with_detector);
     auto* disparity = new test::RenderedDepthDisparity;
     Pipeline pipeline(PipelineConfig{}, std::unique_ptr<DisparitySource>(disparity),
                       DetectorIf(with_detector));
-    Source source{sim::Simulator(sim::EndToEndScene(), 3), disparity, 0, 24};
+    Source source{&frames, disparity, 0, 24};
     std::vector<FrameResult> got;
     std::vector<double> latencies;
     const int n = RunPipelined(pipeline, std::ref(source),

@@ -110,10 +110,17 @@ int RenderCommand(const std::string& name) {
         std::cout << dir.string() << ": up to date\n";
         return 0;  // the lock goes with the process
     }
-    const fs::path partial =
-        dir.parent_path() / ("." + name + ".partial-" + std::to_string(::getpid()));
-    fs::remove_all(partial);
-    Render(data, partial);
+    // What a renderer that was killed left (none can be running: this one holds the lock).
+    const std::string hidden = "." + name + ".partial-";
+    for (const fs::directory_entry& e : fs::directory_iterator(dir.parent_path()))
+        if (e.path().filename().string().rfind(hidden, 0) == 0) fs::remove_all(e.path());
+    const fs::path partial = dir.parent_path() / (hidden + std::to_string(::getpid()));
+    try {
+        Render(data, partial);
+    } catch (...) {
+        fs::remove_all(partial);
+        throw;
+    }
     std::ofstream stamp(partial / kStampName);
     stamp << tool << "\n";
     for (const auto& [name, file] : Manifest(partial)) stamp << name << " " << file << "\n";

@@ -8,15 +8,13 @@
 #include <sys/file.h>
 #include <unistd.h>
 
-#include <algorithm>
-#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <iterator>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dynobs/sim_io/sim_writer.hpp"
@@ -28,19 +26,13 @@ namespace fs = std::filesystem;
 namespace dynobs::test {
 namespace {
 
-/// FNV-1a over the file's 8-byte words (the tail zero-padded), as 16 hex digits.
+/// The hash of the file's bytes (std::hash: libstdc++'s, not instrumented, fast under ASan).
 std::string FileHash(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    bytes.resize((bytes.size() + 7) / 8 * 8, '\0');
-    std::uint64_t h = 14695981039346656037ull;
-    for (size_t i = 0; i < bytes.size(); i += 8) {
-        std::uint64_t word = 0;
-        std::copy_n(bytes.data() + i, 8, reinterpret_cast<char*>(&word));
-        h = (h ^ word) * 1099511628211ull;
-    }
+    std::string bytes(fs::file_size(path), '\0');
+    std::ifstream(path, std::ios::binary)
+        .read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+    std::snprintf(hex, sizeof hex, "%016zx", std::hash<std::string_view>{}(bytes));
     return hex;
 }
 

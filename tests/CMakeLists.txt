@@ -1,17 +1,44 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The renderings that several test processes read (test_data.hpp): ctest renders each once
+# into test-data/NAME (the fixture setup TestData.Render.NAME) and checks after the tests that
+# read it that none changed it (the fixture cleanup TestData.Unchanged.NAME).
+set(DYNOBS_TEST_DATA_DIR "${CMAKE_BINARY_DIR}/test-data")
+add_executable(dynobs_test_data test_data_tool.cpp)
+target_link_libraries(dynobs_test_data PRIVATE dynobs_sim_io)
+target_compile_definitions(dynobs_test_data PRIVATE
+  DYNOBS_TEST_DATA_DIR="${DYNOBS_TEST_DATA_DIR}"
+  DYNOBS_TEST_DATA_TOOL="$<TARGET_FILE:dynobs_test_data>")
+dynobs_target_options(dynobs_test_data)
+foreach(data cli crossing_376x240 end_to_end_3)
+  add_test(NAME TestData.Render.${data} COMMAND dynobs_test_data render ${data})
+  add_test(NAME TestData.Unchanged.${data} COMMAND dynobs_test_data check ${data})
+  set_tests_properties(TestData.Render.${data} PROPERTIES FIXTURES_SETUP test_data_${data})
+  set_tests_properties(TestData.Unchanged.${data} PROPERTIES FIXTURES_CLEANUP test_data_${data})
+endforeach()
+
 # One test binary per module, test_<module>.cpp mirroring src/dynobs/, linking only the
-# targets whose headers it includes: dynobs_test(NAME TARGET...).
+# targets whose headers it includes: dynobs_test(NAME TARGET... [DATA NAME]), DATA the shared
+# rendering its tests read (each then requires that fixture and fails without it).
 function(dynobs_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "DATA" "")
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     DYNOBS_CLI="$<TARGET_FILE:dynobs>"
     DYNOBS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
-    DYNOBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    DYNOBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DYNOBS_TEST_DATA_DIR="${DYNOBS_TEST_DATA_DIR}"
+    DYNOBS_TEST_DATA_TOOL="$<TARGET_FILE:dynobs_test_data>")
   dynobs_target_options(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  set(properties)
+  if(arg_DATA)
+    add_dependencies(${name} dynobs_test_data)
+    set(properties PROPERTIES FIXTURES_REQUIRED test_data_${arg_DATA}
+                              ENVIRONMENT DYNOBS_TEST_DATA_REQUIRED=1)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${properties})
 endfunction()
 
 # core/
@@ -26,9 +53,11 @@ dynobs_test(test_wls_filter dynobs_core dynobs_sim)
 dynobs_test(test_timing dynobs_pipeline)
 dynobs_test(test_track_states dynobs_pipeline)
 dynobs_test(test_worker_thread dynobs_pipeline)
-foreach(name test_pipeline test_pipelined_runner test_end_to_end test_pipeline_odometry)
-  dynobs_test(${name} dynobs_pipeline dynobs_sim)
+foreach(name test_pipeline test_pipelined_runner)
+  dynobs_test(${name} dynobs_pipeline dynobs_sim DATA end_to_end_3)
 endforeach()
+dynobs_test(test_end_to_end dynobs_pipeline dynobs_sim)
+dynobs_test(test_pipeline_odometry dynobs_pipeline dynobs_sim)
 # sim/, eval/, detectors/
 dynobs_test(test_sim dynobs_sim)
 dynobs_test(test_simulated_detector dynobs_sim)
@@ -61,10 +90,10 @@ dynobs_test(test_sim_writer dynobs_sim_io dynobs_io opencv_imgcodecs)
 # faults/
 dynobs_test(test_dataset_faults dynobs_faults dynobs_io opencv_imgcodecs)
 # the program, run as a user does
-dynobs_test(test_cli dynobs_sim_io opencv_imgcodecs)
+dynobs_test(test_cli dynobs_sim_io opencv_imgcodecs DATA cli)
 dynobs_test(test_cli_bench)
-dynobs_test(test_cli_output dynobs_sim_io opencv_imgcodecs yaml-cpp)
-dynobs_test(test_cli_faults dynobs_sim_io)
+dynobs_test(test_cli_output dynobs_sim_io opencv_imgcodecs yaml-cpp DATA crossing_376x240)
+dynobs_test(test_cli_faults dynobs_sim_io DATA crossing_376x240)
 dynobs_test(test_cli_odometry dynobs_sim_io)
 foreach(name test_cli test_cli_bench test_cli_output test_cli_faults test_cli_odometry)
   add_dependencies(${name} dynobs)

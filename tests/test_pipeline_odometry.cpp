@@ -35,6 +35,17 @@ struct DriveLog {
     }
 };
 
+/// A rendered frame as a camera without odometry gives it: images, time, camera, no pose.
+StereoFrame PoselessFrame(const sim::Simulator& sim, const sim::RenderedFrame& f) {
+    StereoFrame frame;
+    frame.time_s = f.time_s;
+    frame.left = f.left;
+    frame.right = f.right;
+    frame.camera = sim.camera();
+    frame.has_pose = false;
+    return frame;
+}
+
 /// The first `frames` of DemoScene() (the robot drives at 0.3 m/s, a person crosses from
 /// t = 1 s) through a pipeline without external poses; `edit` may change each frame.
 DriveLog Drive(int frames, const std::function<void(int, StereoFrame&)>& edit) {
@@ -43,12 +54,7 @@ DriveLog Drive(int frames, const std::function<void(int, StereoFrame&)>& edit) {
     DriveLog log;
     for (int i = 0; i < frames; ++i) {
         const sim::RenderedFrame f = sim.Render(i);
-        StereoFrame frame;
-        frame.time_s = f.time_s;
-        frame.left = f.left;
-        frame.right = f.right;
-        frame.camera = sim.camera();
-        frame.has_pose = false;
+        StereoFrame frame = PoselessFrame(sim, f);
         edit(i, frame);
         log.results.push_back(pipeline.Process(frame));
         log.truth.push_back(f.T_world_camera);
@@ -127,15 +133,8 @@ TEST(PipelineOdometry, AnExternalSourceWithoutAPoseIsAnErrorNamingTheKey) {
     config.odometry.source = "external";
     Pipeline pipeline(config);
     const sim::Simulator sim(sim::DemoScene(), 3);
-    const sim::RenderedFrame f = sim.Render(0);
-    StereoFrame frame;
-    frame.time_s = f.time_s;
-    frame.left = f.left;
-    frame.right = f.right;
-    frame.camera = sim.camera();
-    frame.has_pose = false;
     try {
-        pipeline.Process(frame);
+        pipeline.Process(PoselessFrame(sim, sim.Render(0)));
         FAIL() << "no error";
     } catch (const ConfigError& e) {
         EXPECT_NE(std::string(e.what()).find("odometry.source"), std::string::npos) << e.what();

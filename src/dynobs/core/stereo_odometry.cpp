@@ -277,7 +277,6 @@ Eigen::Isometry3d StereoOdometry::Estimate(double time_s, const FeatureFrame& fr
             return Eigen::Isometry3d::Identity();
         }
         MakeKeyframe(frame, ground_.T_world_camera, camera);
-        has_pose_ = true;
         last_pose_ = ground_.T_world_camera;
         last_time_s_ = time_s;
         trusted_.assign(1, {time_s, last_pose_});

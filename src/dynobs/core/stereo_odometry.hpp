@@ -154,7 +154,7 @@ private:
     GroundFit ground_;
     std::unordered_map<int, Eigen::Vector3d> landmarks_;  ///< feature id -> world point
     Eigen::Isometry3d keyframe_pose_{Eigen::Isometry3d::Identity()};
-    bool has_pose_{false}, has_velocity_{false};
+    bool has_velocity_{false};
     std::deque<StampedPose> trusted_;  ///< the last velocity_window_s of estimated poses
     double last_time_s_{0.0};
     Eigen::Isometry3d last_pose_{Eigen::Isometry3d::Identity()};

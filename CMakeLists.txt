@@ -235,6 +235,36 @@ if(DYNOBS_HAVE_PCL)
 endif()
 # End of PCL baseline (issue 6).
 
+# ROS 1 front end (issue 14, ros/): the node, bag input and output. Built where Debian's ROS
+# packages are installed; DYNOBS_HAVE_ROS tells the CLI and tests/.
+option(DYNOBS_BUILD_ROS "Build the ROS 1 node and bag support where the ROS packages are found" ON)
+set(DYNOBS_ROS_PYTHON /usr/bin/python3 CACHE FILEPATH "Debian's python3, which the ROS configs need")
+set(DYNOBS_ROS_PACKAGES roscpp rosbag tf2 tf2_ros message_filters cv_bridge std_msgs
+                        geometry_msgs sensor_msgs nav_msgs visualization_msgs tf2_msgs gencpp)
+set(DYNOBS_HAVE_ROS OFF)
+if(DYNOBS_BUILD_ROS)
+  set(_dynobs_ros_missing)
+  foreach(pkg IN LISTS DYNOBS_ROS_PACKAGES)
+    # The package config files only: finding them runs nothing (ros/ loads them).
+    find_file(_dynobs_ros_config NAMES ${pkg}Config.cmake
+              PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/${pkg} /usr/share/${pkg}/cmake
+              NO_DEFAULT_PATH NO_CACHE)
+    if(NOT _dynobs_ros_config)
+      list(APPEND _dynobs_ros_missing ${pkg})
+    endif()
+    unset(_dynobs_ros_config)
+  endforeach()
+  if(_dynobs_ros_missing OR NOT EXISTS ${DYNOBS_ROS_PYTHON})
+    message(STATUS "ROS 1 packages not found (${_dynobs_ros_missing}): the node and bag "
+                   "support are not built (scripts/install-deps.sh installs them)")
+  else()
+    set(DYNOBS_HAVE_ROS ON)
+    add_subdirectory(ros)
+    target_link_libraries(dynobs PRIVATE dynobs_ros)
+    target_compile_definitions(dynobs PRIVATE DYNOBS_HAVE_ROS=1)
+  endif()
+endif()
+
 if(DYNOBS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -200,6 +200,7 @@ void Pipeline::State::Output(FrameClusters& c, const std::vector<ClusterVotes>& 
         if (const auto m = tracks.MovingState(o.track_id)) {
             o.filtered_position = m->position;
             o.velocity = m->velocity;
+            o.covariance = m->covariance;
         }
         r.objects.push_back(std::move(o));
     }

@@ -83,6 +83,9 @@ struct TrackedObject {
     Cluster cluster;  ///< indices into FrameResult::filtered
     Eigen::Vector2d velocity{Eigen::Vector2d::Zero()};  ///< Kalman estimate for moving ones [m/s]
     Eigen::Vector2d filtered_position{Eigen::Vector2d::Zero()};  ///< Kalman x-y, else centroid
+    /// Covariance of the Kalman state (x, y, vx, vy) of a moving track; zero without a filter
+    /// [m^2, m^2/s, m^2/s^2].
+    Eigen::Matrix4d covariance{Eigen::Matrix4d::Zero()};
     ClusterVotes votes;
 };
 

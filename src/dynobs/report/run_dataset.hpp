@@ -1,9 +1,11 @@
 #pragma once
-/// Running the pipeline over a dataset folder, shared by `dynobs run`, `demo` and `bench`.
+/// Running the pipeline over a recorded sequence (a dataset folder, a bag), shared by
+/// `dynobs run`, `demo` and `bench`.
 #include <atomic>
+#include <functional>
 #include <string>
 
-#include "dynobs/io/dataset.hpp"
+#include "dynobs/io/frame_stream.hpp"
 #include "dynobs/report/run_recorder.hpp"
 
 namespace dynobs {
@@ -28,14 +30,25 @@ struct RunLimits {
     /// Set (to a signal number) by the program's signal handler: no frame is read after it
     /// turns non-zero; the frames already read are finished and the summary is written.
     const std::atomic<int>* stop_signal{nullptr};
-    /// Plays the dataset this many times, each pass later than the one before by the dataset's
+    /// Plays the recording this many times, each pass later than the one before by its
     /// duration plus one frame period (same images and poses): a long run from a short
     /// recording, for the memory check of docs/RELIABILITY.md.
     int loops{1};
 };
 
-/// Runs the pipeline (pipelined, detector per config) over dataset_dir within `limits`, writing
-/// into `out` what `options` asks for; returns the run's summary.
+/// Called with each frame's result and the cost grid after it, in frame order on the calling
+/// thread, beside what the recorder writes (e.g. the results bag of `dynobs run --out-bag`).
+using ResultObserver =
+    std::function<void(const StereoFrame&, const FrameResult&, const CostGrid&)>;
+
+/// Runs the pipeline (pipelined, detector per config) over `stream` within `limits`, writing
+/// into `out` what `options` asks for and telling `observer` (if set) each result; returns the
+/// run's summary.
+RunSummary RunStream(FrameStream& stream, const PipelineConfig& config, const OutputFolder& out,
+                     const RecorderOptions& options, const RunLimits& limits,
+                     const ResultObserver& observer = {});
+
+/// RunStream over the dataset folder dataset_dir.
 RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& config,
                       const OutputFolder& out, const RecorderOptions& options,
                       const DatasetOptions& dataset_options, const RunLimits& limits);

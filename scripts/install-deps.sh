@@ -10,6 +10,12 @@ packages=(
   # the fuzz build (scripts/fuzz.sh): clang, and its libFuzzer runtime (libclang_rt.fuzzer),
   # which clang only recommends
   clang libclang-rt-14-dev
+  # the ROS 1 node and bag support (issue 14, docs/ros.md): Debian's ROS packages, gencpp for
+  # the dynobs_msgs headers, the message definitions it reads, and roscore for the node's test
+  libroscpp-dev librosbag-dev libtf2-ros-dev libmessage-filters-dev libcv-bridge-dev catkin
+  libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libnav-msgs-dev
+  libvisualization-msgs-dev libtf2-msgs-dev python3-genmsg python3-gencpp
+  ros-std-msgs ros-geometry-msgs python3-rosmaster python3-roslaunch
 )
 
 missing=()

@@ -44,9 +44,17 @@ target_include_directories(dynobs_msgs INTERFACE ${CMAKE_BINARY_DIR}/generated/r
 # Conversions, bag input and output: used by the node and by the CLI (`dynobs run X.bag`).
 add_library(dynobs_ros STATIC
   src/dynobs_ros/conversions.cpp
-  src/dynobs_ros/result_messages.cpp)
+  src/dynobs_ros/result_messages.cpp
+  src/dynobs_ros/node_params.cpp)
 target_include_directories(dynobs_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(dynobs_ros SYSTEM PUBLIC ${DYNOBS_ROS_INCLUDE_DIRS})
 target_link_libraries(dynobs_ros PUBLIC dynobs_msgs dynobs_pipeline dynobs_io dynobs_viz
-                                        opencv_imgcodecs ${DYNOBS_ROS_LIBRARIES})
+                                        dynobs_config opencv_imgcodecs ${DYNOBS_ROS_LIBRARIES}
+                                 PRIVATE yaml-cpp)
 dynobs_target_options(dynobs_ros)
+
+# The node (docs/ros.md). front_end.cpp: the process-wide settings the CLI makes too.
+add_executable(dynobs_node apps/dynobs_node.cpp ${PROJECT_SOURCE_DIR}/apps/front_end.cpp)
+target_link_libraries(dynobs_node PRIVATE dynobs_ros)
+dynobs_target_options(dynobs_node)
+set_target_properties(dynobs_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

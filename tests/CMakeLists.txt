@@ -52,6 +52,7 @@ dynobs_test(test_wls_filter dynobs_core dynobs_sim)
 # pipeline/, on simulated scenes
 dynobs_test(test_timing dynobs_pipeline)
 dynobs_test(test_track_states dynobs_pipeline)
+dynobs_test(test_frame_mailbox dynobs_pipeline)
 dynobs_test(test_worker_thread dynobs_pipeline)
 foreach(name test_pipeline test_pipelined_runner)
   dynobs_test(${name} dynobs_pipeline dynobs_sim DATA end_to_end_3)

@@ -17,6 +17,12 @@ if(DYNOBS_HAVE_PCL)
   target_link_libraries(dynobs_bench PRIVATE dynobs_pcl_baseline)
 endif()
 
+# Issue 14: the ROS node's own cost per frame (conversions and messages).
+if(DYNOBS_HAVE_ROS)
+  target_sources(dynobs_bench PRIVATE bench_ros.cpp)
+  target_link_libraries(dynobs_bench PRIVATE dynobs_ros)
+endif()
+
 # Issue 13: the stereo odometry side by side with OpenCV contrib's RGB-D odometries (cv::rgbd)
 # on rendered datasets with ground truth: dynobs_odometry_comparison DATASET... [--max-frames N].
 add_executable(dynobs_odometry_comparison odometry_comparison.cpp odometry_methods.cpp)

@@ -329,7 +329,7 @@ private:
 }  // namespace dynobs::ros1
 
 int main(int argc, char** argv) {
-    ros::init(argc, argv, "dynobs_node");
+    ros::init(argc, argv, "dynobs");
     dynobs::cli::KeepLargeBlocksOutOfTheHeap();
     ros::NodeHandle nh, pnh("~");
     int code = 0;

@@ -99,6 +99,11 @@ dynobs_test(test_cli_odometry dynobs_sim_io)
 foreach(name test_cli test_cli_bench test_cli_output test_cli_faults test_cli_odometry)
   add_dependencies(${name} dynobs)
 endforeach()
+# ROS 1 (issue 14): the conversions and parameters, the node with its own roscore.
+if(DYNOBS_HAVE_ROS)
+  dynobs_test(test_ros_conversions dynobs_ros)
+endif()
+
 # The whole suite against tests/golden/results.json: refactors change no output (a few minutes).
 dynobs_test(test_suite_golden)
 add_dependencies(test_suite_golden dynobs)

@@ -204,6 +204,15 @@ visualization_msgs::MarkerArray MarkerBuilder::Build(const FrameResult& result,
         arrow.color = Colour(o.object_class, 1.f);
         array.markers.push_back(arrow);
     }
+    for (const MovingObject& o : result.lost) {  // predicted through an occlusion
+        visualization_msgs::Marker disc =
+            NewMarker(header, "lost", o.track_id, visualization_msgs::Marker::CYLINDER);
+        disc.pose.position = ToPoint(o.position.x(), o.position.y(), 0.05);
+        disc.scale.x = disc.scale.y = 0.6;
+        disc.scale.z = 0.1;
+        disc.color = Colour(ObjectClass::kDynamic, 0.3f);
+        array.markers.push_back(disc);
+    }
     for (const auto& [id, samples] : trails_.trails()) {
         if (samples.size() < 2) continue;
         visualization_msgs::Marker trail =

@@ -41,7 +41,8 @@ sensor_msgs::Image MakeOverlay(const StereoFrame& frame, const FrameResult& resu
                                const std_msgs::Header& header);
 
 /// RViz markers of a frame: a box per object coloured by class, its id and class as text, a
-/// velocity arrow per moving object, the trail of each moving track; every array starts with a
+/// velocity arrow per moving object, a faint disc at the predicted position of each lost track,
+/// the trail of each moving track; every array starts with a
 /// DELETEALL so that objects gone from the frame vanish.
 class MarkerBuilder {
 public:

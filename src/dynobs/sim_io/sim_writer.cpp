@@ -48,13 +48,11 @@ void WriteAgentRows(int frame, const sim::RenderedFrame& f, std::ofstream* out) 
     }
 }
 
-/// The simulated detector's rows of frame `frame`, named as DatasetWriter names its left image.
-void AddDetectionRows(int frame, const sim::RenderedFrame& f, const SimWriterOptions& o,
-                      std::vector<ImageBox>* rows) {
+/// The boxes of frame `frame` as detections.csv rows, named as DatasetWriter names its left image.
+void AddDetectionRows(int frame, const std::vector<Box2D>& boxes, std::vector<ImageBox>* rows) {
     char name[16];
     std::snprintf(name, sizeof name, "%06d.png", frame);
-    for (const Box2D& b : sim::SimulateDetections(f, o.detector, o.noise_seed, frame))
-        rows->push_back({name, b});
+    for (const Box2D& b : boxes) rows->push_back({name, b});
 }
 
 void WriteGtImages(int frame, const sim::RenderedFrame& f, const fs::path& gt_dir) {
@@ -170,7 +168,8 @@ double WriteSimulation(const sim::Simulator& sim, const std::string& dir,
 }
 
 double WriteSimulation(const sim::Simulator& sim, const std::string& dir,
-                       const SimWriterOptions& options, const ProgressCallback& progress) {
+                       const SimWriterOptions& options, const ProgressCallback& progress,
+                       const FrameObserver& observer) {
     DatasetWriter writer(dir, sim.camera());
     const fs::path gt_dir = fs::path(dir) / "gt";
     fs::create_directories(gt_dir);
@@ -190,11 +189,17 @@ double WriteSimulation(const sim::Simulator& sim, const std::string& dir,
         const auto start = std::chrono::steady_clock::now();
         const sim::RenderedFrame f = sim.Render(i);
         render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        writer.Add(f.time_s, f.left, f.right, NoisyPose(f.T_world_camera, options, &rng));
+        WrittenFrame written{i, &f, NoisyPose(f.T_world_camera, options, &rng), {}};
+        writer.Add(f.time_s, f.left, f.right, written.T_world_camera);
         gt_poses.poses.push_back({f.time_s, f.T_world_camera});
         WriteAgentRows(i, f, &objects);
         if (options.write_gt_images) WriteGtImages(i, f, gt_dir);
-        if (options.write_detections) AddDetectionRows(i, f, options, &detections);
+        if (options.write_detections) {
+            written.detections =
+                sim::SimulateDetections(f, options.detector, options.noise_seed, i);
+            AddDetectionRows(i, written.detections, &detections);
+        }
+        if (observer) observer(written);
         if (progress) progress(i + 1, sim.num_frames());
     }
     writer.Finish();

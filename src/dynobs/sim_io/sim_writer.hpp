@@ -8,6 +8,7 @@
 /// detections-file format (io/detections_csv.hpp).
 #include <cstdint>
 #include <functional>
+#include <vector>
 #include <string>
 
 #include "dynobs/sim/renderer.hpp"
@@ -17,6 +18,18 @@ namespace dynobs {
 
 /// Called after each rendered frame with (frames done, total).
 using ProgressCallback = std::function<void(int, int)>;
+
+/// A frame as WriteSimulation wrote it, for a second writer of the same frames (a bag).
+struct WrittenFrame {
+    int index{0};
+    const sim::RenderedFrame* rendered{nullptr};  ///< images, time, ground truth
+    /// The pose written to poses.txt (with the options' pose noise, if any).
+    Eigen::Isometry3d T_world_camera{Eigen::Isometry3d::Identity()};
+    /// The boxes written to detections.csv for this frame (none when they are not written).
+    std::vector<Box2D> detections;
+};
+/// Called after each written frame, before the progress callback.
+using FrameObserver = std::function<void(const WrittenFrame&)>;
 
 /// What WriteSimulation writes besides the images.
 struct SimWriterOptions {
@@ -37,9 +50,11 @@ std::string Validate(const SimWriterOptions& options);
 /// earlier simulation's are replaced, and nothing else there is touched.
 const std::vector<std::string>& SimulationEntries();
 
-/// Writes every frame of `sim` to `dir`; returns the rendering rate [stereo frames / s].
+/// Writes every frame of `sim` to `dir`, telling `observer` (if set) each; returns the
+/// rendering rate [stereo frames / s].
 double WriteSimulation(const sim::Simulator& sim, const std::string& dir,
-                       const SimWriterOptions& options, const ProgressCallback& progress = {});
+                       const SimWriterOptions& options, const ProgressCallback& progress = {},
+                       const FrameObserver& observer = {});
 /// The same with default options.
 double WriteSimulation(const sim::Simulator& sim, const std::string& dir,
                        const ProgressCallback& progress = {});

@@ -3,7 +3,9 @@
 #include <cv_bridge/cv_bridge.h>
 #include <sensor_msgs/image_encodings.h>
 
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -206,6 +208,14 @@ geometry_msgs::Transform ToTransformMsg(const Eigen::Isometry3d& T) {
     t.rotation.z = q.z();
     t.rotation.w = q.w();
     return t;
+}
+
+double ToSeconds(const ros::Time& t) {
+    char text[32];
+    const int n = std::snprintf(text, sizeof text, "%u.%09u", t.sec, t.nsec);
+    double seconds = 0.0;
+    std::from_chars(text, text + n, seconds);  // correctly rounded, whatever the locale
+    return seconds;
 }
 
 ros::Time ToRosTime(double s, const std::string& what) {

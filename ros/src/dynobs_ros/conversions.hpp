@@ -65,8 +65,10 @@ std::vector<Box2D> ToBoxes(const dynobs_msgs::ImageBoxArray& msg, const std::str
 Eigen::Isometry3d ToEigen(const geometry_msgs::Transform& t);
 geometry_msgs::Transform ToTransformMsg(const Eigen::Isometry3d& T);
 
-/// Seconds since the epoch of a ROS time, and back [s].
-inline double ToSeconds(const ros::Time& t) { return t.toSec(); }
+/// Seconds since the epoch of a ROS time, and back [s]. ToSeconds is the double nearest to the
+/// stamp's decimal value sec.nnnnnnnnn (one rounding; ros::Time::toSec() rounds twice), so that a
+/// time written as text (times.txt) and as a stamp read back as the same double.
+double ToSeconds(const ros::Time& t);
 /// A ROS time of `s` seconds; InputError "what: ..." when s is negative, not finite or beyond
 /// ROS 1's 32-bit seconds.
 ros::Time ToRosTime(double s, const std::string& what);

@@ -50,3 +50,13 @@ target_include_directories(dynobs_ros SYSTEM PUBLIC ${DYNOBS_ROS_INCLUDE_DIRS})
 target_link_libraries(dynobs_ros PUBLIC dynobs_msgs dynobs_pipeline dynobs_io dynobs_viz
                                         opencv_imgcodecs ${DYNOBS_ROS_LIBRARIES})
 dynobs_target_options(dynobs_ros)
+
+# Bags (docs/ros.md, "Bags"): BagStream plays a bag as a dataset (`dynobs run X.bag`), the bag
+# writers write a rendered scenario (`dynobs sim --bag`) and a run's results (`--out-bag`).
+target_sources(dynobs_ros PRIVATE
+  src/dynobs_ros/bag_contents.cpp
+  src/dynobs_ros/bag_file.cpp
+  src/dynobs_ros/bag_poses.cpp
+  src/dynobs_ros/bag_stream.cpp
+  src/dynobs_ros/bag_writer.cpp
+  src/dynobs_ros/results_bag.cpp)

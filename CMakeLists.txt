@@ -187,7 +187,8 @@ add_executable(dynobs
   apps/sim_command.cpp
   apps/bench_command.cpp
   apps/fault_command.cpp
-  apps/front_end.cpp)
+  apps/front_end.cpp
+  apps/bag_io.cpp)
 target_link_libraries(dynobs PRIVATE dynobs_report dynobs_config dynobs_sim_io dynobs_io
                                      dynobs_faults)
 target_include_directories(dynobs PRIVATE ${CMAKE_BINARY_DIR}/generated)

@@ -11,6 +11,10 @@
 #include "dynobs/report/run_recorder.hpp"
 #include "dynobs/sim/renderer.hpp"
 
+#ifdef DYNOBS_HAVE_ROS
+#include "dynobs_ros/bag_stream.hpp"
+#endif
+
 namespace dynobs::cli {
 namespace {
 
@@ -46,23 +50,60 @@ std::vector<OptionSpec> RecorderOptionSpecs(const std::string& default_out) {
              "write a classified PLY cloud every N frames, 0 = never " + Default(d.ply_every)}};
 }
 
+/// The options of a bag input (bag_io.hpp's BagInputOptions), defaults from BagOptions; listed
+/// in every build, so that a build without ROS refuses them by saying why.
+std::vector<OptionSpec> BagOptionSpecs() {
+#ifdef DYNOBS_HAVE_ROS
+    const ros1::BagOptions d;
+    const std::string bag = "bag: ", left = " " + Default(d.left_topic),
+                      right = " " + Default(d.right_topic), world = " " + Default(d.world_frame),
+                      dt = " " + Default(d.max_stereo_dt_s);
+#else
+    const std::string bag = "bag (this build has no ROS): ", left, right, world, dt;
+#endif
+    return {
+        {"left-topic", "T", bag + "left images, sensor_msgs/Image or CompressedImage" + left},
+        {"right-topic", "T", bag + "right images" + right},
+        {"left-info-topic", "T",
+         bag + "left sensor_msgs/CameraInfo (default: the image topic's namespace + "
+               "/camera_info)"},
+        {"right-info-topic", "T", bag + "right sensor_msgs/CameraInfo (default: likewise)"},
+        {"people-topic", "T",
+         bag + "dynobs_msgs/ImageBoxArray people boxes, matched to the left images by stamp "
+               "(default: none)"},
+        {"world-frame", "F",
+         bag + "tf frame of the poses (F -> the left image's frame at its stamp); where tf has "
+               "no such transform, the stereo odometry makes the poses" + world},
+        {"rectify", "", bag + "the images are raw: rectify them with camera_info's K, D, R, P"},
+        {"max-stereo-dt", "S",
+         bag + "pair left and right at the nearest stamps within S [s], 0 = equal stamps only" +
+             dt}};
+}
+
 }  // namespace
 
 const CommandSpec& RunSpec() {
     static const CommandSpec spec = [] {
         CommandSpec s{"run",
-                      "DATASET",
-                      "Run the pipeline on a dataset folder (docs/dataset-format.md).",
+                      "DATASET | RECORDING.bag",
+                      "Run the pipeline on a dataset folder (docs/dataset-format.md) or a ROS 1 bag "
+                      "(docs/ros.md).",
                       {kConfig}};
         for (const OptionSpec& o : RecorderOptionSpecs(kRunDefaultOut))
             s.options.push_back(o);
+        s.options.push_back({"out-bag", "FILE",
+                             "also write the results as a ROS 1 bag: tracks, markers, cost "
+                             "layers, cloud, overlay and the camera's tf (docs/ros.md)"});
+        for (const OptionSpec& o : BagOptionSpecs()) s.options.push_back(o);
         s.options.push_back(kMaxFrames);
         s.options.push_back({"loop", "N",
                              "play the dataset N times, each pass shifted in time by the "
                              "dataset's duration (a long run from a short recording; default 1)"});
         s.options.push_back({"skip-missing-poses", "",
-                             "skip frames without a pose in poses.txt (default: an error)"});
-        s.options.push_back(kForce);
+                             "skip frames without a pose in poses.txt or tf (default: an "
+                             "error)"});
+        s.options.push_back({kForce.name, "",
+                             kForce.help + "; with --out-bag: replace a bag that dynobs wrote"});
         return s;
     }();
     return spec;
@@ -189,7 +230,11 @@ const CommandSpec& SimSpec() {
          {"no-gt-images", "", "do not write the ground-truth depth and instance images"},
          {"preview", "PNG", "write a picture of one frame with the ground truth drawn in"},
          {"preview-frame", "I", "the frame of --preview (default: the middle one)"},
-         kForce}};
+         {"bag", "FILE",
+          "also write the frames as a ROS 1 bag (docs/ros.md): images, camera_info, /tf and "
+          "the simulated people boxes; with --out, where the ground truth stays"},
+         {"compressed", "", "with --bag: PNG sensor_msgs/CompressedImage on IMAGE/compressed"},
+         {kForce.name, "", kForce.help + "; with --bag: replace a bag that dynobs wrote"}}};
     return spec;
 }
 

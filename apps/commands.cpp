@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "args.hpp"
+#include "bag_io.hpp"
 #include "command_specs.hpp"
 #include "demo_scenario.hpp"
 #include "dynobs/config/config_yaml.hpp"
@@ -46,13 +47,11 @@ OutputFolderOptions OutFolder(const Args& args, const char* writer,
     return {writer, args.Has("force"), replaces};
 }
 
-/// Runs the dataset into `out` within `limits` or until SIGINT/SIGTERM; prints the summary and returns
-/// the exit code (128 + the signal when one stopped the run).
-int RunAndReport(const std::string& dataset_dir, const PipelineConfig& config,
-                 const OutputFolder& out, const Args& args, const DatasetOptions& dataset_options,
-                 const RunLimits& limits) {
-    const RunSummary summary =
-        RunDataset(dataset_dir, config, out, RecorderFrom(args), dataset_options, limits);
+/// Runs the recording into `out` (and `observer`) within `limits` or until SIGINT/SIGTERM;
+/// prints the summary and returns the exit code (128 + the signal when one stopped the run).
+int RunAndReport(FrameStream& stream, const PipelineConfig& config, const OutputFolder& out,
+                 const Args& args, const RunLimits& limits, const ResultObserver& observer = {}) {
+    const RunSummary summary = RunStream(stream, config, out, RecorderFrom(args), limits, observer);
     std::fputs(FormatSummary(summary).c_str(), stdout);
     if (summary.stop_signal != 0)
         std::fprintf(stderr, "dynobs: stopped by signal %d after %d frames; the summary is %s\n",
@@ -61,19 +60,41 @@ int RunAndReport(const std::string& dataset_dir, const PipelineConfig& config,
     return ExitCodeOfStop(summary.stop_signal);
 }
 
+/// The recording of `dynobs run`: a bag (bag_io.hpp), or a dataset folder, which refuses the
+/// options of a bag.
+std::unique_ptr<FrameStream> OpenRecording(const Args& args) {
+    const std::string& path = args.positional[0];
+    if (IsBagPath(path)) return OpenBagStream(path, args);
+    for (const std::string& name : BagInputOptions())
+        if (args.Has(name) || args.options.count(name))
+            throw UsageError("--" + name + " is an option of a bag input, and " + path +
+                             " is a dataset folder");
+    DatasetOptions options;
+    options.skip_frames_without_pose = args.Has("skip-missing-poses");
+    return std::make_unique<DatasetStream>(path, options);
+}
+
 }  // namespace
 
 int RunCommand(int argc, char** argv) {
     const Args args = Parse(argc, argv, 2, RunSpec());
-    args.RequirePositional(1, "one DATASET folder");
-    DatasetOptions dataset_options;
-    dataset_options.skip_frames_without_pose = args.Has("skip-missing-poses");
+    args.RequirePositional(1, "one DATASET folder or RECORDING.bag");
     const PipelineConfig config = ConfigFrom(args);
     RunLimits limits{args.GetInt("max-frames", 1 << 30, 1), &StopOnInterrupt()};
     limits.loops = args.GetInt("loop", 1, 1);
+    const std::unique_ptr<FrameStream> stream = OpenRecording(args);
     const OutputFolder out(args.Get("out", kRunDefaultOut), OutFolder(args, "dynobs run"));
     ReportMovedAside(out, "dynobs run");
-    return RunAndReport(args.positional[0], config, out, args, dataset_options, limits);
+    std::unique_ptr<ResultsBagOutput> bag;
+    if (args.options.count("out-bag"))
+        bag = std::make_unique<ResultsBagOutput>(args.options.at("out-bag"), *stream, config,
+                                                 args.Has("force"));
+    const int code =
+        RunAndReport(*stream, config, out, args, limits, bag ? bag->Observer() : ResultObserver{});
+    if (const std::string pass = PassSummary(*stream); !pass.empty())
+        std::fprintf(stderr, "dynobs run: %s\n", pass.c_str());
+    if (bag) std::printf("results bag %s\n", bag->Close().c_str());
+    return code;
 }
 
 int DemoCommand(int argc, char** argv) {
@@ -100,8 +121,8 @@ int DemoCommand(int argc, char** argv) {
     });
     std::printf("rendered the built-in scenario %s: %d stereo frames at %.1f frames/s into %s\n",
                 scenario.name.c_str(), sim.num_frames(), render_hz, dataset_dir.c_str());
-    return RunAndReport(dataset_dir, config, out, args, DatasetOptions{},
-                        RunLimits{1 << 30, &StopOnInterrupt()});
+    DatasetStream stream(dataset_dir, DatasetOptions{});
+    return RunAndReport(stream, config, out, args, RunLimits{1 << 30, &StopOnInterrupt()});
 }
 
 int ConfigCommand(int argc, char** argv) {

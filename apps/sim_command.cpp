@@ -3,9 +3,11 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <opencv2/imgcodecs.hpp>
 
 #include "args.hpp"
+#include "bag_io.hpp"
 #include "command_specs.hpp"
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/output_folder.hpp"
@@ -20,6 +22,10 @@ int SimCommand(int argc, char** argv) {
     args.RequirePositional(1, "one SCENARIO.yaml file");
     if (!args.options.count("out") && !args.options.count("preview"))
         throw UsageError("needs --out DIR (or --preview PNG)");
+    if (args.options.count("bag") && !args.options.count("out"))
+        throw UsageError("--bag needs --out DIR too: the ground truth is written there");
+    if (args.Has("compressed") && !args.options.count("bag"))
+        throw UsageError("--compressed is an option of --bag FILE");
     Scenario scenario = LoadScenario(args.positional[0]);
     if (args.options.count("seed"))
         scenario.seed = static_cast<std::uint64_t>(args.GetInt("seed", 1, 0));
@@ -46,19 +52,27 @@ int SimCommand(int argc, char** argv) {
                               {"dynobs sim", args.Has("force"), SimulationEntries()});
     ReportMovedAside(folder, "dynobs sim");
     const std::string& out = folder.path();
+    std::unique_ptr<SimBagOutput> bag;
+    if (args.options.count("bag"))
+        bag = std::make_unique<SimBagOutput>(args.options.at("bag"), sim.camera(),
+                                             args.Has("compressed"),
+                                             scenario.writer.write_detections, args.Has("force"));
     const auto start = std::chrono::steady_clock::now();
     int last_decile = -1;
-    const double render_hz = WriteSimulation(sim, out, scenario.writer, [&](int done, int total) {
+    const auto progress = [&](int done, int total) {
         if (10 * done / total == last_decile) return;
         last_decile = 10 * done / total;
         const double s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::fprintf(stderr, "sim %s: %d/%d frames, %.1f frames/s written\n", scenario.name.c_str(),
                      done, total, done / std::max(s, 1e-9));
-    });
+    };
+    const double render_hz = WriteSimulation(sim, out, scenario.writer, progress,
+                                             bag ? bag->Observer() : FrameObserver{});
     std::printf("%s: %d stereo frames of %dx%d rendered at %.1f frames/s into %s\n",
                 scenario.name.c_str(), sim.num_frames(), scenario.scene.rig.width,
                 scenario.scene.rig.height, render_hz, out.c_str());
+    if (bag) std::printf("%s: %s\n", args.options.at("bag").c_str(), bag->Close().c_str());
     return 0;
 }
 

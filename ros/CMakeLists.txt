@@ -53,6 +53,16 @@ target_link_libraries(dynobs_ros PUBLIC dynobs_msgs dynobs_pipeline dynobs_io dy
                                  PRIVATE yaml-cpp)
 dynobs_target_options(dynobs_ros)
 
+# Bags (docs/ros.md, "Bags"): BagStream plays a bag as a dataset (`dynobs run X.bag`), the bag
+# writers write a rendered scenario (`dynobs sim --bag`) and a run's results (`--out-bag`).
+target_sources(dynobs_ros PRIVATE
+  src/dynobs_ros/bag_contents.cpp
+  src/dynobs_ros/bag_file.cpp
+  src/dynobs_ros/bag_poses.cpp
+  src/dynobs_ros/bag_stream.cpp
+  src/dynobs_ros/bag_writer.cpp
+  src/dynobs_ros/results_bag.cpp)
+
 # The node (docs/ros.md). front_end.cpp: the process-wide settings the CLI makes too.
 add_executable(dynobs_node apps/dynobs_node.cpp ${PROJECT_SOURCE_DIR}/apps/front_end.cpp)
 target_link_libraries(dynobs_node PRIVATE dynobs_ros)

@@ -11,11 +11,12 @@ packages=(
   # which clang only recommends
   clang libclang-rt-14-dev
   # the ROS 1 node and bag support (issue 14, docs/ros.md): Debian's ROS packages, gencpp for
-  # the dynobs_msgs headers, the message definitions it reads, and roscore for the node's test
+  # the dynobs_msgs headers, the message definitions it reads; roscore and rosbag play for the
+  # node's test, iproute2 for the network namespace it runs in (tests/ros_netns.sh)
   libroscpp-dev librosbag-dev libtf2-ros-dev libmessage-filters-dev libcv-bridge-dev catkin
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libnav-msgs-dev
   libvisualization-msgs-dev libtf2-msgs-dev python3-genmsg python3-gencpp
-  ros-std-msgs ros-geometry-msgs python3-rosmaster python3-roslaunch
+  ros-std-msgs ros-geometry-msgs python3-rosmaster python3-roslaunch python3-rosbag iproute2
 )
 
 missing=()

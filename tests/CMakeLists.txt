@@ -102,6 +102,19 @@ endforeach()
 # ROS 1 (issue 14): the conversions and parameters, the node with its own roscore.
 if(DYNOBS_HAVE_ROS)
   dynobs_test(test_ros_conversions dynobs_ros)
+  # roscore, the node and rosbag play in a network namespace of the test's own (ros_netns.sh).
+  add_executable(test_ros_node test_ros_node.cpp)
+  target_link_libraries(test_ros_node PRIVATE dynobs_ros dynobs_report GTest::gtest
+                                              GTest::gtest_main)
+  target_compile_definitions(test_ros_node PRIVATE
+    DYNOBS_CLI="$<TARGET_FILE:dynobs>" DYNOBS_NODE="$<TARGET_FILE:dynobs_node>"
+    DYNOBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  dynobs_target_options(test_ros_node)
+  add_dependencies(test_ros_node dynobs dynobs_node)
+  add_test(NAME RosNode.PlaysABagAndPublishesThePersonAsADynamicTrackOnItsPath
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_netns.sh $<TARGET_FILE:test_ros_node>)
+  set_tests_properties(RosNode.PlaysABagAndPublishesThePersonAsADynamicTrackOnItsPath
+                       PROPERTIES TIMEOUT 300)
 endif()
 
 # The whole suite against tests/golden/results.json: refactors change no output (a few minutes).

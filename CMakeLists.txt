@@ -44,6 +44,7 @@ add_library(dynobs_core STATIC
   src/dynobs/core/class_history.cpp
   src/dynobs/core/voting_history.cpp
   src/dynobs/core/cost_grid.cpp
+  src/dynobs/core/rolling_window.cpp
   src/dynobs/core/people_detector.cpp
   src/dynobs/core/box_tracker.cpp
   src/dynobs/core/people_fusion.cpp

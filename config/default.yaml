@@ -22,5 +22,6 @@ motion:
 cost_grid:
   # width_cells: 600            # [cells] 600 x 0.05 m = 30 m
   # height_cells: 600
+  # rolling: on                # follow the robot from the first frame (default auto: once needed)
 
 # num_threads: 4                # [threads] for OpenCV and the pipeline stages

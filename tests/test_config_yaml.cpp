@@ -171,7 +171,8 @@ PipelineConfig ModifiedConfig() {
                    0.5,
                    50,
                    30,
-                   std::numeric_limits<double>::infinity()};
+                   std::numeric_limits<double>::infinity(),
+                   "off"};
     c.people_detector.backend = "hog";
     c.people_detector.model = "models/a \"quoted\" name.cfg";
     c.people_detector.weights = "C:\\weights";
@@ -356,6 +357,18 @@ TEST(ConfigYaml, StringsTakeAnyScalarButNotAListOrMap) {
     EXPECT_CONTAINS(LoadError("people_detector:\n  model: [a, b]\n"),
                     "people_detector.model: expects a string");
     EXPECT_CONTAINS(LoadError("people_detector:\n  backend: yolo\n"), "people_detector.");
+}
+
+TEST(ConfigYaml, RollingTakesOffOnAutoAndNamesTheKeyOtherwise) {
+    // off and on are YAML 1.1 booleans: a string key takes them as the words.
+    for (const char* value : {"off", "on", "auto"})
+        EXPECT_EQ(LoadConfigFromString(std::string("cost_grid:\n  rolling: ") + value + "\n",
+                                       "r.yaml")
+                      .cost_grid.rolling,
+                  value);
+    const std::string m = LoadError("cost_grid:\n  rolling: sideways\n", "r.yaml");
+    EXPECT_CONTAINS(m, "r.yaml: invalid configuration: cost_grid.rolling must be one of off, on");
+    EXPECT_CONTAINS(m, "sideways");
 }
 
 TEST(ConfigYaml, SectionsMustBeMapsAndTheFileAMap) {

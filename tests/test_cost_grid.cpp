@@ -8,6 +8,7 @@
 #include <set>
 #include <utility>
 
+#include "dynobs/core/config_error.hpp"
 #include "test_utils.hpp"
 
 namespace dynobs {
@@ -69,6 +70,7 @@ TEST(CostGrid, DefaultsAreTheDocumentedValuesAndValid) {
     EXPECT_EQ(c.static_hit_increment, 60);
     EXPECT_EQ(c.static_clear_decrement, 40);
     EXPECT_DOUBLE_EQ(c.max_raytrace_range_m, 5.0);
+    EXPECT_EQ(c.rolling, "auto");
     EXPECT_EQ(Validate(c), "");
     EXPECT_EQ(kLethalCost, 254);
     EXPECT_EQ(kDynamicHorizonCost, 50);
@@ -102,6 +104,8 @@ TEST(CostGrid, ValidateRejectsEachBadField) {
     expect_bad([](CostGridConfig& c) { c.static_clear_decrement = 0; }, "static_clear_decrement");
     expect_bad([](CostGridConfig& c) { c.static_clear_decrement = 300; }, "static_clear_decrement");
     expect_bad([](CostGridConfig& c) { c.max_raytrace_range_m = 0.0; }, "max_raytrace_range_m");
+    expect_bad([](CostGridConfig& c) { c.rolling = "yes"; }, "rolling must be one of");
+    expect_bad([](CostGridConfig& c) { c.rolling = "Auto"; }, "rolling");
     // The boundaries themselves are valid.
     CostGridConfig edge;
     edge.width_cells = edge.height_cells = 1;
@@ -343,6 +347,167 @@ TEST(CostGrid, AggregateIsTheCellwiseMaximum) {
         from_each[2] += u > std::max(s, d);
     }
     for (const int n : from_each) EXPECT_GT(n, 0);  // each layer is the max somewhere
+}
+
+// Rolling window (costmap_2d's rolling_window / updateOrigin).
+
+CostGridConfig RollingConfig(const char* rolling) {
+    CostGridConfig c = SmallConfig();
+    c.rolling = rolling;
+    return c;
+}
+
+Eigen::Vector2d Origin(const GridLayer& layer) { return {layer.origin_x_m, layer.origin_y_m}; }
+
+bool ObservedAt(const GridLayer& layer, double x, double y) {
+    const auto c = WorldToCell(layer, x, y);
+    return c && IsObserved(layer, static_cast<size_t>(c->y() * layer.width + c->x()));
+}
+
+TEST(CostGrid, ABadRollingValueIsRejectedNamingCostGridRolling) {
+    try {
+        CostGrid grid(RollingConfig("sometimes"));
+        FAIL() << "no error for rolling: sometimes";
+    } catch (const ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("cost_grid.rolling"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("sometimes"), std::string::npos) << e.what();
+    }
+    for (const char* good : {"off", "on", "auto"}) EXPECT_EQ(Validate(RollingConfig(good)), "");
+}
+
+TEST(CostGrid, ShiftByWholeCellsKeepsEveryLayerAtItsWorldPosition) {
+    CostGrid grid(RollingConfig("on"));
+    const Eigen::Vector3f sensor(4.f, 0.f, 0.5f);
+    const Cloud pillar = test::MakeHorizontalPatch(6.f, 6.18f, 0.5f, 0.68f, 1.f, 0.03f);
+    for (int k = 0; k < 5; ++k) grid.UpdateStatic(sensor, pillar, {});
+    grid.SetDynamic({{Eigen::Vector2d(5.0, -1.0), Eigen::Vector2d::Zero(), 0.3}});
+    grid.UpdateUncertain(2.0, {{5.55f, 1.55f, 0.5f}});
+    const GridLayer before = grid.Aggregate(2.0);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> dx(-1.5, 1.5), dy(-1.0, 1.0);
+    for (int k = 0; k < 40; ++k) {
+        // Near the objects, so that they stay inside the 10 m x 6 m window.
+        const Eigen::Vector2d robot(5.8 + dx(rng), 0.3 + dy(rng));
+        grid.CenterOn(robot);
+        const GridLayer& s = grid.static_layer();
+        // The origin stays on the configured lattice, within one cell of robot - half size.
+        const Eigen::Vector2d cells = (Origin(s) - Eigen::Vector2d(-1.0, -3.0)) / 0.1;
+        EXPECT_NEAR(cells.x(), std::round(cells.x()), 1e-9);
+        EXPECT_NEAR(cells.y(), std::round(cells.y()), 1e-9);
+        EXPECT_LT((Origin(s) - (robot - Eigen::Vector2d(5.0, 3.0))).cwiseAbs().maxCoeff(), 0.1);
+        EXPECT_EQ(Origin(grid.dynamic_layer()), Origin(s));
+        const GridLayer now = grid.Aggregate(2.0);
+        for (const auto& [x, y] :
+             {std::pair{6.05, 0.55}, {6.15, 0.65}, {5.05, -1.05}, {5.55, 1.55}}) {
+            EXPECT_EQ(CostAt(now, x, y), CostAt(before, x, y)) << x << ", " << y << " at " << k;
+            EXPECT_EQ(ObservedAt(now, x, y), ObservedAt(before, x, y));
+        }
+        EXPECT_EQ(CostAt(s, 6.05, 0.55), kLethalCost);
+        EXPECT_TRUE(ObservedAt(s, 6.05, 0.55));
+        EXPECT_EQ(CostAt(grid.dynamic_layer(), 5.05, -1.05), kLethalCost);
+        EXPECT_EQ(CostAt(grid.uncertain_layer(2.0), 5.55, 1.55), kLethalCost);
+        EXPECT_EQ(std::count(now.cost.begin(), now.cost.end(), kLethalCost),
+                  std::count(before.cost.begin(), before.cost.end(), kLethalCost));
+    }
+}
+
+TEST(CostGrid, CellsThatLeaveAreDroppedAndCellsThatEnterAreUnknown) {
+    CostGrid grid(RollingConfig("on"));
+    grid.CenterOn({4.0, 0.0});  // origin (-1, -3): where it was
+    ASSERT_EQ(Origin(grid.static_layer()), Eigen::Vector2d(-1.0, -3.0));
+    for (int k = 0; k < 5; ++k) grid.UpdateStatic({0.f, 0.f, 0.5f}, {{1.05f, 0.05f, 0.5f}}, {});
+    grid.UpdateUncertain(0.0, {{1.05f, 1.05f, 0.5f}});
+    ASSERT_EQ(CostAt(grid.static_layer(), 1.05, 0.05), kLethalCost);
+    grid.CenterOn({7.5, 0.0});  // 3.5 m on: x in [2.5, 12.5), the obstacle left
+    EXPECT_DOUBLE_EQ(grid.static_layer().origin_x_m, 2.5);
+    EXPECT_FALSE(WorldToCell(grid.static_layer(), 1.05, 0.05).has_value());
+    grid.CenterOn({4.0, 0.0});  // back: the cells re-enter, unknown
+    for (const GridLayer& layer : {grid.static_layer(), grid.dynamic_layer(),
+                                   grid.uncertain_layer(0.0), grid.Aggregate(0.0)}) {
+        EXPECT_EQ(CostAt(layer, 1.05, 0.05), 0);
+        EXPECT_EQ(CostAt(layer, 1.05, 1.05), 0);
+        EXPECT_FALSE(ObservedAt(layer, 1.05, 0.05));
+        EXPECT_FALSE(ObservedAt(layer, 0.55, 0.05));  // was on the ray
+        EXPECT_TRUE(
+            std::all_of(layer.cost.begin(), layer.cost.end(), [](auto c) { return c == 0; }));
+    }
+    // Every cell observed before lay left of x = 2.5: none is observed now.
+    const std::vector<std::uint8_t>& seen = grid.static_layer().observed;
+    EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](auto o) { return o == 0; }));
+    // A move of more than the window empties it and lands on the lattice.
+    grid.UpdateStatic({4.f, 0.f, 0.5f}, {{5.05f, 0.05f, 0.5f}}, {});
+    grid.CenterOn({1000.04, -500.0});
+    EXPECT_NEAR(grid.static_layer().origin_x_m, 995.0, 1e-9);
+    EXPECT_NEAR(grid.static_layer().origin_y_m, -503.0, 1e-9);
+    EXPECT_TRUE(std::all_of(grid.static_layer().cost.begin(), grid.static_layer().cost.end(),
+                            [](auto c) { return c == 0; }));
+}
+
+TEST(CostGrid, MovesUnderOneCellDoNotShift) {
+    CostGrid grid(RollingConfig("on"));
+    grid.UpdateStatic({4.f, 0.f, 0.5f}, {{5.05f, 0.05f, 0.5f}}, {});
+    const std::vector<std::uint8_t> cost = grid.static_layer().cost;
+    for (const Eigen::Vector2d& xy :
+         {Eigen::Vector2d(4.09, 0.0), Eigen::Vector2d(3.91, 0.09), Eigen::Vector2d(4.0, -0.099)}) {
+        grid.CenterOn(xy);
+        EXPECT_EQ(Origin(grid.static_layer()), Eigen::Vector2d(-1.0, -3.0)) << xy.transpose();
+        EXPECT_EQ(grid.static_layer().cost, cost);
+    }
+    grid.CenterOn({4.1, 0.0});  // one whole cell
+    EXPECT_NEAR(grid.static_layer().origin_x_m, -0.9, 1e-12);
+    grid.CenterOn({4.05, 0.0});  // half a cell back: stays (costmap_2d truncates)
+    EXPECT_NEAR(grid.static_layer().origin_x_m, -0.9, 1e-12);
+    EXPECT_EQ(CostAt(grid.static_layer(), 5.05, 0.05), 60);
+}
+
+TEST(CostGrid, RollingOffNeverMoves) {
+    CostGridConfig config = RollingConfig("off");
+    config.max_raytrace_range_m = INFINITY;
+    CostGrid grid(config);
+    for (const Eigen::Vector2d& xy :
+         {Eigen::Vector2d(4.0, 0.0), Eigen::Vector2d(8.5, 2.9), Eigen::Vector2d(100.0, -40.0)}) {
+        grid.Follow(xy);
+        EXPECT_EQ(Origin(grid.static_layer()), Eigen::Vector2d(-1.0, -3.0));
+        EXPECT_FALSE(grid.rolling());
+    }
+}
+
+TEST(CostGrid, RollingOnCentresOnTheSensorFromTheFirstFrame) {
+    CostGrid grid(RollingConfig("on"));
+    EXPECT_TRUE(grid.rolling());
+    grid.Follow({0.0, 0.0});
+    EXPECT_NEAR(grid.static_layer().origin_x_m, -5.0, 1e-12);
+    EXPECT_NEAR(grid.static_layer().origin_y_m, -3.0, 1e-12);
+}
+
+TEST(CostGrid, AutoStaysFixedInsideAndRollsOnceTheRangeReachesTheEdge) {
+    CostGridConfig config = RollingConfig("auto");
+    config.max_raytrace_range_m = 2.0;  // x in [1, 7], y in [-1, 1] keeps the rays inside
+    CostGridConfig off = config;
+    off.rolling = "off";
+    CostGrid rolling(config), fixed(off);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> ux(1.0, 7.0), uy(-1.0, 1.0);
+    for (int k = 0; k < 50; ++k) {  // a random drive inside: the same grid as a fixed one
+        const Eigen::Vector3f sensor(static_cast<float>(ux(rng)), static_cast<float>(uy(rng)),
+                                     0.5f);
+        const Cloud hits = test::RandomCloud(30, -4.f, 10.f, static_cast<unsigned>(k));
+        for (CostGrid* g : {&rolling, &fixed}) {
+            g->Follow(sensor.head<2>().cast<double>());
+            g->UpdateStatic(sensor, hits, {});
+            g->UpdateUncertain(0.1 * k, {hits.front()});
+        }
+        ASSERT_FALSE(rolling.rolling()) << sensor.transpose();
+    }
+    EXPECT_EQ(rolling.static_layer().cost, fixed.static_layer().cost);
+    EXPECT_EQ(rolling.Aggregate(5.0).observed, fixed.Aggregate(5.0).observed);
+    EXPECT_EQ(rolling.uncertain_layer(5.0).cost, fixed.uncertain_layer(5.0).cost);
+    rolling.Follow({7.01, 0.0});  // the range now reaches past x = 9: it rolls, centred
+    EXPECT_TRUE(rolling.rolling());
+    EXPECT_NEAR(rolling.static_layer().origin_x_m, 2.0, 1e-12);
+    EXPECT_DOUBLE_EQ(rolling.static_layer().origin_y_m, -3.0);
+    rolling.Follow({3.0, 0.0});  // and keeps rolling, inside again
+    EXPECT_NEAR(rolling.static_layer().origin_x_m, -2.0, 1e-12);
 }
 
 }  // namespace

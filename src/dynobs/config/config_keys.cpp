@@ -117,6 +117,7 @@ std::vector<ConfigKey> BuildKeys() {
         DYNOBS_KEY(cost_grid, static_hit_increment),
         DYNOBS_KEY(cost_grid, static_clear_decrement),
         DYNOBS_KEY(cost_grid, max_raytrace_range_m),
+        DYNOBS_KEY(cost_grid, rolling),
         // Sections III-E/F: people detector, box tracking, fusion.
         DYNOBS_KEY(people_detector, backend),
         DYNOBS_KEY(people_detector, model),

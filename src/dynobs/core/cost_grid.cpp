@@ -31,6 +31,11 @@ GridLayer MakeLayer(const CostGridConfig& c) {
     return layer;
 }
 
+/// Width and height of a layer [m].
+Eigen::Vector2d SizeM(const GridLayer& layer) {
+    return Eigen::Vector2d(layer.width, layer.height) * layer.resolution_m;
+}
+
 size_t Index(const GridLayer& layer, const Eigen::Vector2i& c) {
     return static_cast<size_t>(c.y()) * static_cast<size_t>(layer.width) +
            static_cast<size_t>(c.x());
@@ -136,6 +141,8 @@ std::string Validate(const CostGridConfig& c) {
         return "static_clear_decrement must be in [1, 254]";
     if (!(c.max_raytrace_range_m > 0.0))  // +inf is allowed: no range limit
         return "max_raytrace_range_m must be a positive number of metres";
+    if (!ParseRollingMode(c.rolling))
+        return "rolling must be one of off, on, auto (got '" + c.rolling + "')";
     return {};
 }
 
@@ -165,7 +172,9 @@ std::vector<Eigen::Vector2i> RaytraceCells(const GridLayer& layer, const Eigen::
 CostGrid::CostGrid(const CostGridConfig& config)
     : config_((ThrowIfInvalid("cost_grid", Validate(config)), config)),
       static_(MakeLayer(config)),
-      dynamic_(MakeLayer(config)) {
+      dynamic_(MakeLayer(config)),
+      mode_(*ParseRollingMode(config.rolling)),
+      rolling_(mode_ == RollingMode::kOn) {
     uncertain_stamp_s_.assign(static_.cost.size(), -std::numeric_limits<double>::infinity());
     frame_flags_.assign(static_.cost.size(), 0);
     static_.observed.assign(static_.cost.size(), 0);
@@ -252,11 +261,37 @@ void CostGrid::UpdateUncertain(double time_s, const Cloud& points) {
 }
 
 GridLayer CostGrid::uncertain_layer(double time_s) const {
-    GridLayer layer = MakeLayer(config_);
-    layer.observed = static_.observed;
+    GridLayer layer = static_;  // its place (the window may have rolled) and mask
     for (size_t i = 0; i < layer.cost.size(); ++i)
         layer.cost[i] = UncertainCost(time_s - uncertain_stamp_s_[i], config_.uncertain_lifetime_s);
     return layer;
+}
+
+void CostGrid::Follow(const Eigen::Vector2d& sensor_xy) {
+    if (!rolling_ && mode_ == RollingMode::kAuto)
+        rolling_ = ReachesPastEdge({static_.origin_x_m, static_.origin_y_m}, SizeM(static_),
+                                   sensor_xy, config_.max_raytrace_range_m);
+    if (rolling_) CenterOn(sensor_xy);
+}
+
+void CostGrid::CenterOn(const Eigen::Vector2d& xy) {
+    if (!xy.allFinite()) return;
+    const int w = static_.width, h = static_.height;
+    const double res = static_.resolution_m;
+    const Eigen::Vector2d move =
+        CellsToCenter({static_.origin_x_m, static_.origin_y_m}, SizeM(static_), res, xy);
+    if (move.isZero()) return;
+    // A move of a whole window or more empties it: the shift of the cells stops there.
+    const Eigen::Vector2i shift(static_cast<int>(std::clamp(move.x(), -1.0 * w, 1.0 * w)),
+                                static_cast<int>(std::clamp(move.y(), -1.0 * h, 1.0 * h)));
+    moved_cells_ += move;
+    for (GridLayer* layer : {&static_, &dynamic_}) {
+        ShiftCells(layer->cost, w, h, shift, std::uint8_t{0});
+        ShiftCells(layer->observed, w, h, shift, std::uint8_t{0});
+        layer->origin_x_m = config_.origin_x_m + moved_cells_.x() * res;
+        layer->origin_y_m = config_.origin_y_m + moved_cells_.y() * res;
+    }
+    ShiftCells(uncertain_stamp_s_, w, h, shift, -std::numeric_limits<double>::infinity());
 }
 
 GridLayer CostGrid::Aggregate(double time_s) const {

@@ -6,15 +6,18 @@
 #include <string>
 #include <vector>
 
+#include "dynobs/core/rolling_window.hpp"
 #include "dynobs/core/types.hpp"
 
 namespace dynobs {
 
 struct CostGridConfig {
-    double resolution_m{0.05};      ///< cell size [m]
-    int width_cells{400};           ///< cells along world x [cells]
-    int height_cells{400};          ///< cells along world y [cells]
-    double origin_x_m{-10.0};       ///< world x of the lower-left corner of cell (0, 0) [m]
+    double resolution_m{0.05};  ///< cell size [m]
+    int width_cells{400};       ///< cells along world x [cells]
+    int height_cells{400};      ///< cells along world y [cells]
+    /// World x of the lower-left corner of cell (0, 0); a rolling window starts there and
+    /// moves it by whole cells [m].
+    double origin_x_m{-10.0};
     double origin_y_m{-10.0};       ///< world y of that corner [m]
     double dynamic_horizon_s{1.5};  ///< dynamic costs are expanded over this prediction time [s]
     /// Smallest footprint radius of a dynamic object: its disc has radius
@@ -26,6 +29,10 @@ struct CostGridConfig {
     int static_hit_increment{60};
     int static_clear_decrement{40};    ///< cost removed per frame from a cell a ray crosses [cost]
     double max_raytrace_range_m{5.0};  ///< rays are cleared up to this range [m]
+    /// costmap_2d's rolling window: "off" (fixed at origin_x_m, origin_y_m), "on" (centred on
+    /// the sensor every frame, moved by whole cells), "auto" (fixed until the sensor's
+    /// max_raytrace_range_m reaches past the fixed grid's edge, rolling from then on).
+    std::string rolling{"auto"};
 };
 
 /// Empty string if valid, else a message naming the bad field.
@@ -83,6 +90,17 @@ public:
     /// The uncertain layer as costs at time_s.
     GridLayer uncertain_layer(double time_s) const;
 
+    /// Per config.rolling, before a frame's updates: moves the window onto the sensor's world
+    /// x-y (CenterOn) once it rolls; "auto" starts rolling when the sensor's raytrace range
+    /// first reaches past the window's edge.
+    void Follow(const Eigen::Vector2d& sensor_xy);
+    /// costmap_2d's updateOrigin: moves the window by whole cells towards being centred on xy
+    /// (a move under one cell does nothing). Every layer, mask and stamp moves with it; cells
+    /// that leave are dropped, cells that enter are unknown (never observed, cost 0).
+    void CenterOn(const Eigen::Vector2d& xy);
+    /// Whether the window follows the sensor (rolling "on", or "auto" once it started).
+    bool rolling() const { return rolling_; }
+
 private:
     /// Marks cell i observed in the static and dynamic layers (the others copy the mask).
     void MarkObserved(size_t i) { static_.observed[i] = dynamic_.observed[i] = 1; }
@@ -92,6 +110,10 @@ private:
     std::vector<double> uncertain_stamp_s_;  ///< last time each cell was seen uncertain
     std::vector<std::uint8_t> frame_flags_;  ///< per-call hit/clear flags, all 0 between calls
     std::vector<int> touched_;               ///< cells with a non-zero flag in this call
+    RollingMode mode_{RollingMode::kAuto};
+    bool rolling_{false};
+    /// Whole cells the window has moved from the configured origin, as integral doubles.
+    Eigen::Vector2d moved_cells_{Eigen::Vector2d::Zero()};
 };
 
 /// Cell (ix, iy) of a world point, or nullopt when outside the grid.

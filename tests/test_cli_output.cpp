@@ -235,6 +235,30 @@ TEST_F(CliOutput, LoopPlaysTheDatasetAgainLaterInTimeAndLogsItsMemory) {
     EXPECT_GT(YAML::LoadFile((out / "summary.json").string())["peak_rss_mb"].as<double>(), 0.0);
 }
 
+TEST_F(CliOutput, ARollingGridWritesItsOwnOriginAndTheSummarySaysItRolled) {
+    const fs::path config = root_ / "rolling.yaml";
+    std::ofstream(config) << "cost_grid:\n  rolling: on\n";
+    const fs::path fixed = root_ / "fixed", rolling = root_ / "rolling";
+    for (const auto& [out, more] :
+         {std::pair{fixed, std::string()}, std::pair{rolling, " --config " + config.string()}}) {
+        const test::CliResult run = RunCli(Run(out, "--grid-every 0 --pictures-every 0" + more));
+        ASSERT_EQ(run.exit_code, 0) << run.output;
+    }
+    EXPECT_FALSE(
+        YAML::LoadFile((fixed / "summary.json").string())["cost_grid"]["rolling"].as<bool>());
+    EXPECT_TRUE(
+        YAML::LoadFile((rolling / "summary.json").string())["cost_grid"]["rolling"].as<bool>());
+    // The camera drives along x at 0.25 m/s: at the last frame (3.95 s) the grid is centred on
+    // it, to within a cell.
+    const YAML::Node origin_fixed =
+        YAML::LoadFile((fixed / "grid" / "static_000079.yaml").string())["origin"];
+    const YAML::Node origin =
+        YAML::LoadFile((rolling / "grid" / "static_000079.yaml").string())["origin"];
+    EXPECT_DOUBLE_EQ(origin_fixed[0].as<double>(), -10.0);
+    EXPECT_NEAR(origin[0].as<double>(), 0.25 * 3.95 - 10.0, 0.05);
+    EXPECT_NEAR(origin[1].as<double>(), -10.0, 0.05);
+}
+
 TEST_F(CliOutput, SimReplacesOnlyItsOwnEntriesAndKeepsWhatAUserOrARunPutThere) {
     const fs::path scenario = root_ / "tiny.yaml";
     std::ofstream(scenario) << "name: tiny\nduration_s: 0.2\nrig: {width: 96, height: 64}\n"

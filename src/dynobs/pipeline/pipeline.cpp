@@ -168,6 +168,7 @@ struct Pipeline::State {
     void UpdateCostGrid(const FrameResult& r, const Eigen::Vector3f& sensor,
                         const Cloud& clearing) {
         const CostGridInput in = MakeCostGridInput(r);
+        cost_grid.Follow(sensor.head<2>().cast<double>());  // the rolling window, if it rolls
         cost_grid.UpdateStatic(sensor, in.static_points, clearing);
         cost_grid.SetDynamic(in.dynamic);
         cost_grid.UpdateUncertain(r.time_s, in.uncertain_points);

@@ -57,7 +57,7 @@ std::vector<std::pair<const char*, int>> InputFaultFields(const InputFaultCounts
 }
 
 /// summary.json: the frame count, whether a signal stopped the run, rates, memory, classes, the
-/// input checks' counts and timing.
+/// input checks' counts, the odometry, whether the cost grid rolled, and timing.
 std::string SummaryJson(const RunSummary& summary) {
     std::ostringstream out;
     out << "{\n  \"num_frames\": " << summary.num_frames
@@ -87,6 +87,7 @@ std::string SummaryJson(const RunSummary& summary) {
         << ", \"ground_fit\": {\"ok\": " << (g.ok ? "true" : "false")
         << ", \"camera_height_m\": " << g.camera_height_m << ", \"pitch_deg\": " << g.pitch_deg
         << ", \"roll_deg\": " << g.roll_deg << ", \"inliers\": " << g.inliers << "}";
+    out << "},\n  \"cost_grid\": {\"rolling\": " << (summary.grid_rolling ? "true" : "false");
     out << "},\n  \"timing_median_ms\": {";
     sep = "";
     for (const TimingRow& r : summary.timing) {
@@ -257,6 +258,7 @@ RunSummary RunRecorder::Finish(const CostGrid& grid, int stop_signal, const Grou
     summary.input_faults = s.input_faults;
     summary.odometry = s.odometry;
     summary.odometry.ground = ground;
+    summary.grid_rolling = grid.rolling();
     int counted = 0, total = 0;
     for (const auto& [inliers, n] : s.inlier_counts) total += n;
     for (const auto& [inliers, n] : s.inlier_counts) {

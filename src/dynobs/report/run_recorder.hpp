@@ -48,6 +48,7 @@ struct RunSummary {
     /// Frames with each finding of the input checks (FrameResult::input), skipped ones included.
     InputFaultCounts input_faults;
     OdometrySummary odometry;
+    bool grid_rolling{false};  ///< the cost grid's window followed the robot (CostGrid::rolling)
     std::vector<TimingRow> timing;
     /// Per frame, for medians over several runs: every frame of a run of up to 8192 frames, a
     /// uniform sample of 8192 of a longer one (FrameSample).

@@ -59,6 +59,7 @@ foreach(name test_pipeline test_pipelined_runner)
 endforeach()
 dynobs_test(test_end_to_end dynobs_pipeline dynobs_sim)
 dynobs_test(test_pipeline_odometry dynobs_pipeline dynobs_sim)
+dynobs_test(test_rolling_grid dynobs_pipeline dynobs_sim_io)  # a 110 m drive, 6-10 s
 # sim/, eval/, detectors/
 dynobs_test(test_sim dynobs_sim)
 dynobs_test(test_simulated_detector dynobs_sim)

@@ -23,3 +23,6 @@ cost_grid:
   origin_x_m: -2.0          # [m] the camera looks along world x: the 20 m x 20 m grid spans
                             # x in [-2, 18] m ahead and y in [-10, 10] m to the sides
   max_raytrace_range_m: 15.0  # [m] clear static cells up to l_d
+  rolling: off              # stays where it is: a 15 m range reaches past the 20 m grid from
+                            # the first frame, so the default (auto) would centre it on the
+                            # camera at once and waste the 10 m behind it

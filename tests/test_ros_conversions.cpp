@@ -247,6 +247,13 @@ TEST(RosNodeParams, ConfigKeysAreNamespacedParametersAndNodeOptionsAreOwnFields)
               PipelineConfig{}.stereo.num_disparities);
 }
 
+TEST(RosNodeParams, TheNodesGridRollsUnlessTheParameterSaysOtherwise) {
+    EXPECT_EQ(ParamsFromTree(XmlRpc::XmlRpcValue(), "/dynobs").config.cost_grid.rolling, "on");
+    XmlRpc::XmlRpcValue fixed;
+    fixed["cost_grid"]["rolling"] = std::string("off");
+    EXPECT_EQ(ParamsFromTree(fixed, "/dynobs").config.cost_grid.rolling, "off");
+}
+
 TEST(RosNodeParams, BadParametersStopTheNodeWithTheKeysMessage) {
     const auto error = [](XmlRpc::XmlRpcValue tree) {
         return ErrorOf([&] { ParamsFromTree(tree, "/dynobs"); });

@@ -164,7 +164,7 @@ NodeParams ParamsFromTree(const XmlRpc::XmlRpcValue& tree_in, const std::string&
             message.erase(where.size(), end - where.size());
         throw InputError(message);
     }
-    (void)rolling_given;
+    if (!rolling_given) params.config.cost_grid.rolling = "on";  // a robot leaves any fixed grid
     return params;
 }
 

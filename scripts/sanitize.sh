@@ -24,12 +24,15 @@ case "$kind" in
     select=(-E 'SuiteGolden')
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}
     export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
+    # The ROS node's test plays its bag at a quarter of the real rate: the instrumented node is
+    # several times slower, and the test counts dropped frames.
+    export DYNOBS_ROS_TEST_RATE=${DYNOBS_ROS_TEST_RATE:-0.25}
     ;;
   thread)
     build=${2:-build-tsan}
     flags=(-DDYNOBS_USE_TSAN=ON)
-    targets=(test_worker_thread test_pipelined_runner test_sim)
-    select=(-R '^(WorkerThread\.|PipelinedRunner\.|Sim\.RenderIsDeterministic)')
+    targets=(test_worker_thread test_pipelined_runner test_sim test_frame_mailbox)
+    select=(-R '^(WorkerThread\.|PipelinedRunner\.|Sim\.RenderIsDeterministic|FrameMailbox\.)')
     export TSAN_OPTIONS=${TSAN_OPTIONS:-second_deadlock_stack=1}
     ;;
   *)

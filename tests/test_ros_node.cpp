@@ -104,8 +104,12 @@ TEST(RosNode, PlaysABagAndPublishesThePersonAsADynamicTrackOnItsPath) {
     ASSERT_TRUE(WaitUntil([&] { return sub.getNumPublishers() > 0 || !node.Running(); }, 30s));
     ASSERT_TRUE(node.Running()) << test::ReadFile(node.log());
     // -d: after advertising, wait for the node's subscribers to connect before the first frame.
-    test::ChildProcess play("rosbag play --quiet -d 2 " + bag.string(), tmp.path / "play.log");
-    ASSERT_TRUE(play.WaitFor(120s)) << test::ReadFile(play.log());
+    // -r: slower under the sanitizers (scripts/sanitize.sh), whose node is several times slower.
+    const char* rate = std::getenv("DYNOBS_ROS_TEST_RATE");
+    test::ChildProcess play("rosbag play --quiet -d 2 -r " + std::string(rate ? rate : "1") + " " +
+                                bag.string(),
+                            tmp.path / "play.log");
+    ASSERT_TRUE(play.WaitFor(600s)) << test::ReadFile(play.log());
     EXPECT_EQ(play.exit_code(), 0) << test::ReadFile(play.log());
     // The last frames are still in the pipeline when the player ends.
     size_t count = 0;

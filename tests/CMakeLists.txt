@@ -118,6 +118,7 @@ gtest_discover_tests(test_pcl_baseline DISCOVERY_TIMEOUT 60)
 # Bags (issue 14, docs/ros.md "Bags"): built where the ROS 1 packages are (DYNOBS_HAVE_ROS).
 if(DYNOBS_HAVE_ROS)
   dynobs_test(test_stereo_pairing dynobs_ros)
+  dynobs_test(test_bag_stream dynobs_ros)
   dynobs_test(test_cli_bags dynobs_ros)
   dynobs_test(test_cli_bag_faults dynobs_ros)
   foreach(name test_cli_bags test_cli_bag_faults)

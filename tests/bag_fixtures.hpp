@@ -6,6 +6,7 @@
 #include <std_msgs/String.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include <algorithm>
 #include <opencv2/core.hpp>
 #include <string>
 
@@ -40,6 +41,7 @@ struct SyntheticBag {
         for (int i = 0; i < frames; ++i) {
             const double t = start_s + i / rate_hz;
             const ros::Time stamp(t), right_stamp(t + right_offset_s);
+            const ros::Time record = std::max(stamp, ros::TIME_MIN);  // a bag has no time 0
             if (tf && t >= tf_from_s && t <= tf_to_s) {
                 tf2_msgs::TFMessage msg;
                 geometry_msgs::TransformStamped T;
@@ -49,7 +51,7 @@ struct SyntheticBag {
                 T.transform.translation.x = 0.05 * i;
                 T.transform.rotation.w = 1.0;
                 msg.transforms.push_back(T);
-                bag.write("/tf", stamp, msg);
+                bag.write("/tf", record, msg);
             }
             cv::Mat left(height, width, CV_8UC1);
             rng.fill(left, cv::RNG::UNIFORM, 0, 255);
@@ -57,22 +59,22 @@ struct SyntheticBag {
             std_msgs::Header header;
             header.stamp = stamp;
             header.frame_id = frame_id;
-            bag.write("/cam/left/image_rect", stamp,
+            bag.write("/cam/left/image_rect", record,
                       *cv_bridge::CvImage(header, "mono8", left).toImageMsg());
             header.stamp = right_stamp;
             if (right_image_as_string) {
                 std_msgs::String s;
                 s.data = "not an image";
-                bag.write("/cam/right/image_rect", right_stamp, s);
+                bag.write("/cam/right/image_rect", std::max(right_stamp, record), s);
             } else {
-                bag.write("/cam/right/image_rect", right_stamp,
+                bag.write("/cam/right/image_rect", std::max(right_stamp, record),
                           *cv_bridge::CvImage(header, "mono8", right).toImageMsg());
             }
             if (!camera_info) continue;
             for (const bool is_right : {false, true}) {
                 sensor_msgs::CameraInfo info = ros1::MakeCameraInfo(camera, is_right);
                 info.header = header;
-                bag.write(is_right ? "/cam/right/camera_info" : "/cam/left/camera_info", stamp,
+                bag.write(is_right ? "/cam/right/camera_info" : "/cam/left/camera_info", record,
                           info);
             }
         }

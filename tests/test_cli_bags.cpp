@@ -7,7 +7,9 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/Image.h>
+#include <signal.h>
 #include <tf2_msgs/TFMessage.h>
+#include <unistd.h>
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -224,7 +226,38 @@ TEST(CliBags, OutBagRefusesAFileDynobsDidNotWriteAndReplacesItsOwnOnlyWithForce)
     r = RunCli(run + " --force");
     EXPECT_EQ(r.exit_code, 0) << r.output;
     for (const fs::directory_entry& e : fs::directory_iterator(dir.path))
-        EXPECT_EQ(e.path().string().find(".partial-"), std::string::npos) << e.path();
+        EXPECT_EQ(e.path().string().find(".partial"), std::string::npos) << e.path();
+}
+
+/// Waits up to 20 s for `path` to exist.
+bool AppearsSoon(const fs::path& path) {
+    for (int i = 0; i < 400 && !fs::exists(path); ++i) usleep(50000);
+    return fs::exists(path);
+}
+
+TEST(CliBags, AKilledRunLeavesNoHalfBagAndAStoppedOneAComplete) {
+    const TempDir dir("cli_bags");
+    const fs::path bag = Render(dir, "crossing.bag");
+    const fs::path results = dir.path / "results.bag", partial = dir.path / ".results.bag.partial";
+    const std::string run = "run " + bag.string() + " --loop 100 --pictures-every 0 --out-bag " +
+                            results.string() + " --force --out " + dir.dir() + "/run";
+    pid_t pid = test::StartCli(run, dir.path / "log1");
+    ASSERT_TRUE(AppearsSoon(partial));
+    kill(pid, SIGKILL);
+    test::WaitCli(pid);
+    EXPECT_FALSE(fs::exists(results)) << "a killed run leaves the partial bag only";
+    // SIGINT: the run finishes the frame at hand and completes the bag of the frames so far.
+    pid = test::StartCli(run, dir.path / "log2");
+    ASSERT_TRUE(AppearsSoon(partial));
+    usleep(500000);
+    kill(pid, SIGINT);
+    EXPECT_EQ(test::WaitCli(pid), 130) << ReadFile(dir.path / "log2");
+    ASSERT_TRUE(fs::exists(results)) << ReadFile(dir.path / "log2");
+    EXPECT_FALSE(fs::exists(partial));
+    rosbag::Bag done(results.string());
+    rosbag::View tracks(done, rosbag::TopicQuery("/dynobs/tracks"));
+    EXPECT_GT(tracks.size(), 0u);
+    EXPECT_LT(tracks.size(), 100u * kFrames);
 }
 
 }  // namespace

@@ -1,12 +1,12 @@
 #include "dynobs_ros/bag_file.hpp"
 
 #include <rosbag/view.h>
-#include <unistd.h>
 
 #include <boost/make_shared.hpp>
 #include <filesystem>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/writers.hpp"
 
 namespace dynobs::ros1 {
 
@@ -43,11 +43,7 @@ BagFile::BagFile(const std::string& path, bool replace, bool compress) : path_(p
             throw InputError(path +
                              ": exists (a bag that dynobs wrote); pass --force to replace it");
     }
-    partial_ = path + ".partial-" + std::to_string(::getpid());
-    if (fs::exists(fs::symlink_status(partial_, ec)))
-        throw InputError(partial_ +
-                         ": exists (left by an earlier, killed run?): remove it or "
-                         "choose another name");
+    partial_ = PartialPath(path);  // as every file dynobs writes; a killed run's is replaced
     WritingBag(partial_, [&] {
         bag_.open(partial_, rosbag::bagmode::Write);
         bag_.setCompression(compress ? rosbag::compression::LZ4

@@ -25,7 +25,8 @@ bool IsDynobsBag(const std::string& path);
 class BagFile {
 public:
     /// Claims `path`: a new name, or a bag dynobs wrote (IsDynobsBag) when `replace`; else
-    /// InputError naming it. Writes PATH.partial-PID (chunks LZ4-compressed when `compress`).
+    /// InputError naming it. Writes the hidden .NAME.partial beside it, as every file dynobs
+    /// writes (io/writers.hpp PartialPath), chunks LZ4-compressed when `compress`.
     BagFile(const std::string& path, bool replace, bool compress);
     /// Without Close (an error stopped the writer): closes and removes the partial file. After
     /// a kill it stays: an unindexed bag that `rosbag reindex` makes readable.

@@ -102,6 +102,27 @@ TEST(CliBagFaults, TruncatedBagIsAnErrorNamingTheFile) {
     }
 }
 
+TEST(CliBagFaults, ABagWithoutItsIndexSaysHowToRepairIt) {
+    // A recorder killed before it closed the bag leaves index_pos 0 in the file header.
+    const TempDir dir("bag_faults");
+    const std::string bag = dir.dir() + "/killed.bag";
+    SyntheticBag{}.Write(bag);
+    std::fstream file(bag, std::ios::in | std::ios::out | std::ios::binary);
+    std::string head(4096, '\0');
+    file.read(head.data(), static_cast<std::streamsize>(head.size()));
+    const size_t at = head.find("index_pos=");
+    ASSERT_NE(at, std::string::npos);
+    file.clear();
+    file.seekp(static_cast<std::streamoff>(at + 10));
+    file.write("\0\0\0\0\0\0\0\0", 8);
+    file.close();
+    const CliResult r = RunBag(dir, bag);
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_TRUE(Has(r, bag + ": the bag has no index (a recording that did not end cleanly?); "
+                             "`rosbag reindex` repairs it"))
+        << r.output;
+}
+
 TEST(CliBagFaults, AFileThatIsNotABagOrIsMissing) {
     const TempDir dir("bag_faults");
     const std::string text = dir.Write("notes.bag", "some notes, not a bag\n");

@@ -25,3 +25,8 @@ dynobs_fuzzer(tracks_csv dynobs_report)
 dynobs_fuzzer(gt_objects_csv dynobs_report)
 dynobs_fuzzer(middlebury_calib dynobs_report)
 dynobs_fuzzer(pfm dynobs_report)
+# The bag reader (ros/, BagStream), where the ROS 1 packages are: clang links Debian's gcc-built
+# librosbag and tf2 (one libstdc++); they are not instrumented, as OpenCV is not.
+if(DYNOBS_HAVE_ROS)
+  dynobs_fuzzer(bag dynobs_ros)
+endif()

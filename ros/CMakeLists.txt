@@ -54,6 +54,7 @@ dynobs_target_options(dynobs_ros)
 # Bags (docs/ros.md, "Bags"): BagStream plays a bag as a dataset (`dynobs run X.bag`), the bag
 # writers write a rendered scenario (`dynobs sim --bag`) and a run's results (`--out-bag`).
 target_sources(dynobs_ros PRIVATE
+  src/dynobs_ros/bag_check.cpp
   src/dynobs_ros/bag_contents.cpp
   src/dynobs_ros/bag_file.cpp
   src/dynobs_ros/bag_poses.cpp

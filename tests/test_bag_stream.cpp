@@ -3,10 +3,12 @@
 /// latest"), the pose tolerance, Rewind and rectification.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "bag_fixtures.hpp"
+#include "cli_runner.hpp"
 #include "dynobs/io/errors.hpp"
 #include "dynobs_ros/bag_stream.hpp"
 #include "temp_dir.hpp"
@@ -154,6 +156,35 @@ TEST(BagStream, ConstructorErrorsNameTheBag) {
                       "/ok.bag: topic '/people' (--people-topic) is not in the bag; its "
                       "dynobs_msgs/ImageBoxArray topics: none");
     }
+}
+
+TEST(BagStream, CorruptBytesAnywhereAreAnInputErrorNeverACrash) {
+    // librosbag trusts the file's lengths and offsets; bag_check.cpp checks them first.
+    const TempDir dir("bag_stream");
+    SyntheticBag b;
+    b.frames = 3;
+    b.width = b.info_width = 64;
+    b.height = 48;
+    b.Write(dir.dir() + "/ok.bag");
+    const std::string bytes = test::ReadFile(dir.path / "ok.bag");
+    int errors = 0, played = 0;
+    for (size_t at = 13; at < bytes.size(); at += 61) {
+        for (const char value : {'\xff', '\x00', '\x7f'}) {
+            std::string corrupt = bytes;
+            corrupt[at] = value;
+            std::ofstream(dir.dir() + "/bad.bag", std::ios::binary | std::ios::trunc) << corrupt;
+            try {
+                BagStream stream(dir.dir() + "/bad.bag", SyntheticOptions());
+                ReadAll(stream);
+                ++played;
+            } catch (const InputError& e) {
+                EXPECT_EQ(std::string(e.what()).rfind(dir.dir() + "/bad.bag: ", 0), 0u) << e.what();
+                ++errors;
+            }
+        }
+    }
+    EXPECT_GT(errors, 0);
+    EXPECT_GT(played, 0);  // a byte of an image or of a stamp's fraction breaks nothing
 }
 
 }  // namespace

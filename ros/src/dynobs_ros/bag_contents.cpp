@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs_ros/bag_check.hpp"
 #include "dynobs_ros/bag_errors.hpp"
 
 namespace dynobs::ros1 {
@@ -95,6 +96,7 @@ void OpenBag(rosbag::Bag& bag, const std::string& path) {
         std::string(head, sizeof head) != kMagic)
         throw InputError(path + ": not a ROS 1 bag (it does not start with '" + kMagic +
                          "'; a ROS 2 bag, a folder of .db3 or .mcap files, is not read)");
+    CheckBagStructure(path);  // librosbag trusts every length and offset in the file
     ReadingBag(path, [&] { bag.open(path, rosbag::bagmode::Read); });
 }
 

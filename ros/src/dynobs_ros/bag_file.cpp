@@ -7,6 +7,7 @@
 
 #include "dynobs/io/errors.hpp"
 #include "dynobs/io/writers.hpp"
+#include "dynobs_ros/bag_check.hpp"
 
 namespace dynobs::ros1 {
 
@@ -14,6 +15,7 @@ namespace fs = std::filesystem;
 
 bool IsDynobsBag(const std::string& path) {
     try {
+        CheckBagStructure(path);  // what librosbag does not check
         rosbag::Bag bag(path, rosbag::bagmode::Read);
         rosbag::View view(bag);
         const std::vector<const rosbag::ConnectionInfo*> connections = view.getConnections();

@@ -65,22 +65,26 @@ nav_msgs::OccupancyGrid MakeOccupancyGrid(const GridLayer& layer, const std_msgs
     grid.info.origin.position.x = layer.origin_x_m;
     grid.info.origin.position.y = layer.origin_y_m;
     grid.info.origin.orientation.w = 1.0;
-    // OccupancyValue without branches or table lookups, so that the compiler vectorises it
-    // (a 400x400 layer in about 0.05 ms): 1 + 97 (c - 1) / 251 for c in 1..252, with the ends
-    // and 253 mapped apart. Checked against OccupancyValue for every cost in the tests.
+    // OccupancyValue without branches or table lookups, in 16-bit lanes so that the compiler
+    // vectorises it (the division by 251 a 16-bit multiply-high): 1 + 97 (c - 1) / 251 for c in
+    // 1..252 (97 * 251 fits 16 bits), with the ends and 253 mapped apart. Checked against
+    // OccupancyValue for every cost in the tests.
     const size_t n = layer.cost.size();
     grid.data.resize(n);
     std::int8_t* out = grid.data.data();
     const std::uint8_t* cost = layer.cost.data();
-    const std::uint8_t* observed = layer.observed.empty() ? nullptr : layer.observed.data();
     for (size_t i = 0; i < n; ++i) {
-        const int c = cost[i];
-        int v = 1 + (97 * (c - 1)) / 251;
+        const std::uint16_t c = cost[i];
+        const std::uint16_t below = static_cast<std::uint16_t>(c - (c != 0));  // c - 1, 0 for 0
+        std::uint16_t v = static_cast<std::uint16_t>(1 + static_cast<std::uint16_t>(97 * below) / 251);
         v = c == 0 ? 0 : v;
         v = c == kLethalCost - 1 ? 99 : v;
         v = c >= kLethalCost ? 100 : v;
-        if (observed != nullptr) v = observed[i] != 0 ? v : -1;
         out[i] = static_cast<std::int8_t>(v);
+    }
+    if (!layer.observed.empty()) {
+        const std::uint8_t* observed = layer.observed.data();
+        for (size_t i = 0; i < n; ++i) out[i] = observed[i] != 0 ? out[i] : std::int8_t{-1};
     }
     return grid;
 }

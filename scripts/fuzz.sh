@@ -15,7 +15,10 @@ command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # (the same instrumented libraries serve both).
 tests=()
 [ -f "$build/CMakeCache.txt" ] || tests=(-DDYNOBS_BUILD_TESTS=OFF)
+# Line tables only (as scripts/sanitize.sh address, which shares the folder): stack traces keep
+# file and line.
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+      "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG" \
       -DDYNOBS_BUILD_FUZZERS=ON "${tests[@]}" "${launcher[@]}" >/dev/null
 cmake --build "$build" --target dynobs_fuzzers -j "$(nproc)"
 

@@ -15,11 +15,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 kind=${1:-}
+# Line tables only, no variable info: the reports' stack traces keep file and line, and the
+# instrumented build compiles and links in less time (the same value as scripts/fuzz.sh).
+clang_debug="-O2 -gline-tables-only -DNDEBUG"
 jobs=$(nproc)
 case "$kind" in
   address)
     build=${2:-build-fuzz}
-    flags=(-DCMAKE_CXX_COMPILER=clang++ -DDYNOBS_BUILD_FUZZERS=ON -DDYNOBS_BUILD_TESTS=ON)
+    flags=(-DCMAKE_CXX_COMPILER=clang++ -DDYNOBS_BUILD_FUZZERS=ON -DDYNOBS_BUILD_TESTS=ON
+           "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$clang_debug")
     targets=(all)
     select=(-E 'SuiteGolden')
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}
@@ -30,7 +34,8 @@ case "$kind" in
     ;;
   thread)
     build=${2:-build-tsan}
-    flags=(-DDYNOBS_USE_TSAN=ON)
+    # GCC's -g1: line tables and functions, no local variables (TSan's reports name the lines)
+    flags=(-DDYNOBS_USE_TSAN=ON "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG")
     targets=(test_worker_thread test_pipelined_runner test_sim test_frame_mailbox)
     select=(-R '^(WorkerThread\.|PipelinedRunner\.|Sim\.RenderIsDeterministic|FrameMailbox\.)')
     export TSAN_OPTIONS=${TSAN_OPTIONS:-second_deadlock_stack=1}

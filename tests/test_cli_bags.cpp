@@ -246,6 +246,9 @@ TEST(CliBags, AKilledRunLeavesNoHalfBagAndAStoppedOneAComplete) {
     kill(pid, SIGKILL);
     test::WaitCli(pid);
     EXPECT_FALSE(fs::exists(results)) << "a killed run leaves the partial bag only";
+    // Removed here, so that the next run's partial file is its own: waiting on the stale one, a
+    // loaded machine signalled the next run before it had started (it died of the SIGINT).
+    EXPECT_TRUE(fs::remove(partial));
     // SIGINT: the run finishes the frame at hand and completes the bag of the frames so far.
     pid = test::StartCli(run, dir.path / "log2");
     ASSERT_TRUE(AppearsSoon(partial));

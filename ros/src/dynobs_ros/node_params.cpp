@@ -132,7 +132,8 @@ NodeParams ParamsFromTree(const XmlRpc::XmlRpcValue& tree_in, const std::string&
     yaml << YAML::BeginMap;
     bool rolling_given = false;
     if (tree.valid() && tree.getType() == XmlRpc::XmlRpcValue::TypeStruct) {
-        for (auto& [name, value] : tree) {
+        for (auto& [key, value] : tree) {
+            const std::string& name = key;  // a lambda may not capture a structured binding (C++17)
             const auto option = std::find_if(Options().begin(), Options().end(),
                                              [&](const Option& o) { return name == o.name; });
             if (option != Options().end()) {

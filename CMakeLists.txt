@@ -267,6 +267,10 @@ if(DYNOBS_BUILD_ROS)
   endif()
 endif()
 
+# ROS 2 (issue 15, ros2/): CDR and the ROS 2 messages, for rosbag2 MCAP recordings. Plain C++:
+# built everywhere, with or without ROS.
+add_subdirectory(ros2)
+
 if(DYNOBS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -119,6 +119,11 @@ if(DYNOBS_HAVE_ROS)
                        PROPERTIES TIMEOUT 300)
 endif()
 
+# ROS 2 (issue 15): CDR and the ROS 2 messages, without ROS 2.
+foreach(name test_cdr)
+  dynobs_test(${name} dynobs_ros2)
+endforeach()
+
 # The whole suite against tests/golden/results.json: refactors change no output (a few minutes).
 dynobs_test(test_suite_golden)
 add_dependencies(test_suite_golden dynobs)

@@ -120,7 +120,7 @@ if(DYNOBS_HAVE_ROS)
 endif()
 
 # ROS 2 (issue 15): CDR and the ROS 2 messages, without ROS 2.
-foreach(name test_cdr)
+foreach(name test_cdr test_ros2_messages)
   dynobs_test(${name} dynobs_ros2)
 endforeach()
 

@@ -1,11 +1,11 @@
 // CDR (XCDR1) writer and reader: hand-derived bytes, alignment, endianness, hostile lengths.
-#include "dynobs_ros2/cdr.hpp"
-
 #include <gtest/gtest.h>
 
 #include <functional>
 #include <limits>
 #include <stdexcept>
+
+#include "dynobs_ros2/cdr.hpp"
 
 namespace dynobs::ros2 {
 namespace {
@@ -30,13 +30,13 @@ TEST(Cdr, WriterStartsWithTheLittleEndianEncapsulationHeader) {
 
 TEST(Cdr, PrimitivesAlignToTheirSizeCountedAfterTheHeader) {
     CdrWriter writer;
-    writer.Put(std::uint8_t{7});           // offset 0
-    writer.Put(std::uint16_t{0x0201});     // padded to 2
-    writer.Put(std::uint32_t{0x06050403});  // offset 4
-    writer.Put(std::uint8_t{8});           // offset 8
+    writer.Put(std::uint8_t{7});                    // offset 0
+    writer.Put(std::uint16_t{0x0201});              // padded to 2
+    writer.Put(std::uint32_t{0x06050403});          // offset 4
+    writer.Put(std::uint8_t{8});                    // offset 8
     writer.Put(std::uint64_t{0x100f0e0d0c0b0a09});  // padded to 16, not to 8 + 4 = 12
-    EXPECT_EQ(writer.Take(), (Bytes{0, 1, 0, 0,  //
-                                    7, 0, 1, 2, 3, 4, 5, 6, 8, 0, 0, 0, 0, 0, 0, 0,  //
+    EXPECT_EQ(writer.Take(), (Bytes{0, 1,  0,  0,   //
+                                    7, 0,  1,  2,  3,  4,  5,  6, 8, 0, 0, 0, 0, 0, 0, 0,  //
                                     9, 10, 11, 12, 13, 14, 15, 16}));
 }
 
@@ -136,8 +136,9 @@ TEST(Cdr, AMissingOrUnknownHeaderIsAnInputError) {
     EXPECT_EQ(ErrorOf([&] { CdrReader(short_message.data(), 3, "pkg/msg/T"); }),
               "CDR: pkg/msg/T: a message of 3 bytes has no 4-byte encapsulation header");
     const Bytes parameter_list{0, 3, 0, 0};  // PL_CDR_LE: not what ROS 2 writes
-    EXPECT_NE(ErrorOf([&] { CdrReader(parameter_list.data(), 4, "pkg/msg/T"); })
-                  .find("CDR: pkg/msg/T: encapsulation 0 3 is not plain CDR"),
+    EXPECT_NE(ErrorOf([&] {
+                  CdrReader(parameter_list.data(), 4, "pkg/msg/T");
+              }).find("CDR: pkg/msg/T: encapsulation 0 3 is not plain CDR"),
               std::string::npos);
     EXPECT_EQ(ErrorOf([&] { CdrReader(nullptr, 0, "T"); }),
               "CDR: T: a message of 0 bytes has no 4-byte encapsulation header");
@@ -171,8 +172,9 @@ TEST(Cdr, ACountLargerThanTheBytesLeftIsRefusedBeforeAnyAllocation) {
               "(2 left)");
     CdrReader doubles(bytes.data(), bytes.size(), "T");
     std::vector<double> values;
-    EXPECT_NE(ErrorOf([&] { doubles.GetSequence("values", values); })
-                  .find("a sequence of 4294967295 elements of 8 bytes"),
+    EXPECT_NE(ErrorOf([&] {
+                  doubles.GetSequence("values", values);
+              }).find("a sequence of 4294967295 elements of 8 bytes"),
               std::string::npos);
     CdrReader nested(bytes.data(), bytes.size(), "T");
     nested.Enter("points", 3);

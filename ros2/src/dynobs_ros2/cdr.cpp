@@ -60,8 +60,8 @@ std::vector<std::uint8_t> CdrWriter::Take() {
 CdrReader::CdrReader(const std::uint8_t* data, std::size_t size, std::string type_name)
     : data_{data}, size_{size}, type_name_{std::move(type_name)} {
     if (size_ < kHeaderBytes) {
-        Fail(nullptr, "a message of " + std::to_string(size_) +
-                          " bytes has no 4-byte encapsulation header");
+        Fail(nullptr,
+             "a message of " + std::to_string(size_) + " bytes has no 4-byte encapsulation header");
     }
     if (data_[0] != 0x00 || data_[1] > 0x01) {
         Fail(nullptr, "encapsulation " + std::to_string(data_[0]) + " " + std::to_string(data_[1]) +

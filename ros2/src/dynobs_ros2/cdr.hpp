@@ -92,7 +92,7 @@ public:
     [[noreturn]] void Fail(const char* field, const std::string& what) const;
 
     CdrEndian endian() const { return swap_ != kHostIsBig ? CdrEndian::kBig : CdrEndian::kLittle; }
-    std::size_t offset() const { return offset_; }     ///< bytes read, header included
+    std::size_t offset() const { return offset_; }  ///< bytes read, header included
     std::size_t remaining() const { return size_ - offset_; }
 
 private:

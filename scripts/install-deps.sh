@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages dynobs needs, only those that are missing. Idempotent.
+# Installs the Debian 12 packages dynobs needs, only those that are missing, then the npm
+# packages of tools/ros2-reference (npm ci from its package-lock.json) when its node_modules is
+# missing or older than the lock file. Idempotent.
 set -euo pipefail
+
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 packages=(
   build-essential cmake pkg-config
@@ -17,19 +21,40 @@ packages=(
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libnav-msgs-dev
   libvisualization-msgs-dev libtf2-msgs-dev python3-genmsg python3-gencpp
   ros-std-msgs ros-geometry-msgs python3-rosmaster python3-roslaunch python3-rosbag iproute2
+  # the ROS 2 / MCAP reference tooling (issue 15, tools/ros2-reference): Node.js (Debian 12 has
+  # 18) and npm for its npm packages
+  nodejs npm
 )
 
 missing=()
 for p in "${packages[@]}"; do
+  case "$p" in
+    # a Node.js from elsewhere (NodeSource's nodejs bundles npm and conflicts with Debian's npm)
+    nodejs) command -v node >/dev/null && continue ;;
+    npm) command -v npm >/dev/null && continue ;;
+  esac
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-[ ${#missing[@]} -eq 0 ] && exit 0
 
-sudo=""
-if [ "$(id -u)" -ne 0 ]; then
-  command -v sudo >/dev/null || { echo "install-deps: need root or sudo for: ${missing[*]}" >&2; exit 1; }
-  sudo="sudo"
+if [ ${#missing[@]} -gt 0 ]; then
+  sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "install-deps: need root or sudo for: ${missing[*]}" >&2; exit 1; }
+    sudo="sudo"
+  fi
+  echo "install-deps: installing ${missing[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-echo "install-deps: installing ${missing[*]}"
-$sudo apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+
+# tools/ros2-reference: npm ci (exact versions from package-lock.json, no install scripts) when
+# node_modules is missing or older than the lock file. npm writes node_modules/.package-lock.json
+# last, so its age is that of the install.
+ref="$repo/tools/ros2-reference"
+if [ -f "$ref/package-lock.json" ]; then
+  stamp="$ref/node_modules/.package-lock.json"
+  if [ ! -f "$stamp" ] || [ "$ref/package-lock.json" -nt "$stamp" ]; then
+    echo "install-deps: npm ci in tools/ros2-reference"
+    (cd "$ref" && npm ci --ignore-scripts --no-audit --no-fund --loglevel=error)
+  fi
+fi

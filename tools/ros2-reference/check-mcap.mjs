@@ -13,7 +13,8 @@
 //      json messages. A cdr message must start with a CDR_LE/CDR_BE encapsulation header, and
 //      may end at most 3 zero bytes (alignment padding) after its last field; re-encoding the
 //      decoded message must give the same bytes (with --strict, padding or a re-encoding that
-//      differs is an error; otherwise it is counted in the summary).
+//      differs is an error; otherwise it is counted in the summary). An Image's data must have
+//      step * height bytes.
 // Prints a JSON summary (and writes it to OUT with --json): per topic the schema, the message
 // count, the first and last log time and the first message, decoded, with long arrays
 // summarised as {length, sum, sha256}. Exits 1, with "check-mcap: FILE: what" on stderr, on any
@@ -226,6 +227,9 @@ function decodeAll(records, counts) {
             topics[ch.topic].reencode_mismatches++;
           }
         }
+        if (schema.name === "sensor_msgs/msg/Image" && msg.data.length !== msg.step * msg.height) {
+          fail(`${info}: Image data has ${msg.data.length} bytes, step * height = ${msg.step * msg.height}`);
+        }
         return ros2TimeNames(msg);
       };
     } else if (ch.messageEncoding === "json") {
@@ -241,7 +245,11 @@ function decodeAll(records, counts) {
     }
     readers.set(id, decode);
   }
+  let previous = -1n;
+  let inOrder = true;
   for (const m of records.messages) {
+    if (m.logTime < previous) inOrder = false;
+    previous = m.logTime;
     const ch = records.channels.get(m.channelId);
     const t = topics[ch.topic];
     const info = `${ch.topic} message ${t.message_count} (log time ${m.logTime})`;
@@ -256,7 +264,7 @@ function decodeAll(records, counts) {
     t.last_log_time_s = t.last_log_time === null ? null : nsToS(t.last_log_time);
     if (counts) counts.set(t.channel_id, t.message_count);
   }
-  return topics;
+  return { topics, inOrder };
 }
 
 async function main() {
@@ -320,7 +328,9 @@ async function main() {
     }
 
     const counts = new Map();
-    summary.topics = decodeAll(records, counts);
+    const decoded = decodeAll(records, counts);
+    summary.topics = decoded.topics;
+    summary.log_time_order = decoded.inOrder;
     summary.message_count = records.messages.length;
     if (records.messages.length > 0) {
       let lo = records.messages[0].logTime;

@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// check-mcap.mjs FILE [--json OUT] [--strict] [--quiet]
+// check-mcap.mjs FILE [--json OUT] [--strict] [--quiet] [--stream-only]
 //
 // Checks an MCAP file with @mcap/core, the reference implementation, and decodes every message:
 //   1. McapIndexedReader: header, footer, summary section (its CRC), chunk indexes, message
@@ -15,6 +15,8 @@
 //      decoded message must give the same bytes (with --strict, padding or a re-encoding that
 //      differs is an error; otherwise it is counted in the summary). An Image's data must have
 //      step * height bytes.
+// --stream-only leaves out 1 and 3, for files without a summary or index (rosbag2's
+// "fastwrite" preset writes no chunks); by default an index is required.
 // Prints a JSON summary (and writes it to OUT with --json): per topic the schema, the message
 // count, the first and last log time and the first message, decoded, with long arrays
 // summarised as {length, sum, sha256}. Exits 1, with "check-mcap: FILE: what" on stderr, on any
@@ -29,7 +31,7 @@ import { sha256, summarise, toJson } from "./lib/summary.mjs";
 
 function usage(msg) {
   if (msg) console.error(`check-mcap: ${msg}`);
-  console.error("usage: check-mcap.mjs FILE [--json OUT] [--strict] [--quiet]");
+  console.error("usage: check-mcap.mjs FILE [--json OUT] [--strict] [--quiet] [--stream-only]");
   process.exit(2);
 }
 
@@ -38,6 +40,7 @@ let file;
 let jsonOut;
 let strict = false;
 let quiet = false;
+let streamOnly = false;
 for (let i = 0; i < args.length; i++) {
   const a = args[i];
   if (a === "--json") {
@@ -45,6 +48,7 @@ for (let i = 0; i < args.length; i++) {
     if (jsonOut === undefined) usage("--json needs a file name");
   } else if (a === "--strict") strict = true;
   else if (a === "--quiet") quiet = true;
+  else if (a === "--stream-only") streamOnly = true;
   else if (a === "-h" || a === "--help") usage();
   else if (a.startsWith("-")) usage(`unknown option ${a}`);
   else if (file === undefined) file = a;
@@ -102,6 +106,7 @@ function streamPass(bytes, handlers) {
   let header;
   let statistics;
   let dataEnd;
+  let dataEndOffset;
   for (;;) {
     let rec;
     try {
@@ -150,6 +155,8 @@ function streamPass(bytes, handlers) {
         break;
       case "DataEnd":
         dataEnd = rec;
+        // opcode, uint64 length, uint32 crc: 13 bytes, just consumed
+        dataEndOffset = bytes.byteLength - stream.bytesRemaining() - 13;
         break;
       default:
         break;
@@ -161,7 +168,7 @@ function streamPass(bytes, handlers) {
   if (stream.bytesRemaining() !== 0) fail(`${stream.bytesRemaining()} bytes after the closing magic`);
   if (header === undefined) fail("no Header record");
   if (dataEnd === undefined) fail("no DataEnd record");
-  return { header, statistics, dataEnd, records };
+  return { header, statistics, dataEnd, dataEndOffset, records };
 }
 
 function decodeAll(records, counts) {
@@ -280,19 +287,22 @@ async function main() {
     await loadCompression();
     const handlers = decompressHandlers();
 
-    const indexed = await indexedPass(bytes, handlers);
+    const indexed = streamOnly ? null : await indexedPass(bytes, handlers);
     const streamed = streamPass(bytes, handlers);
     const { header, statistics, records } = streamed;
     summary.profile = header.profile;
     summary.library = header.library;
     summary.chunks = records.chunks;
-    summary.indexed = {
+    summary.indexed = indexed && {
       chunk_indexes: indexed.reader.chunkIndexes.length,
       summary_offsets: indexed.reader.summaryOffsetsByOpcode.size,
       statistics: indexed.reader.statistics !== undefined,
     };
     // McapStreamReader does not check the data section CRC: it covers every byte before DataEnd
-    const dataEndOffset = Number(indexed.reader.dataEndOffset);
+    if (indexed && Number(indexed.reader.dataEndOffset) !== streamed.dataEndOffset) {
+      fail(`DataEnd at ${streamed.dataEndOffset} in the file, the footer's summary says ${indexed.reader.dataEndOffset}`);
+    }
+    const dataEndOffset = streamed.dataEndOffset;
     if (streamed.dataEnd.dataSectionCrc !== 0) {
       const crc = crc32(bytes.subarray(0, dataEndOffset));
       if (crc !== streamed.dataEnd.dataSectionCrc) {
@@ -301,7 +311,7 @@ async function main() {
     }
     summary.crcs = {
       data_section: streamed.dataEnd.dataSectionCrc !== 0,
-      summary: indexed.reader.footer.summaryCrc !== 0,
+      summary: indexed ? indexed.reader.footer.summaryCrc !== 0 : null,
       chunks_with_crc: records.chunksWithCrc,
       chunks_without_crc: records.chunksWithoutCrc,
     };
@@ -314,7 +324,7 @@ async function main() {
       if (!streamedPerChannel.has(m.channelId)) streamedPerChannel.set(m.channelId, []);
       streamedPerChannel.get(m.channelId).push(`${m.logTime}:${m.publishTime}:${sha256(m.data)}`);
     }
-    for (const id of new Set([...streamedPerChannel.keys(), ...indexed.perChannel.keys()])) {
+    for (const id of indexed ? new Set([...streamedPerChannel.keys(), ...indexed.perChannel.keys()]) : []) {
       const a = (streamedPerChannel.get(id) ?? []).slice().sort();
       const b = (indexed.perChannel.get(id) ?? []).slice().sort();
       if (a.length !== b.length) fail(`channel ${id}: ${a.length} messages in the file, ${b.length} through the index`);
@@ -322,7 +332,7 @@ async function main() {
         if (a[i] !== b[i]) fail(`channel ${id}: the messages read through the index differ from those in the file`);
       }
     }
-    for (const [id, ch] of indexed.reader.channelsById) {
+    for (const [id, ch] of indexed ? indexed.reader.channelsById : []) {
       const s = records.channels.get(id);
       if (!s || s.topic !== ch.topic || s.schemaId !== ch.schemaId) fail(`summary channel ${id} (${ch.topic}) differs from the data section's`);
     }

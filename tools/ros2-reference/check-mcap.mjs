@@ -327,6 +327,9 @@ async function main() {
     for (const id of indexed ? new Set([...streamedPerChannel.keys(), ...indexed.perChannel.keys()]) : []) {
       const a = (streamedPerChannel.get(id) ?? []).slice().sort();
       const b = (indexed.perChannel.get(id) ?? []).slice().sort();
+      if (a.length !== b.length && b.length === 0 && indexed.reader.chunkIndexes.length === 0) {
+        fail(`no chunk index: channel ${id} has ${a.length} messages in the file, none can be read through the index (--stream-only checks a file without index)`);
+      }
       if (a.length !== b.length) fail(`channel ${id}: ${a.length} messages in the file, ${b.length} through the index`);
       for (let i = 0; i < a.length; i++) {
         if (a[i] !== b[i]) fail(`channel ${id}: the messages read through the index differ from those in the file`);

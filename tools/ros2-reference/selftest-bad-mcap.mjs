@@ -10,13 +10,16 @@
 //   bad-encapsulation  a CDR header that is neither CDR_LE nor CDR_BE
 //   nonzero-padding    3 trailing bytes that are not zero
 //   no-schema          a cdr channel without a schema
+//   image-size         a sensor_msgs/msg/Image whose data is not step * height bytes
+//   unindexed          nothing wrong, but no chunks, index or summary (check-mcap needs
+//                      --stream-only for it)
 
 import { openSync, writeSync, closeSync } from "node:fs";
 import { McapWriter } from "@mcap/core";
 import { fullDefinition, makeWriter } from "./lib/ros2msg.mjs";
 
 const [out, kind] = process.argv.slice(2);
-const kinds = ["good", "trailing-bytes", "truncated", "bad-encapsulation", "nonzero-padding", "no-schema"];
+const kinds = ["good", "trailing-bytes", "truncated", "bad-encapsulation", "nonzero-padding", "no-schema", "image-size", "unindexed"];
 if (!out || !kinds.includes(kind)) {
   console.error(`usage: selftest-bad-mcap.mjs OUT ${kinds.join("|")}`);
   process.exit(2);
@@ -31,7 +34,9 @@ const writable = {
     pos += BigInt(b.byteLength);
   },
 };
-const writer = new McapWriter({ writable, useChunks: true });
+const writer = kind === "unindexed"
+  ? new McapWriter({ writable, useChunks: false, useStatistics: false, useSummaryOffsets: false, useChunkIndex: false, useMessageIndex: false, useAttachmentIndex: false, useMetadataIndex: false })
+  : new McapWriter({ writable, useChunks: true });
 await writer.start({ profile: "ros2", library: "selftest-bad-mcap" });
 const type = "tf2_msgs/msg/TFMessage";
 const text = fullDefinition(type);
@@ -55,6 +60,17 @@ for (let i = 0; i < 3; i++) {
   }
   const t = BigInt(i) * 1_000_000_000n;
   await writer.addMessage({ channelId, sequence: 0, logTime: t, publishTime: t, data });
+}
+if (kind === "image-size") {
+  const imageType = "sensor_msgs/msg/Image";
+  const imageText = fullDefinition(imageType);
+  const sid = await writer.registerSchema({ name: imageType, encoding: "ros2msg", data: new TextEncoder().encode(imageText) });
+  const cid = await writer.registerChannel({ topic: "/image", messageEncoding: "cdr", schemaId: sid, metadata: new Map() });
+  const data = makeWriter(imageText).writeMessage({
+    header: { stamp: { sec: 0, nanosec: 0 }, frame_id: "c" },
+    height: 4, width: 4, encoding: "mono8", is_bigendian: 0, step: 4, data: new Uint8Array(15),
+  });
+  await writer.addMessage({ channelId: cid, sequence: 0, logTime: 0n, publishTime: 0n, data });
 }
 await writer.end();
 closeSync(fd);

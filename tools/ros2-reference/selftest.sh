@@ -101,7 +101,10 @@ if [ -n "$count_yaml" ] && [ "$count_yaml" = "$count_mcap" ]; then ok "metadata.
 
 # --- what check-mcap must refuse ---
 expect_ok "selftest-bad-mcap good: accepted" bash -c "node '$here/selftest-bad-mcap.mjs' '$tmp/good.mcap' good && node '$here/check-mcap.mjs' '$tmp/good.mcap' --quiet"
-for k in trailing-bytes truncated bad-encapsulation nonzero-padding no-schema; do
+node "$here/selftest-bad-mcap.mjs" "$tmp/unindexed.mcap" unindexed
+expect_ok "an unindexed file with --stream-only: accepted" node "$here/check-mcap.mjs" "$tmp/unindexed.mcap" --stream-only --quiet
+expect_refused "an unindexed file without --stream-only" "$tmp/unindexed.mcap"
+for k in trailing-bytes truncated bad-encapsulation nonzero-padding no-schema image-size; do
   node "$here/selftest-bad-mcap.mjs" "$tmp/bad-$k.mcap" "$k"
   expect_refused "CDR $k" "$tmp/bad-$k.mcap"
 done

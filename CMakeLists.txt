@@ -267,6 +267,22 @@ if(DYNOBS_BUILD_ROS)
   endif()
 endif()
 
+# MCAP (issue 15, ros2/): rosbag2's container, read and written by dynobs_ros2 itself, on
+# liblz4 and libzstd for the compressed chunks; DYNOBS_HAVE_MCAP tells tests/ and fuzz/.
+find_package(PkgConfig QUIET)
+set(DYNOBS_HAVE_MCAP OFF)
+if(PkgConfig_FOUND)
+  pkg_check_modules(DYNOBS_LZ4 QUIET IMPORTED_TARGET liblz4)
+  pkg_check_modules(DYNOBS_ZSTD QUIET IMPORTED_TARGET libzstd)
+endif()
+if(DYNOBS_LZ4_FOUND AND DYNOBS_ZSTD_FOUND)
+  set(DYNOBS_HAVE_MCAP ON)
+  add_subdirectory(ros2)
+else()
+  message(STATUS "liblz4 or libzstd not found (pkg-config liblz4, libzstd): MCAP support "
+                 "(dynobs_ros2) is not built (scripts/install-deps.sh installs them)")
+endif()
+
 if(DYNOBS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

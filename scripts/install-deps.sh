@@ -17,6 +17,8 @@ packages=(
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libnav-msgs-dev
   libvisualization-msgs-dev libtf2-msgs-dev python3-genmsg python3-gencpp
   ros-std-msgs ros-geometry-msgs python3-rosmaster python3-roslaunch python3-rosbag iproute2
+  # MCAP recordings (issue 15, ros2/): the lz4 and zstd chunk compressions
+  liblz4-dev libzstd-dev
 )
 
 missing=()

@@ -136,6 +136,11 @@ endif()
 dynobs_target_options(test_pcl_baseline)
 gtest_discover_tests(test_pcl_baseline DISCOVERY_TIMEOUT 60)
 
+# MCAP (issue 15, ros2/): the container format, read and written by dynobs_ros2.
+if(DYNOBS_HAVE_MCAP)
+  dynobs_test(test_mcap dynobs_ros2)
+endif()
+
 # Bags (issue 14, docs/ros.md "Bags"): built where the ROS 1 packages are (DYNOBS_HAVE_ROS).
 if(DYNOBS_HAVE_ROS)
   dynobs_test(test_stereo_pairing dynobs_ros)

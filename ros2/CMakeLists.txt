@@ -1,0 +1,11 @@
+# ROS 2 front end (issue 15): rosbag2 recordings in MCAP, read and written without ROS 2 or an
+# MCAP library. dynobs_ros2: the MCAP container (mcap_*), from its public specification, on
+# liblz4 and libzstd (Debian: liblz4-dev, libzstd-dev). Included from the top-level CMakeLists
+# where both are found (DYNOBS_HAVE_MCAP).
+add_library(dynobs_ros2 STATIC
+  src/dynobs_ros2/mcap_format.cpp
+  src/dynobs_ros2/mcap_compression.cpp)
+target_include_directories(dynobs_ros2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(dynobs_ros2 PUBLIC dynobs_io PRIVATE PkgConfig::DYNOBS_LZ4
+                                                          PkgConfig::DYNOBS_ZSTD)
+dynobs_target_options(dynobs_ros2)

@@ -1,0 +1,21 @@
+#pragma once
+/// The compressions of MCAP chunk records: "" (none), "lz4" (an LZ4 frame, liblz4) and "zstd"
+/// (a Zstandard frame, libzstd).
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace dynobs::ros2::mcap {
+
+/// True for "", "lz4" and "zstd".
+bool KnownCompression(const std::string& compression);
+/// `bytes` compressed as `compression` (one of KnownCompression); std::invalid_argument for
+/// another.
+std::string Compress(const std::string& compression, std::string_view bytes);
+/// `bytes` uncompressed, which must come to exactly `uncompressed_size` bytes; FormatError when
+/// they do not, the compression is unknown or the data is corrupt. Memory grows with the output
+/// actually produced, never with the claimed size alone (a corrupt size costs no allocation).
+std::string Decompress(const std::string& compression, std::string_view bytes,
+                       std::uint64_t uncompressed_size);
+
+}  // namespace dynobs::ros2::mcap

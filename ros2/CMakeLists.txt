@@ -4,7 +4,10 @@
 # where both are found (DYNOBS_HAVE_MCAP).
 add_library(dynobs_ros2 STATIC
   src/dynobs_ros2/mcap_format.cpp
-  src/dynobs_ros2/mcap_compression.cpp)
+  src/dynobs_ros2/mcap_compression.cpp
+  src/dynobs_ros2/mcap_source.cpp
+  src/dynobs_ros2/mcap_writer.cpp
+  src/dynobs_ros2/mcap_reader.cpp)
 target_include_directories(dynobs_ros2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dynobs_ros2 PUBLIC dynobs_io PRIVATE PkgConfig::DYNOBS_LZ4
                                                           PkgConfig::DYNOBS_ZSTD)

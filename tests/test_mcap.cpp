@@ -1,15 +1,28 @@
 // The MCAP container (ros2/src/dynobs_ros2/mcap_*): the records' bytes as the specification
-// lays them out, their parsing, CRC-32 and the chunk compressions.
+// lays them out, round trips through McapWriter and McapReader with each compression, the
+// reader's log-time order, topic selection and linear scan, and bad files (cut short, a byte
+// flipped, absurd lengths and offsets), each an InputError naming the file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <random>
 #include <string>
 #include <vector>
 
+#include "dynobs/io/errors.hpp"
+#include "dynobs/io/writers.hpp"
 #include "dynobs_ros2/mcap_compression.hpp"
-#include "dynobs_ros2/mcap_format.hpp"
+#include "dynobs_ros2/mcap_reader.hpp"
+#include "dynobs_ros2/mcap_writer.hpp"
+#include "temp_dir.hpp"
 
 namespace dynobs::ros2 {
 namespace {
+
+namespace fs = std::filesystem;
+using test::TempDir;
 
 std::string U16(std::uint16_t v) { return {char(v & 0xFF), char(v >> 8)}; }
 std::string U32(std::uint32_t v) {
@@ -25,6 +38,101 @@ std::string U64(std::uint64_t v) {
 std::string Str(const std::string& s) { return U32(std::uint32_t(s.size())) + s; }
 std::string Rec(std::uint8_t op, const std::string& content) {
     return std::string(1, char(op)) + U64(content.size()) + content;
+}
+const std::string kMagic("\x89MCAP0\r\n", 8);
+
+/// What a test wrote or read of one message.
+struct Sent {
+    std::string topic;
+    std::uint32_t sequence{0};
+    std::uint64_t log_time{0}, publish_time{0};
+    std::string data;
+    bool operator==(const Sent& o) const {
+        return topic == o.topic && sequence == o.sequence && log_time == o.log_time &&
+               publish_time == o.publish_time && data == o.data;
+    }
+};
+
+std::vector<Sent> ReadAll(McapReader& reader) {
+    std::vector<Sent> out;
+    while (auto m = reader.Next())
+        out.push_back({m->channel->topic, m->sequence, m->log_time_ns, m->publish_time_ns,
+                       std::move(m->data)});
+    return out;
+}
+
+/// Three channels on two schemas, `n` messages of 0..`max_bytes` random bytes, log times
+/// jittered so that each channel runs a little behind or ahead of the others.
+std::vector<Sent> WriteSample(const std::string& path, const McapWriterOptions& options, int n,
+                              unsigned seed, int max_bytes = 300) {
+    McapWriter writer(path, options);
+    const auto s1 = writer.AddSchema("std_msgs/msg/String", "ros2msg", "string data\n");
+    const auto s2 = writer.AddSchema("sensor_msgs/msg/Image", "ros2msg", "uint32 height\n");
+    const std::vector<std::string> topics{"/a", "/b", "/c"};
+    const std::vector<std::uint16_t> ids{
+        writer.AddChannel("/a", "cdr", s1, {{"offered_qos_profiles", ""}}),
+        writer.AddChannel("/b", "cdr", s2), writer.AddChannel("/c", "cdr", s1)};
+    std::mt19937 rng(seed);
+    std::vector<Sent> sent;
+    for (int i = 0; i < n; ++i) {
+        const int c = int(rng() % 3);
+        Sent m{topics[c], std::uint32_t(i), 0, 0, std::string(rng() % (max_bytes + 1), '\0')};
+        for (char& b : m.data) b = char(rng() % 7);  // compressible
+        m.log_time = 1'000'000'000ull + std::uint64_t(i) * 1000 + c * 3000 + rng() % 500;
+        m.publish_time = m.log_time - 10;
+        writer.Write(ids[c], m.sequence, m.log_time, m.publish_time, m.data);
+        sent.push_back(m);
+    }
+    writer.Close();
+    return sent;
+}
+
+/// `sent` in log-time order, ties in the order written (which is the file's).
+std::vector<Sent> InLogTimeOrder(std::vector<Sent> sent) {
+    std::stable_sort(sent.begin(), sent.end(),
+                     [](const Sent& a, const Sent& b) { return a.log_time < b.log_time; });
+    return sent;
+}
+
+std::string Bytes(const std::string& path) { return ReadFile(path); }
+
+/// Opens `bytes` as "x.mcap" and reads every message; the InputError's message, or "".
+std::string ReadError(const std::string& bytes, McapReaderOptions options = {}) {
+    try {
+        McapReader reader = McapReader::FromBytes("x.mcap", bytes, options);
+        ReadAll(reader);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+/// The records of the data section, (offset, opcode), from the header on.
+std::vector<std::pair<std::uint64_t, std::uint8_t>> Records(const std::string& bytes) {
+    std::vector<std::pair<std::uint64_t, std::uint8_t>> records;
+    for (std::uint64_t at = 8; at + 9 <= bytes.size() - 8;) {
+        std::uint64_t len = 0;
+        for (int i = 0; i < 8; ++i) len |= std::uint64_t(std::uint8_t(bytes[at + 1 + i])) << (8 * i);
+        records.emplace_back(at, std::uint8_t(bytes[at]));
+        at += 9 + len;
+    }
+    return records;
+}
+std::uint64_t FirstOf(const std::string& bytes, mcap::Opcode op) {
+    for (const auto& [at, code] : Records(bytes))
+        if (code == std::uint8_t(op)) return at;
+    ADD_FAILURE() << "no " << mcap::OpcodeName(std::uint8_t(op));
+    return 0;
+}
+void Put(std::string& bytes, std::uint64_t at, const std::string& value) {
+    bytes.replace(at, value.size(), value);
+}
+
+McapWriterOptions Options(McapCompression compression, std::uint64_t chunk = 4096) {
+    McapWriterOptions options;
+    options.compression = compression;
+    options.chunk_size_bytes = chunk;
+    return options;
 }
 
 TEST(McapFormat, Crc32IsZlibsOnTheStandardCheckString) {
@@ -45,6 +153,22 @@ TEST(McapFormat, MessageAndChannelRecordsHaveTheSpecifiedLayout) {
     const std::string channel = mcap::Serialize(mcap::Channel{2, 1, "/t", "cdr", {{"k", "v"}}});
     EXPECT_EQ(channel, Rec(0x04, U16(2) + U16(1) + Str("/t") + Str("cdr") +
                                      U32(10) + Str("k") + Str("v")));
+}
+
+TEST(McapFormat, FileWithoutSummaryHasTheFooterCrcOfItsOwnFields) {
+    // The specification's worked value: the CRC of 02 1400000000000000 and 16 zero bytes.
+    TempDir dir("mcap");
+    McapWriterOptions options;
+    options.summary = false;
+    McapWriter writer(dir.dir() + "/x.mcap", options);
+    writer.Close();
+    const std::string bytes = Bytes(dir.dir() + "/x.mcap");
+    ASSERT_GE(bytes.size(), 8u + 29u + 13u);
+    EXPECT_EQ(bytes.substr(0, 8), kMagic);
+    EXPECT_EQ(bytes.substr(bytes.size() - 8), kMagic);
+    const std::string footer = bytes.substr(bytes.size() - 8 - 29, 29);
+    EXPECT_EQ(footer, Rec(0x02, U64(0) + U64(0) + U32(1875167664u)));
+    EXPECT_EQ(bytes.substr(bytes.size() - 8 - 29 - 13, 5), std::string("\x0f\x04\0\0\0", 5));
 }
 
 TEST(McapFormat, EveryRecordParsesBackToItself) {
@@ -72,6 +196,318 @@ TEST(McapFormat, FieldRunningPastItsRecordIsAFormatError) {
             << n;
     const std::string huge = U16(1) + U16(1) + U32(0xFFFFFFFFu) + "x";
     EXPECT_THROW(mcap::Parse<mcap::Channel>(huge), mcap::FormatError);
+}
+
+TEST(McapReader, ReadsAFileBuiltByHandFromTheSpecification) {
+    // Unchunked, as the specification's "Single Message" diagram, with a data section CRC.
+    std::string bytes = kMagic + Rec(0x01, Str("ros2") + Str("by hand")) +
+                        Rec(0x03, U16(1) + Str("std_msgs/msg/String") + Str("ros2msg") +
+                                      Str("string data")) +
+                        Rec(0x04, U16(1) + U16(1) + Str("/chatter") + Str("cdr") + U32(0)) +
+                        Rec(0x05, U16(1) + U32(7) + U64(2000) + U64(1999) + "world") +
+                        Rec(0x05, U16(1) + U32(6) + U64(1000) + U64(999) + "hello");
+    bytes += Rec(0x0F, U32(mcap::Crc32(bytes))) + Rec(0x02, U64(0) + U64(0) + U32(0)) + kMagic;
+    McapReader reader = McapReader::FromBytes("hand.mcap", bytes);
+    EXPECT_EQ(reader.header().library, "by hand");
+    EXPECT_FALSE(reader.indexed());
+    ASSERT_EQ(reader.channels().size(), 1u);
+    EXPECT_EQ(reader.schemas().at(1).name, "std_msgs/msg/String");
+    const std::vector<Sent> read = ReadAll(reader);
+    ASSERT_EQ(read.size(), 2u);
+    EXPECT_EQ(read[0], (Sent{"/chatter", 6, 1000, 999, "hello"}));
+    EXPECT_EQ(read[1], (Sent{"/chatter", 7, 2000, 1999, "world"}));
+    bytes[bytes.size() - 8 - 29 - 13 - 1] ^= 0x20;  // "hello" -> "hellO": the data CRC
+    EXPECT_NE(ReadError(bytes).find("data end at byte"), std::string::npos) << ReadError(bytes);
+}
+
+TEST(McapWriter, DefaultsAreRos2ZstdOneMebibyteChunksWithSummary) {
+    const McapWriterOptions options;
+    EXPECT_EQ(options.profile, "ros2");
+    EXPECT_EQ(options.library, "dynobs");
+    EXPECT_EQ(options.chunk_size_bytes, 1u << 20);
+    EXPECT_EQ(options.compression, McapCompression::kZstd);
+    EXPECT_TRUE(options.summary);
+    EXPECT_EQ(Validate(options), "");
+    McapWriterOptions tiny;
+    tiny.chunk_size_bytes = 10;
+    EXPECT_NE(Validate(tiny).find("chunk_size_bytes"), std::string::npos);
+    EXPECT_EQ(McapCompressionName(McapCompression::kNone), "");
+    EXPECT_EQ(McapCompressionName(McapCompression::kLz4), "lz4");
+}
+
+TEST(McapWriter, WritesThePartialFileAndRenamesItOnClose) {
+    TempDir dir("mcap");
+    const std::string path = dir.dir() + "/out.mcap";
+    {
+        McapWriter writer(path);
+        writer.Write(writer.AddChannel("/t", "cdr", 0), 0, 1, 1, "x");
+        EXPECT_TRUE(fs::exists(PartialPath(path)));
+        EXPECT_FALSE(fs::exists(path));
+    }  // no Close: nothing is left
+    EXPECT_FALSE(fs::exists(PartialPath(path)));
+    EXPECT_FALSE(fs::exists(path));
+    McapWriter writer(path);
+    writer.Close();
+    EXPECT_TRUE(fs::exists(path));
+    EXPECT_FALSE(fs::exists(PartialPath(path)));
+    EXPECT_THROW(writer.Close(), std::logic_error);
+}
+
+TEST(McapWriter, RefusesUnknownChannelsAndSchemas) {
+    TempDir dir("mcap");
+    McapWriter writer(dir.dir() + "/x.mcap");
+    EXPECT_THROW(writer.AddChannel("/t", "cdr", 3), std::invalid_argument);
+    EXPECT_THROW(writer.Write(1, 0, 0, 0, ""), std::invalid_argument);
+    EXPECT_THROW(McapWriter(dir.dir() + "/no/such/dir/x.mcap"), InputError);
+}
+
+class McapRoundTrip : public ::testing::TestWithParam<McapCompression> {};
+
+TEST_P(McapRoundTrip, EveryMessageComesBackInLogTimeOrder) {
+    TempDir dir("mcap");
+    const std::string path = dir.dir() + "/x.mcap";
+    const std::vector<Sent> sent = WriteSample(path, Options(GetParam()), 600, 11);
+    McapReader reader(path);
+    EXPECT_TRUE(reader.indexed());
+    EXPECT_EQ(reader.header().profile, "ros2");
+    EXPECT_EQ(reader.header().library, "dynobs");
+    ASSERT_EQ(reader.channels().size(), 3u);
+    EXPECT_EQ(reader.channels().at(1).metadata.at("offered_qos_profiles"), "");
+    EXPECT_EQ(reader.schemas().at(2).name, "sensor_msgs/msg/Image");
+    ASSERT_TRUE(reader.statistics());
+    EXPECT_EQ(reader.statistics()->message_count, 600u);
+    EXPECT_GT(reader.statistics()->chunk_count, 10u);
+    EXPECT_EQ(ReadAll(reader), InLogTimeOrder(sent));
+}
+
+INSTANTIATE_TEST_SUITE_P(McapCompressions, McapRoundTrip,
+                         ::testing::Values(McapCompression::kNone, McapCompression::kLz4,
+                                           McapCompression::kZstd),
+                         [](const auto& info) {
+                             const std::string name = McapCompressionName(info.param);
+                             return name.empty() ? std::string("none") : name;
+                         });
+
+TEST(McapReader, ManyMessagesAcrossHundredsOfChunks) {
+    TempDir dir("mcap");
+    const std::string path = dir.dir() + "/x.mcap";
+    const std::vector<Sent> sent = WriteSample(path, Options(McapCompression::kLz4, 1024), 5000,
+                                               3, 200);
+    McapReader reader(path);
+    EXPECT_GT(reader.statistics()->chunk_count, 300u);
+    EXPECT_EQ(ReadAll(reader), InLogTimeOrder(sent));
+}
+
+TEST(McapReader, ChannelsWrittenOutOfStepInterleaveByLogTime) {
+    // /late is written a second behind /early, so chunks overlap in time.
+    TempDir dir("mcap");
+    const std::string path = dir.dir() + "/x.mcap";
+    McapWriter writer(path, Options(McapCompression::kZstd, 1024));
+    const auto early = writer.AddChannel("/early", "cdr", 0);
+    const auto late = writer.AddChannel("/late", "cdr", 0);
+    std::vector<Sent> sent;
+    for (std::uint32_t i = 0; i < 400; ++i) {
+        const std::uint64_t t = 10'000'000'000ull + i * 10'000'000ull;
+        writer.Write(early, i, t, t, std::string(40, 'e'));
+        sent.push_back({"/early", i, t, t, std::string(40, 'e')});
+        const std::uint64_t t_late = t - 1'000'000'000ull;
+        writer.Write(late, i, t_late, t_late, std::string(40, 'l'));
+        sent.push_back({"/late", i, t_late, t_late, std::string(40, 'l')});
+    }
+    writer.Close();
+    McapReader reader(path);
+    const std::vector<Sent> read = ReadAll(reader);
+    ASSERT_EQ(read.size(), sent.size());
+    EXPECT_TRUE(std::is_sorted(read.begin(), read.end(), [](const Sent& a, const Sent& b) {
+        return a.log_time < b.log_time;
+    }));
+    EXPECT_EQ(read, InLogTimeOrder(sent));
+}
+
+TEST(McapReader, SelectedTopicsOnlyAndSelectStartsOver) {
+    TempDir dir("mcap");
+    const std::string path = dir.dir() + "/x.mcap";
+    const std::vector<Sent> sent = WriteSample(path, Options(McapCompression::kZstd), 900, 5);
+    McapReader reader(path);
+    reader.Select({"/b", "/c"});
+    std::vector<Sent> expected;
+    for (const Sent& m : InLogTimeOrder(sent))
+        if (m.topic != "/a") expected.push_back(m);
+    EXPECT_EQ(ReadAll(reader), expected);
+    reader.Select({"/none"});
+    EXPECT_FALSE(reader.Next());
+    reader.Select();
+    EXPECT_EQ(ReadAll(reader).size(), sent.size());
+}
+
+TEST(McapReader, FileWithoutSummaryIsReadByALinearScan) {
+    TempDir dir("mcap");
+    const std::string path = dir.dir() + "/x.mcap";
+    McapWriterOptions options = Options(McapCompression::kLz4);
+    options.summary = false;
+    const std::vector<Sent> sent = WriteSample(path, options, 700, 9);
+    McapReader reader(path);
+    EXPECT_FALSE(reader.indexed());
+    EXPECT_FALSE(reader.statistics());
+    EXPECT_EQ(reader.channels().size(), 3u);
+    EXPECT_EQ(reader.schemas().size(), 2u);
+    EXPECT_EQ(ReadAll(reader), InLogTimeOrder(sent));
+    reader.Select({"/a"});
+    for (const Sent& m : ReadAll(reader)) EXPECT_EQ(m.topic, "/a");
+}
+
+TEST(McapReader, FileWithoutMessagesHasNone) {
+    TempDir dir("mcap");
+    const std::string path = dir.dir() + "/x.mcap";
+    {
+        McapWriter writer(path);
+        writer.AddChannel("/t", "cdr", writer.AddSchema("a/msg/B", "ros2msg", ""));
+        writer.Close();
+    }
+    McapReader reader(path);
+    EXPECT_FALSE(reader.Next());
+    EXPECT_EQ(reader.channels().at(1).topic, "/t");
+}
+
+TEST(McapReader, MissingFileIsAnInputErrorNamingIt) {
+    try {
+        McapReader reader("/nonexistent/x.mcap");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("/nonexistent/x.mcap: ", 0), 0u) << e.what();
+    }
+}
+
+/// A small recording (a few kB, several chunks) for the bad-file tests.
+std::string SmallFile(McapCompression compression, bool summary = true) {
+    TempDir dir("mcap");
+    McapWriterOptions options = Options(compression, 1024);
+    options.summary = summary;
+    WriteSample(dir.dir() + "/x.mcap", options, 60, 21, 60);
+    return Bytes(dir.dir() + "/x.mcap");
+}
+
+TEST(McapReader, FileCutShortAnywhereIsTruncated) {
+    for (const bool summary : {true, false}) {
+        const std::string bytes = SmallFile(McapCompression::kZstd, summary);
+        for (size_t n = 0; n < bytes.size(); ++n) {
+            const std::string error = ReadError(bytes.substr(0, n));
+            ASSERT_EQ(error.rfind("x.mcap: truncated", 0), 0u) << n << ": " << error;
+        }
+        EXPECT_NE(ReadError(bytes.substr(0, bytes.size() / 2)).find("no footer"),
+                  std::string::npos);
+        EXPECT_EQ(ReadError(bytes), "");
+    }
+}
+
+TEST(McapReader, AnyFlippedByteIsAnInputError) {
+    for (const auto compression : {McapCompression::kNone, McapCompression::kZstd}) {
+        const std::string bytes = SmallFile(compression);
+        std::mt19937 rng(17);
+        for (size_t at = 0; at < bytes.size(); ++at) {
+            std::string bad = bytes;
+            bad[at] = char(bad[at] ^ (1 + rng() % 255));
+            const std::string error = ReadError(bad);
+            ASSERT_EQ(error.rfind("x.mcap: ", 0), 0u) << "byte " << at << ": " << error;
+        }
+    }
+}
+
+TEST(McapReader, FlippedByteInAChunkIsItsCrcMismatch) {
+    const std::string bytes = SmallFile(McapCompression::kNone);
+    const std::uint64_t chunk = FirstOf(bytes, mcap::Opcode::kChunk);
+    std::string bad = bytes;
+    bad[chunk + 9 + 80] ^= 0x01;  // inside its records
+    McapReaderOptions options;
+    options.check_data_crc = false;
+    EXPECT_EQ(ReadError(bad, options), "x.mcap: chunk at byte " + std::to_string(chunk) +
+                                           ": CRC mismatch (the file is corrupt)");
+}
+
+TEST(McapReader, RandomCorruptionWithoutTheDataCrcIsAnErrorOrReads) {
+    // Bytes outside the chunks' CRCs (message indexes, record prefixes...) then go unchecked
+    // or are caught by a bound: never a crash, only an InputError or the messages.
+    McapReaderOptions options;
+    options.check_data_crc = false;
+    const std::vector<std::string> files{SmallFile(McapCompression::kLz4, true),
+                                         SmallFile(McapCompression::kNone, false)};
+    std::mt19937 rng(5);
+    int errors = 0;
+    for (int i = 0; i < 600; ++i) {
+        std::string bad = files[size_t(i) % 2];
+        for (int k = 0; k < 3; ++k) bad[rng() % bad.size()] = char(rng());
+        const std::string error = ReadError(bad, options);
+        EXPECT_TRUE(error.empty() || error.rfind("x.mcap: ", 0) == 0) << error;
+        errors += !error.empty();
+    }
+    EXPECT_GT(errors, 300);
+}
+
+TEST(McapReader, BadMagicIsNotAnMcapFile) {
+    std::string bytes = SmallFile(McapCompression::kNone);
+    bytes[1] = 'X';
+    EXPECT_EQ(ReadError(bytes), "x.mcap: not an MCAP file (it does not start with the MCAP magic)");
+    EXPECT_EQ(ReadError("PK\x03\x04 a zip file, not a recording"),
+              "x.mcap: not an MCAP file (it does not start with the MCAP magic)");
+    std::string tail = SmallFile(McapCompression::kNone);
+    tail[tail.size() - 1] = 'X';
+    EXPECT_NE(ReadError(tail).find("truncated"), std::string::npos);
+}
+
+TEST(McapReader, AbsurdLengthsAndOffsetsAreInputErrors) {
+    McapReaderOptions no_crc;
+    no_crc.check_data_crc = false;
+    const std::string bytes = SmallFile(McapCompression::kZstd, false);
+    const std::uint64_t chunk = FirstOf(bytes, mcap::Opcode::kChunk);
+    // A record length past the end of the file.
+    std::string bad = bytes;
+    Put(bad, chunk + 1, U64(~0ull));
+    EXPECT_NE(ReadError(bad, no_crc).find("chunk at byte " + std::to_string(chunk) +
+                                          ": its 18446744073709551615 bytes run past"),
+              std::string::npos)
+        << ReadError(bad, no_crc);
+    // A chunk that claims 400 MiB uncompressed: refused once decompressed, not allocated.
+    bad = bytes;
+    Put(bad, chunk + 9 + 16, U64(400ull << 20));
+    EXPECT_NE(ReadError(bad, no_crc).find("zstd data of"), std::string::npos)
+        << ReadError(bad, no_crc);
+    // More than the reader accepts.
+    Put(bad, chunk + 9 + 16, U64(1ull << 40));
+    EXPECT_NE(ReadError(bad, no_crc).find("bytes uncompressed, more than"), std::string::npos);
+    // A header whose strings claim 4 GiB.
+    bad = bytes;
+    Put(bad, 8 + 9, U32(0xFFFFFFFFu));
+    EXPECT_NE(ReadError(bad, no_crc).find("header at byte 8: field 'profile'"), std::string::npos)
+        << ReadError(bad, no_crc);
+}
+
+TEST(McapReader, SummaryOffsetsAreCheckedAgainstTheFile) {
+    std::string bytes = SmallFile(McapCompression::kLz4);
+    const std::uint64_t footer = bytes.size() - 8 - 29;
+    Put(bytes, footer + 9 + 16, U32(0));  // no summary CRC: the offsets alone must hold
+    std::uint64_t index_at = 0;
+    std::uint64_t summary_start = 0;
+    for (int i = 0; i < 8; ++i) summary_start |= std::uint64_t(std::uint8_t(bytes[footer + 9 + i])) << (8 * i);
+    for (std::uint64_t at = summary_start; at < footer;) {
+        std::uint64_t len = 0;
+        for (int i = 0; i < 8; ++i) len |= std::uint64_t(std::uint8_t(bytes[at + 1 + i])) << (8 * i);
+        if (bytes[at] == 0x08 && index_at == 0) index_at = at;
+        at += 9 + len;
+    }
+    ASSERT_NE(index_at, 0u);
+    EXPECT_EQ(ReadError(bytes), "");
+    std::string bad = bytes;
+    Put(bad, index_at + 9 + 16, U64(1ull << 50));  // chunk_start_offset
+    EXPECT_NE(ReadError(bad).find("the chunk lies outside the data section"), std::string::npos)
+        << ReadError(bad);
+    bad = bytes;
+    Put(bad, index_at + 9, U64(5));  // message_start_time: no longer its chunk's
+    EXPECT_NE(ReadError(bad).find("does not match its chunk index"), std::string::npos)
+        << ReadError(bad);
+    bad = bytes;
+    Put(bad, footer + 9, U64(bytes.size() * 2));  // summary_start
+    EXPECT_NE(ReadError(bad).find("footer at byte " + std::to_string(footer)), std::string::npos)
+        << ReadError(bad);
 }
 
 TEST(McapCompression, RoundTripsAndRefusesWrongSizes) {

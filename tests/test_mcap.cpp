@@ -527,5 +527,14 @@ TEST(McapCompression, RoundTripsAndRefusesWrongSizes) {
     EXPECT_EQ(mcap::Decompress("lz4", mcap::Compress("lz4", ""), 0), "");
 }
 
+TEST(McapCompression, ZstdFrameDeclaringAHugeWindowIsRefused) {
+    // Five bytes in a raw block, under a frame header that declares a 128 MiB window (no
+    // content size): zstd would allocate the window. 8 MiB windows pass.
+    std::string frame("\x28\xb5\x2f\xfd\x00\x88\x29\x00\x00hello", 14);
+    EXPECT_THROW(mcap::Decompress("zstd", frame, 5), mcap::FormatError);
+    frame[5] = '\x68';
+    EXPECT_EQ(mcap::Decompress("zstd", frame, 5), "hello");
+}
+
 }  // namespace
 }  // namespace dynobs::ros2

@@ -13,9 +13,13 @@ namespace dynobs::ros2::mcap {
 namespace {
 
 constexpr int kZstdLevel = 3;  // zstd's default: about lz4's speed at a better ratio
-/// The first output buffer: the claimed size, but no more than this much beyond what the input
-/// could plausibly hold; it doubles as the output grows.
-constexpr std::uint64_t kFirstOutputBytes = 1 << 20;
+/// The largest zstd window accepted: 8 MiB (what zstd's levels up to 19 use), or the chunk's
+/// size when larger. A frame header may declare 128 MiB, which zstd would allocate for any
+/// frame, five bytes of content or not.
+constexpr int kZstdWindowLogMin = 23, kZstdWindowLogMax = 27;
+/// The first output buffer: the claimed size, but no more than 4 times the input or this (a
+/// chunk compresses 2 to 5 times); it doubles as the output grows.
+constexpr std::uint64_t kFirstOutputBytes = 64 << 10;
 
 /// Output that grows by doubling up to `limit` bytes (one more than expected, so that data
 /// larger than its claimed size shows).
@@ -77,6 +81,9 @@ std::string DecompressZstd(std::string_view in, std::uint64_t size) {
     const std::unique_ptr<ZSTD_DCtx, decltype(&ZSTD_freeDCtx)> dctx(ZSTD_createDCtx(),
                                                                    &ZSTD_freeDCtx);
     if (!dctx) throw std::bad_alloc();
+    int window_log = kZstdWindowLogMin;
+    while (window_log < kZstdWindowLogMax && (std::uint64_t{1} << window_log) < size) ++window_log;
+    ZSTD_DCtx_setParameter(dctx.get(), ZSTD_d_windowLogMax, window_log);
     Output out(size + 1, in.size());
     ZSTD_inBuffer input{in.data(), in.size(), 0};
     while (true) {

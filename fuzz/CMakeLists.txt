@@ -30,3 +30,7 @@ dynobs_fuzzer(pfm dynobs_report)
 if(DYNOBS_HAVE_ROS)
   dynobs_fuzzer(bag dynobs_ros)
 endif()
+# The MCAP reader (ros2/, McapReader), where liblz4 and libzstd are: from memory, no file.
+if(DYNOBS_HAVE_MCAP)
+  dynobs_fuzzer(mcap dynobs_ros2)
+endif()

@@ -510,6 +510,48 @@ TEST(McapReader, SummaryOffsetsAreCheckedAgainstTheFile) {
         << ReadError(bad);
 }
 
+/// The seed corpus of fuzz/fuzz_mcap.cpp, a few kB each: chunked with each compression, with
+/// and without a summary, empty, and messages outside chunks.
+void WriteSeeds(const std::string& dir) {
+    fs::create_directories(dir);
+    for (const auto c : {McapCompression::kNone, McapCompression::kLz4, McapCompression::kZstd}) {
+        const std::string name = McapCompressionName(c).empty() ? "none" : McapCompressionName(c);
+        WriteSample(dir + "/chunks_" + name + ".mcap", Options(c, 1024), 40, 1, 80);
+    }
+    McapWriterOptions options = Options(McapCompression::kZstd, 1024);
+    options.summary = false;
+    WriteSample(dir + "/no_summary_zstd.mcap", options, 40, 2, 80);
+    McapWriter empty(dir + "/empty.mcap");
+    empty.AddChannel("/t", "cdr", empty.AddSchema("std_msgs/msg/Empty", "ros2msg", ""));
+    empty.Close();
+    std::string loose = kMagic + mcap::Serialize(mcap::Header{"ros2", "seed"}) +
+                        mcap::Serialize(mcap::Schema{1, "std_msgs/msg/String", "ros2msg", "string data"}) +
+                        mcap::Serialize(mcap::Channel{1, 1, "/chatter", "cdr", {}});
+    for (std::uint32_t i = 0; i < 8; ++i)
+        loose += mcap::Serialize(mcap::Message{1, i, 100 - i, 100 - i, "msg" + std::to_string(i)});
+    loose += mcap::Serialize(mcap::DataEnd{mcap::Crc32(loose)});
+    loose += mcap::Serialize(mcap::Footer{0, 0, 0}) + kMagic;
+    WriteFile(dir + "/loose_messages.mcap", loose);
+}
+
+TEST(McapSeeds, DISABLED_WriteTheFuzzSeedCorpus) {
+    // build/tests/test_mcap --gtest_also_run_disabled_tests --gtest_filter='McapSeeds.*'
+    WriteSeeds(std::string(DYNOBS_SOURCE_DIR) + "/fuzz/corpus/mcap");
+}
+
+TEST(McapSeeds, EveryCommittedSeedReadsWhole) {
+    const fs::path dir = fs::path(DYNOBS_SOURCE_DIR) / "fuzz/corpus/mcap";
+    ASSERT_TRUE(fs::is_directory(dir));
+    int files = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        McapReader reader(entry.path().string());
+        EXPECT_FALSE(reader.channels().empty()) << entry.path();
+        ReadAll(reader);
+        ++files;
+    }
+    EXPECT_GE(files, 5);
+}
+
 TEST(McapCompression, RoundTripsAndRefusesWrongSizes) {
     std::string text(100000, 'a');
     for (size_t i = 0; i < text.size(); i += 7) text[i] = char('a' + i % 13);

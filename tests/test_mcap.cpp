@@ -569,12 +569,23 @@ TEST(McapCompression, RoundTripsAndRefusesWrongSizes) {
     EXPECT_EQ(mcap::Decompress("lz4", mcap::Compress("lz4", ""), 0), "");
 }
 
+TEST(McapCompression, OneDecompressorReadsChunkAfterChunkAndAfterAnError) {
+    mcap::Decompressor decompressor;
+    for (const std::string c : {"lz4", "zstd", "lz4", "zstd"}) {
+        const std::string text = "chunk of " + c + std::string(5000, 'x');
+        const std::string packed = mcap::Compress(c, text);
+        EXPECT_THROW(decompressor.Decompress(c, packed.substr(0, packed.size() - 3), text.size()),
+                     mcap::FormatError);
+        EXPECT_EQ(decompressor.Decompress(c, packed, text.size()), text) << c;
+    }
+}
+
 TEST(McapCompression, ZstdFrameDeclaringAHugeWindowIsRefused) {
     // Five bytes in a raw block, under a frame header that declares a 128 MiB window (no
-    // content size): zstd would allocate the window. 8 MiB windows pass.
+    // content size): zstd would allocate the window. 2 MiB windows pass, whatever the size.
     std::string frame("\x28\xb5\x2f\xfd\x00\x88\x29\x00\x00hello", 14);
     EXPECT_THROW(mcap::Decompress("zstd", frame, 5), mcap::FormatError);
-    frame[5] = '\x68';
+    frame[5] = '\x58';
     EXPECT_EQ(mcap::Decompress("zstd", frame, 5), "hello");
 }
 

@@ -13,10 +13,11 @@ namespace dynobs::ros2::mcap {
 namespace {
 
 constexpr int kZstdLevel = 3;  // zstd's default: about lz4's speed at a better ratio
-/// The largest zstd window accepted: 8 MiB (what zstd's levels up to 19 use), or the chunk's
-/// size when larger. A frame header may declare 128 MiB, which zstd would allocate for any
+/// The largest zstd window accepted: twice the chunk's size, at least 2 MiB (zstd's default
+/// level 3 when the compressor is not told the size; told it, as single-shot compression is,
+/// the window is no larger than the size), at most 128 MiB. A frame header may declare 128 MiB, which zstd would allocate for any
 /// frame, five bytes of content or not.
-constexpr int kZstdWindowLogMin = 23, kZstdWindowLogMax = 27;
+constexpr int kZstdWindowLogMin = 21, kZstdWindowLogMax = 27;
 /// The first output buffer: the claimed size, but no more than 4 times the input or this (a
 /// chunk compresses 2 to 5 times); it doubles as the output grows.
 constexpr std::uint64_t kFirstOutputBytes = 64 << 10;
@@ -51,18 +52,14 @@ private:
     size_t used_{0};
 };
 
-std::string DecompressLz4(std::string_view in, std::uint64_t size) {
-    LZ4F_dctx* raw = nullptr;
-    if (LZ4F_isError(LZ4F_createDecompressionContext(&raw, LZ4F_VERSION)))
-        throw std::bad_alloc();
-    const std::unique_ptr<LZ4F_dctx, decltype(&LZ4F_freeDecompressionContext)> dctx(
-        raw, &LZ4F_freeDecompressionContext);
+std::string DecompressLz4(LZ4F_dctx* dctx, std::string_view in, std::uint64_t size) {
+    LZ4F_resetDecompressionContext(dctx);  // after an error, a frame may be half read
     Output out(size + 1, in.size());
     size_t at = 0;
     while (true) {
         if (!out.Room()) throw FormatError("lz4 data larger than its uncompressed size");
         size_t out_n = out.left(), in_n = in.size() - at;
-        const size_t hint = LZ4F_decompress(dctx.get(), out.at(), &out_n, in.data() + at, &in_n,
+        const size_t hint = LZ4F_decompress(dctx, out.at(), &out_n, in.data() + at, &in_n,
                                             nullptr);
         if (LZ4F_isError(hint))
             throw FormatError(std::string("corrupt lz4 data (") + LZ4F_getErrorName(hint) + ")");
@@ -77,19 +74,18 @@ std::string DecompressLz4(std::string_view in, std::uint64_t size) {
     return out.Take();
 }
 
-std::string DecompressZstd(std::string_view in, std::uint64_t size) {
-    const std::unique_ptr<ZSTD_DCtx, decltype(&ZSTD_freeDCtx)> dctx(ZSTD_createDCtx(),
-                                                                   &ZSTD_freeDCtx);
-    if (!dctx) throw std::bad_alloc();
+std::string DecompressZstd(ZSTD_DCtx* dctx, std::string_view in, std::uint64_t size) {
+    ZSTD_DCtx_reset(dctx, ZSTD_reset_session_only);
     int window_log = kZstdWindowLogMin;
-    while (window_log < kZstdWindowLogMax && (std::uint64_t{1} << window_log) < size) ++window_log;
-    ZSTD_DCtx_setParameter(dctx.get(), ZSTD_d_windowLogMax, window_log);
+    while (window_log < kZstdWindowLogMax && (std::uint64_t{1} << window_log) < 2 * size)
+        ++window_log;
+    ZSTD_DCtx_setParameter(dctx, ZSTD_d_windowLogMax, window_log);
     Output out(size + 1, in.size());
     ZSTD_inBuffer input{in.data(), in.size(), 0};
     while (true) {
         if (!out.Room()) throw FormatError("zstd data larger than its uncompressed size");
         ZSTD_outBuffer output{out.at(), out.left(), 0};
-        const size_t hint = ZSTD_decompressStream(dctx.get(), &output, &input);
+        const size_t hint = ZSTD_decompressStream(dctx, &output, &input);
         if (ZSTD_isError(hint))
             throw FormatError(std::string("corrupt zstd data (") + ZSTD_getErrorName(hint) + ")");
         out.Advance(output.pos);
@@ -132,8 +128,27 @@ std::string Compress(const std::string& compression, std::string_view bytes) {
     return out;
 }
 
+struct Decompressor::Contexts {
+    LZ4F_dctx* lz4{nullptr};
+    ZSTD_DCtx* zstd{nullptr};
+    ~Contexts() {
+        if (lz4) LZ4F_freeDecompressionContext(lz4);
+        ZSTD_freeDCtx(zstd);
+    }
+};
+
+Decompressor::Decompressor() : contexts_(std::make_unique<Contexts>()) {}
+Decompressor::~Decompressor() = default;
+Decompressor::Decompressor(Decompressor&&) noexcept = default;
+Decompressor& Decompressor::operator=(Decompressor&&) noexcept = default;
+
 std::string Decompress(const std::string& compression, std::string_view bytes,
                        std::uint64_t uncompressed_size) {
+    return Decompressor().Decompress(compression, bytes, uncompressed_size);
+}
+
+std::string Decompressor::Decompress(const std::string& compression, std::string_view bytes,
+                                     std::uint64_t uncompressed_size) {
     if (compression.empty()) {
         if (bytes.size() != uncompressed_size)
             throw FormatError("uncompressed records of " + std::to_string(bytes.size()) +
@@ -142,8 +157,16 @@ std::string Decompress(const std::string& compression, std::string_view bytes,
     }
     if (uncompressed_size > (std::uint64_t{1} << 62))
         throw FormatError("an uncompressed size of " + std::to_string(uncompressed_size) + " bytes");
-    if (compression == "lz4") return DecompressLz4(bytes, uncompressed_size);
-    if (compression == "zstd") return DecompressZstd(bytes, uncompressed_size);
+    if (compression == "lz4") {
+        if (!contexts_->lz4 &&
+            LZ4F_isError(LZ4F_createDecompressionContext(&contexts_->lz4, LZ4F_VERSION)))
+            throw std::bad_alloc();
+        return DecompressLz4(contexts_->lz4, bytes, uncompressed_size);
+    }
+    if (compression == "zstd") {
+        if (!contexts_->zstd && !(contexts_->zstd = ZSTD_createDCtx())) throw std::bad_alloc();
+        return DecompressZstd(contexts_->zstd, bytes, uncompressed_size);
+    }
     throw FormatError("unknown compression '" + compression + "'");
 }
 

@@ -2,6 +2,7 @@
 /// The compressions of MCAP chunk records: "" (none), "lz4" (an LZ4 frame, liblz4) and "zstd"
 /// (a Zstandard frame, libzstd).
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -17,5 +18,21 @@ std::string Compress(const std::string& compression, std::string_view bytes);
 /// actually produced, never with the claimed size alone (a corrupt size costs no allocation).
 std::string Decompress(const std::string& compression, std::string_view bytes,
                        std::uint64_t uncompressed_size);
+
+/// Decompress for one chunk after another: keeps its lz4 and zstd contexts, and their
+/// buffers, from one to the next (a reader's chunks are alike).
+class Decompressor {
+public:
+    Decompressor();
+    ~Decompressor();
+    Decompressor(Decompressor&&) noexcept;
+    Decompressor& operator=(Decompressor&&) noexcept;
+    std::string Decompress(const std::string& compression, std::string_view bytes,
+                           std::uint64_t uncompressed_size);
+
+private:
+    struct Contexts;
+    std::unique_ptr<Contexts> contexts_;
+};
 
 }  // namespace dynobs::ros2::mcap

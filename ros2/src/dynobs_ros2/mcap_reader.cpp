@@ -90,6 +90,7 @@ struct McapReader::Impl {
     std::uint64_t data_start{0}, data_end{0};  ///< after the header; the data end record
     std::vector<mcap::ChunkIndex> chunk_indexes;
     std::vector<Block> blocks;  ///< by start time
+    mcap::Decompressor decompressor;
     // The iteration.
     std::set<std::string> topics;
     size_t next_block{0};
@@ -156,7 +157,7 @@ struct McapReader::Impl {
         mcap::Chunk chunk;
         std::string records, where;
     };
-    OpenedChunk OpenChunk(const Block& block) const;
+    OpenedChunk OpenChunk(const Block& block);
     Loaded LoadRun(const Block& block);
     bool Skip(const Block& block) const;
     bool Selected(const mcap::Channel& channel) const {
@@ -345,7 +346,7 @@ void McapReader::Impl::Scan() {
 
 /// The chunk record of `block`, checked against its index, its records uncompressed and their
 /// CRC checked.
-McapReader::Impl::OpenedChunk McapReader::Impl::OpenChunk(const Block& block) const {
+McapReader::Impl::OpenedChunk McapReader::Impl::OpenChunk(const Block& block) {
     const RecordAt r = RecordIn(block.at, data_end, "the data section");
     const std::string where = Where(r.op, r.at);
     if (r.op != Op(Opcode::kChunk)) Fail(where, "expected a chunk record (its chunk index says)");
@@ -367,7 +368,8 @@ McapReader::Impl::OpenedChunk McapReader::Impl::OpenChunk(const Block& block) co
         Fail(where, "unknown compression '" + chunk.compression + "'");
     std::string records;
     try {
-        records = mcap::Decompress(chunk.compression, chunk.records, chunk.uncompressed_size);
+        records = decompressor.Decompress(chunk.compression, chunk.records,
+                                          chunk.uncompressed_size);
     } catch (const mcap::FormatError& e) {
         Fail(where, e.what());
     }

@@ -2,7 +2,8 @@
 /// Reads an MCAP file (mcap_format.hpp) without reading it whole: the footer and summary at
 /// open (schemas, channels, statistics, chunk indexes), then chunk by chunk as the messages are
 /// asked for, in log-time order. Without a summary (a writer that left it out) one linear scan
-/// at open finds the chunks and channels. Every CRC is checked (data section, summary, each
+/// at open finds the chunks and channels; it alone finds messages outside chunks, which a
+/// summary does not index (writers use chunks or none). Every CRC is checked (data section, summary, each
 /// chunk), and no length or offset is trusted: each must lie within the file, its section, its
 /// record or its chunk, and a chunk may not claim more than max_chunk_bytes uncompressed.
 /// Every problem is an InputError "FILE: RECORD at byte N: what", e.g.

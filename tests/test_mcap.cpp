@@ -220,6 +220,47 @@ TEST(McapReader, ReadsAFileBuiltByHandFromTheSpecification) {
     EXPECT_NE(ReadError(bytes).find("data end at byte"), std::string::npos) << ReadError(bytes);
 }
 
+/// An unchunked file by hand: magic, header, `records`, data end with the data CRC, a footer
+/// without summary, magic.
+std::string HandFile(const std::string& records) {
+    std::string bytes = kMagic + Rec(0x01, Str("ros2") + Str("by hand")) + records;
+    bytes += Rec(0x0F, U32(mcap::Crc32(bytes))) + Rec(0x02, U64(0) + U64(0) + U32(0)) + kMagic;
+    return bytes;
+}
+const std::string kChannel1 = Rec(0x04, U16(1) + U16(0) + Str("/t") + Str("cdr") + U32(0));
+std::string MessageRecord(std::uint64_t time, const std::string& data) {
+    return Rec(0x05, U16(1) + U32(0) + U64(time) + U64(time) + data);
+}
+
+TEST(McapReader, SkipsAttachmentsMetadataAndRecordsOfUnknownOpcodes) {
+    const std::string attachment = Rec(0x09, U64(5) + U64(0) + Str("calib.yaml") +
+                                             Str("text/yaml") + U64(3) + "abc" + U32(0));
+    const std::string bytes =
+        HandFile(kChannel1 + MessageRecord(20, "b") +
+                 mcap::Serialize(mcap::Metadata{"robot", {{"id", "7"}}}) + attachment +
+                 Rec(0x80, "an application's own record") + MessageRecord(10, "a"));
+    McapReader reader = McapReader::FromBytes("x.mcap", bytes);
+    const std::vector<Sent> read = ReadAll(reader);
+    ASSERT_EQ(read.size(), 2u);
+    EXPECT_EQ(read[0].data, "a");
+    EXPECT_EQ(read[1].data, "b");
+}
+
+TEST(McapReader, ChannelDefinedTwiceDifferentlyIsAnInputError) {
+    const std::string other = Rec(0x04, U16(1) + U16(0) + Str("/u") + Str("cdr") + U32(0));
+    const std::string bytes = HandFile(kChannel1 + kChannel1 + other);
+    const std::uint64_t at = 8 + 9 + 4 + 4 + 4 + 7 + 2 * kChannel1.size();
+    EXPECT_EQ(ReadError(bytes), "x.mcap: channel at byte " + std::to_string(at) +
+                                    ": channel 1 defined twice, differently");
+}
+
+TEST(McapReader, MessageOnAChannelNotYetDefinedIsAnInputError) {
+    const std::string error = ReadError(HandFile(MessageRecord(1, "x") + kChannel1));
+    EXPECT_EQ(error.rfind("x.mcap: message at byte 36: a message on channel 1, which no channel", 0),
+              0u)
+        << error;
+}
+
 TEST(McapWriter, DefaultsAreRos2ZstdOneMebibyteChunksWithSummary) {
     const McapWriterOptions options;
     EXPECT_EQ(options.profile, "ros2");

@@ -21,6 +21,8 @@ packages=(
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libnav-msgs-dev
   libvisualization-msgs-dev libtf2-msgs-dev python3-genmsg python3-gencpp
   ros-std-msgs ros-geometry-msgs python3-rosmaster python3-roslaunch python3-rosbag iproute2
+  # MCAP recordings (issue 15, ros2/): the lz4 and zstd chunk compressions
+  liblz4-dev libzstd-dev
   # the ROS 2 / MCAP reference tooling (issue 15, tools/ros2-reference): Node.js (Debian 12 has
   # 18) and npm for its npm packages
   nodejs npm

@@ -119,11 +119,6 @@ if(DYNOBS_HAVE_ROS)
                        PROPERTIES TIMEOUT 300)
 endif()
 
-# ROS 2 (issue 15): CDR and the ROS 2 messages, without ROS 2.
-foreach(name test_cdr test_ros2_messages)
-  dynobs_test(${name} dynobs_ros2)
-endforeach()
-
 # The whole suite against tests/golden/results.json: refactors change no output (a few minutes).
 dynobs_test(test_suite_golden)
 add_dependencies(test_suite_golden dynobs)
@@ -140,6 +135,14 @@ else()
 endif()
 dynobs_target_options(test_pcl_baseline)
 gtest_discover_tests(test_pcl_baseline DISCOVERY_TIMEOUT 60)
+
+# ROS 2 (issue 15, ros2/): the MCAP container, CDR and the ROS 2 messages (dynobs_ros2, built
+# where liblz4 and libzstd are: DYNOBS_HAVE_MCAP).
+if(DYNOBS_HAVE_MCAP)
+  foreach(name test_mcap test_cdr test_ros2_messages)
+    dynobs_test(${name} dynobs_ros2)
+  endforeach()
+endif()
 
 # Bags (issue 14, docs/ros.md "Bags"): built where the ROS 1 packages are (DYNOBS_HAVE_ROS).
 if(DYNOBS_HAVE_ROS)

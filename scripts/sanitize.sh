@@ -25,7 +25,13 @@ case "$kind" in
     flags=(-DCMAKE_CXX_COMPILER=clang++ -DDYNOBS_BUILD_FUZZERS=ON -DDYNOBS_BUILD_TESTS=ON
            "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$clang_debug")
     targets=(all)
-    select=(-E 'SuiteGolden')
+    # Left out: the golden suite (minutes of Release time), and five long scenario runs whose
+    # code the shorter tests run under ASan too (CI's time budget, docs/RELIABILITY.md): the
+    # 110 m rolling drive (CostGrid.* and CliOutput.ARollingGrid... roll the grid), two stereo
+    # odometry drives (CliOdometry, PipelineOdometry's other tests, StereoOdometry.*), the
+    # end-to-end scene (Pipeline.MovingObject... and PipelinedRunner.* on end_to_end_3) and the
+    # corrupt-byte sweep of a bag (fuzz_bag, in this build, fuzzes the same reader).
+    select=(-E '^(SuiteGolden\.|RollingGrid\.OnA110m|PipelineOdometry\.(EstimatesItsOwnPoses|ATexturelessStretch)|EndToEnd\.MovingObject|BagStream\.CorruptBytes)')
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}
     export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
     # The ROS node's test plays its bag at a quarter of the real rate: the instrumented node is

@@ -200,6 +200,14 @@ TEST(RosConversions, CloudHasAClassPerPointAndUnclusteredPointsAreUncertain) {
     std_msgs::Header header;
     const sensor_msgs::PointCloud2 cloud = MakeClassifiedCloud(TwoObjectResult(), header);
     ASSERT_EQ(cloud.width * cloud.height, 3u);
+    // Every field of every point aligned to its size (a reader casts the bytes to the type).
+    EXPECT_EQ(cloud.point_step % 4, 0u);
+    for (const sensor_msgs::PointField& f : cloud.fields) {
+        const uint32_t size = f.datatype == sensor_msgs::PointField::UINT8 ? 1 : 4;
+        EXPECT_EQ(f.offset % size, 0u) << f.name;
+    }
+    EXPECT_EQ(cloud.row_step, cloud.point_step * cloud.width);
+    EXPECT_EQ(cloud.data.size(), cloud.row_step * cloud.height);
     sensor_msgs::PointCloud2ConstIterator<float> x(cloud, "x");
     sensor_msgs::PointCloud2ConstIterator<uint8_t> cls(cloud, "class");
     sensor_msgs::PointCloud2ConstIterator<int32_t> track(cloud, "track_id");

@@ -132,12 +132,16 @@ sensor_msgs::PointCloud2 MakeClassifiedCloud(const FrameResult& result,
     sensor_msgs::PointCloud2 cloud;
     cloud.header = header;
     sensor_msgs::PointCloud2Modifier modifier(cloud);
+    // track_id before class, and each point padded to a multiple of 4 bytes (24): every int32
+    // and float32 of every point is aligned (setPointCloud2Fields packs the fields without
+    // padding; an int32 at byte 17 is a misaligned read in every reader, UBSan found it).
     modifier.setPointCloud2Fields(6, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1,
                                   sensor_msgs::PointField::FLOAT32, "z", 1,
                                   sensor_msgs::PointField::FLOAT32, "rgb", 1,
-                                  sensor_msgs::PointField::FLOAT32, "class", 1,
-                                  sensor_msgs::PointField::UINT8, "track_id", 1,
-                                  sensor_msgs::PointField::INT32);
+                                  sensor_msgs::PointField::FLOAT32, "track_id", 1,
+                                  sensor_msgs::PointField::INT32, "class", 1,
+                                  sensor_msgs::PointField::UINT8);
+    cloud.point_step = (cloud.point_step + 3) / 4 * 4;
     modifier.resize(result.filtered.size());
     sensor_msgs::PointCloud2Iterator<float> x(cloud, "x"), y(cloud, "y"), z(cloud, "z");
     sensor_msgs::PointCloud2Iterator<uint8_t> rgb(cloud, "rgb");

@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
         return argc < 2 ? 2 : 0;
     }
     const char* command = argv[1];
-    KeepLargeBlocksOutOfTheHeap();
+    SetUpMallocForFrames();
     try {
         for (const Command& c : kCommands)
             if (c.spec().name == command) return c.run(argc, argv);

@@ -20,9 +20,11 @@ void StoreStopSignal(int signal) { stop_signal.store(signal); }
 
 void UseProcessThreads(const PipelineConfig& config) { cv::setNumThreads(config.num_threads); }
 
-void KeepLargeBlocksOutOfTheHeap() {
+void SetUpMallocForFrames() {
 #ifdef __GLIBC__
     mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+    mallopt(M_TRIM_THRESHOLD, 8 * 1024 * 1024);
+    mallopt(M_ARENA_MAX, 1);
 #endif
 }
 

@@ -11,13 +11,20 @@ namespace dynobs::cli {
 /// after loading the config.
 void UseProcessThreads(const PipelineConfig& config);
 
-/// Fixes glibc's mmap threshold at 128 kB (no-op elsewhere). glibc raises it whenever a large
-/// block is freed (up to 32 MiB); blocks below it then come from the heap, where a freed one can
-/// stay resident, and a long run's memory steps up (docs/RELIABILITY.md, "Long runs": +7.2 %
-/// over 20,000 frames before, the per-frame clouds being such blocks). With it fixed, every
-/// block of 128 kB or more is a mapping of its own, returned to the system when freed. A
-/// process-wide setting: the program calls it once at start, the library never does.
-void KeepLargeBlocksOutOfTheHeap();
+/// Sets glibc's allocator up for a process that allocates and frees frame-sized blocks every
+/// frame (no-op elsewhere). A process-wide setting: the program calls it once at start, the
+/// library never does.
+/// - The mmap threshold fixed at 128 kB: glibc raises it whenever a large block is freed (up to
+///   32 MiB); blocks below it then come from the heap, where a freed one can stay resident, and
+///   a long run's memory steps up (docs/RELIABILITY.md, "Long runs": +7.2 % over 20,000 frames
+///   before, the per-frame clouds being such blocks). With it fixed, every block of 128 kB or
+///   more is a mapping of its own, returned to the system when freed.
+/// - The trim threshold at 8 MiB and one arena for all threads: with the fixed threshold glibc
+///   also stops adapting its trim threshold (128 kB), so it gave the top of the heap back to the
+///   system after every frame, and the stereo worker's arena was unmapped whenever it emptied;
+///   the next frame faulted all of it in again (docs/RELIABILITY.md, "Allocator": 30 % of a
+///   run's time in page faults and zeroing). At most 8 MiB of freed heap stays resident.
+void SetUpMallocForFrames();
 
 /// Installs handlers for SIGINT and SIGTERM that only store the signal's number in the flag
 /// returned (0 until then), for RunLimits::stop_signal: the run finishes its frame, writes its

@@ -330,7 +330,7 @@ private:
 
 int main(int argc, char** argv) {
     ros::init(argc, argv, "dynobs");
-    dynobs::cli::KeepLargeBlocksOutOfTheHeap();
+    dynobs::cli::SetUpMallocForFrames();
     ros::NodeHandle nh, pnh("~");
     int code = 0;
     try {

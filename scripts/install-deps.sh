@@ -8,6 +8,7 @@ repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 packages=(
   build-essential cmake pkg-config
+  lld  # the linker CMake picks where present (cmake/CompilerOptions.cmake): 3-4x faster links
   libeigen3-dev libopencv-dev libopencv-contrib-dev libyaml-cpp-dev libnanoflann-dev
   libgtest-dev libbenchmark-dev
   libpcl-dev  # optional PCL baseline (issue 6); CMake skips it when absent

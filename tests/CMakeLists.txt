@@ -19,10 +19,12 @@ foreach(data cli crossing_376x240 end_to_end_3)
 endforeach()
 
 # One test binary per module, test_<module>.cpp mirroring src/dynobs/, linking only the
-# targets whose headers it includes: dynobs_test(NAME TARGET... [DATA NAME]), DATA the shared
-# rendering its tests read (each then requires that fixture and fails without it).
+# targets whose headers it includes: dynobs_test(NAME TARGET... [DATA NAME] [COST SECONDS]),
+# DATA the shared rendering its tests read (each then requires that fixture and fails without
+# it), COST what ctest schedules by before it has timed a run (CTestCostData.txt): the longest
+# tests first, so that the others fill the other cores beside them, even on a fresh clone.
 function(dynobs_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "DATA" "")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "DATA;COST" "")
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -35,8 +37,14 @@ function(dynobs_test name)
   set(properties)
   if(arg_DATA)
     add_dependencies(${name} dynobs_test_data)
-    set(properties PROPERTIES FIXTURES_REQUIRED test_data_${arg_DATA}
-                              ENVIRONMENT DYNOBS_TEST_DATA_REQUIRED=1)
+    list(APPEND properties FIXTURES_REQUIRED test_data_${arg_DATA}
+                           ENVIRONMENT DYNOBS_TEST_DATA_REQUIRED=1)
+  endif()
+  if(arg_COST)
+    list(APPEND properties COST ${arg_COST})
+  endif()
+  if(properties)
+    set(properties PROPERTIES ${properties})
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${properties})
 endfunction()
@@ -116,11 +124,12 @@ if(DYNOBS_HAVE_ROS)
   add_test(NAME RosNode.PlaysABagAndPublishesThePersonAsADynamicTrackOnItsPath
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros_netns.sh $<TARGET_FILE:test_ros_node>)
   set_tests_properties(RosNode.PlaysABagAndPublishesThePersonAsADynamicTrackOnItsPath
-                       PROPERTIES TIMEOUT 300)
+                       PROPERTIES TIMEOUT 300 COST 80)
 endif()
 
-# The whole suite against tests/golden/results.json: refactors change no output (a few minutes).
-dynobs_test(test_suite_golden)
+# The whole suite against tests/golden/results.json: refactors change no output (a few minutes,
+# the longest test: ctest starts it first).
+dynobs_test(test_suite_golden COST 600)
 add_dependencies(test_suite_golden dynobs)
 
 # PCL baseline (issue 6): dynobs vs PCL on the same frame. Without PCL the same test binary

@@ -31,7 +31,7 @@ case "$kind" in
     # odometry drives (CliOdometry, PipelineOdometry's other tests, StereoOdometry.*), the
     # end-to-end scene (Pipeline.MovingObject... and PipelinedRunner.* on end_to_end_3) and the
     # corrupt-byte sweep of a bag (fuzz_bag, in this build, fuzzes the same reader).
-    select=(-E '^(SuiteGolden\.|RollingGrid\.OnA110m|PipelineOdometry\.(EstimatesItsOwnPoses|ATexturelessStretch)|EndToEnd\.MovingObject|BagStream\.CorruptBytes)')
+    select=(-E '^(SuiteGolden[./]|RollingGrid\.OnA110m|PipelineOdometry\.(EstimatesItsOwnPoses|ATexturelessStretch)|EndToEnd\.MovingObject|BagStream\.CorruptBytes)')
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}
     export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
     # The ROS node's test plays its bag at a quarter of the real rate: the instrumented node is

@@ -127,9 +127,9 @@ if(DYNOBS_HAVE_ROS)
                        PROPERTIES TIMEOUT 300 COST 80)
 endif()
 
-# The whole suite against tests/golden/results.json: refactors change no output (a few minutes,
-# the longest test: ctest starts it first).
-dynobs_test(test_suite_golden COST 600)
+# The whole suite against tests/golden/results.json, one test per scenario: refactors change no
+# output (20-60 s each, the longest tests: ctest starts them first).
+dynobs_test(test_suite_golden COST 45)
 add_dependencies(test_suite_golden dynobs)
 
 # PCL baseline (issue 6): dynobs vs PCL on the same frame. Without PCL the same test binary

@@ -19,6 +19,10 @@ elseif(NOT DYNOBS_LINKER STREQUAL "default")
   message(FATAL_ERROR "DYNOBS_LINKER is '${DYNOBS_LINKER}': lld or default")
 endif()
 
+# The libraries that fuzz/'s harnesses fuzz (the parsers of every input file).
+set(DYNOBS_FUZZED_LIBRARIES dynobs_io dynobs_config dynobs_sim_io dynobs_report dynobs_ros
+                            dynobs_ros2)
+
 function(dynobs_target_options target)
   target_compile_features(${target} PUBLIC cxx_std_17)
   set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)
@@ -26,15 +30,20 @@ function(dynobs_target_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -pedantic)
   # UBSan's object-size check is left out beside ASan, which checks every access against the
   # object's real bounds at run time: its compile-time bounds kept Eigen's small functions from
-  # inlining (346 of them left out of line in renderer.cpp against 86 without it), which made the
-  # renderer 20-30 times slower than in Release and each file about 20 % slower to compile.
+  # inlining (346 of them out of line in renderer.cpp against 86 without it) and made each file
+  # slower to compile (renderer.cpp 11.3 s against 9.3 s).
   if(DYNOBS_BUILD_FUZZERS)
-    # libFuzzer's coverage hooks in every library; only the fuzz/ executables link its main().
     # UBSan aborts on its first report, so that libFuzzer saves the input.
-    target_compile_options(${target} PUBLIC -fsanitize=fuzzer-no-link,address,undefined
-                                            -fno-sanitize=object-size
+    target_compile_options(${target} PUBLIC -fsanitize=address,undefined -fno-sanitize=object-size
                                             -fno-sanitize-recover=all -fno-omit-frame-pointer)
     target_link_options(${target} PUBLIC -fsanitize=address,undefined)
+    # libFuzzer's coverage hooks only in the libraries whose parsers the harnesses fuzz (and
+    # the harnesses, fuzz/); only the fuzz/ executables link its main(). The algorithms (core,
+    # pipeline, renderer) run in this build for the ASan tests alone, where the hooks only
+    # slowed them down (the renderer 30 %: a 30-frame render 10 s with them, 7 s without).
+    if(target IN_LIST DYNOBS_FUZZED_LIBRARIES OR target MATCHES "^fuzz_")
+      target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+    endif()
   elseif(DYNOBS_USE_ASAN)
     # UBSan does not recover: a report fails the test that caused it.
     target_compile_options(${target} PUBLIC -fsanitize=address,undefined

@@ -34,6 +34,10 @@ function(dynobs_test name)
     DYNOBS_TEST_DATA_DIR="${DYNOBS_TEST_DATA_DIR}"
     DYNOBS_TEST_DATA_TOOL="$<TARGET_FILE:dynobs_test_data>")
   dynobs_target_options(${name})
+  # The test's own file at -O1 whatever the build type: the code under test, where the tests
+  # spend their time, is in the libraries, built as configured; -O3 on gtest's scaffolding cost
+  # a third of each test file's compile time (test_cost_grid.cpp 15.0 s at -O3, 9.5 s at -O1).
+  target_compile_options(${name} PRIVATE -O1)
   set(properties)
   if(arg_DATA)
     add_dependencies(${name} dynobs_test_data)

@@ -109,7 +109,10 @@ add_library(dynobs_io STATIC
   src/dynobs/io/mot_csv.cpp
   src/dynobs/io/detections_csv.cpp
   src/dynobs/io/detector_factory.cpp
-  src/dynobs/io/yaml_file.cpp)
+  src/dynobs/io/yaml_file.cpp
+  src/dynobs/io/stereo_recording.cpp
+  src/dynobs/io/stereo_camera_model.cpp
+  src/dynobs/io/image_decode.cpp)
 target_link_libraries(dynobs_io PUBLIC dynobs_pipeline dynobs_eval
                                 PRIVATE dynobs_detectors yaml-cpp opencv_imgcodecs)
 dynobs_target_options(dynobs_io)

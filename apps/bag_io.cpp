@@ -1,9 +1,9 @@
 #include "bag_io.hpp"
 
 #include <filesystem>
-#include <fstream>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/file_magic.hpp"
 
 #ifdef DYNOBS_HAVE_ROS
 #include "dynobs_ros/bag_stream.hpp"
@@ -29,12 +29,7 @@ bool IsBagPath(const std::string& path) {
     const std::string ext = ".bag";
     if (path.size() >= ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0)
         return true;
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) return false;
-    char head[12] = {};
-    std::ifstream in(path, std::ios::binary);
-    in.read(head, sizeof head);
-    return in.gcount() == sizeof head && std::string(head, sizeof head) == "#ROSBAG V2.0";
+    return StartsWithMagic(path, "#ROSBAG V2.0");
 }
 
 const std::vector<std::string>& BagInputOptions() {
@@ -44,10 +39,8 @@ const std::vector<std::string>& BagInputOptions() {
     return names;
 }
 
-#ifdef DYNOBS_HAVE_ROS
-
-std::unique_ptr<FrameStream> OpenBagStream(const std::string& path, const Args& args) {
-    ros1::BagOptions o;
+RecordingOptions RecordingOptionsFrom(const Args& args) {
+    RecordingOptions o;
     o.left_topic = args.Get("left-topic", o.left_topic);
     o.right_topic = args.Get("right-topic", o.right_topic);
     o.left_info_topic = args.Get("left-info-topic", o.left_info_topic);
@@ -57,7 +50,13 @@ std::unique_ptr<FrameStream> OpenBagStream(const std::string& path, const Args& 
     o.rectify = args.Has("rectify");
     o.skip_frames_without_pose = args.Has("skip-missing-poses");
     OverrideFromFlag(args, "max-stereo-dt", o, o.max_stereo_dt_s);
-    return std::make_unique<ros1::BagStream>(path, o);
+    return o;
+}
+
+#ifdef DYNOBS_HAVE_ROS
+
+std::unique_ptr<FrameStream> OpenBagStream(const std::string& path, const Args& args) {
+    return std::make_unique<ros1::BagStream>(path, RecordingOptionsFrom(args));
 }
 
 std::string PassSummary(const FrameStream& stream) {

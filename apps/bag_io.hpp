@@ -8,6 +8,7 @@
 
 #include "args.hpp"
 #include "dynobs/io/frame_stream.hpp"
+#include "dynobs/io/stereo_recording.hpp"
 #include "dynobs/report/run_dataset.hpp"
 #include "dynobs/sim_io/sim_writer.hpp"
 
@@ -17,8 +18,12 @@ namespace dynobs::cli {
 /// "#ROSBAG V2.0".
 bool IsBagPath(const std::string& path);
 
-/// The options of `dynobs run` that only a bag input takes (a folder refuses them).
+/// The options of `dynobs run` that only a bag input takes (a folder refuses them); a ROS 2
+/// recording takes them too (mcap_input.hpp).
 const std::vector<std::string>& BagInputOptions();
+/// The RecordingOptions of BagInputOptions and --skip-missing-poses in `args` (defaults where
+/// absent); UsageError for a --max-stereo-dt that does not Validate.
+RecordingOptions RecordingOptionsFrom(const Args& args);
 
 /// The bag at `path` with the bag options of `args` (BagStream).
 std::unique_ptr<FrameStream> OpenBagStream(const std::string& path, const Args& args);

@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "dynobs/io/errors.hpp"
+#include "input_error.hpp"
 #include "dynobs_ros/conversions.hpp"
 #include "dynobs_ros/node_params.hpp"
 #include "dynobs_ros/result_messages.hpp"
@@ -26,14 +27,10 @@ PinholeCamera Camera() {
     return c;
 }
 
+/// The InputError's message of f() (input_error.hpp).
 template <typename F>
 std::string ErrorOf(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
+    return test::InputErrorOf(std::forward<F>(f));
 }
 
 TEST(RosConversions, CameraInfoRoundTripGivesTheRectifiedCameraAndItsBaseline) {

@@ -3,9 +3,9 @@
 
 #include <vector>
 
-#include "dynobs_ros/stereo_pairing.hpp"
+#include "dynobs/io/stereo_pairing.hpp"
 
-namespace dynobs::ros1 {
+namespace dynobs {
 namespace {
 
 using Pairer = StereoPairer<int>;
@@ -96,4 +96,4 @@ TEST(StereoPairing, DefaultsAreExactStampsAndAQueueOfThirty) {
 }
 
 }  // namespace
-}  // namespace dynobs::ros1
+}  // namespace dynobs

@@ -4,13 +4,10 @@
 #include <rosbag/view.h>
 #include <sensor_msgs/CameraInfo.h>
 
-#include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <set>
-#include <sstream>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/file_magic.hpp"
 #include "dynobs_ros/bag_check.hpp"
 #include "dynobs_ros/bag_errors.hpp"
 
@@ -25,10 +22,9 @@ constexpr const char* kCameraInfo = "sensor_msgs/CameraInfo";
 constexpr const char* kBoxes = "dynobs_msgs/ImageBoxArray";
 constexpr char kMagic[] = "#ROSBAG V2.0";
 
-/// Each topic of the bag with the types of its connections.
-using Topics = std::map<std::string, std::set<std::string>>;
+using Topics = TopicTypes;
 
-Topics TopicTypes(rosbag::Bag& bag, const std::string& path) {
+Topics ReadTopicTypes(rosbag::Bag& bag, const std::string& path) {
     return ReadingBag(path, [&] {
         Topics topics;
         rosbag::View view(bag);
@@ -38,33 +34,10 @@ Topics TopicTypes(rosbag::Bag& bag, const std::string& path) {
     });
 }
 
-std::string Joined(const std::vector<std::string>& items, const char* separator) {
-    std::string text;
-    for (const std::string& item : items) text += (text.empty() ? "" : separator) + item;
-    return text;
-}
-
-/// The type of `topic`, which must be one of `allowed`; InputError naming the topic when it is
-/// not in the bag (with the bag's topics of the allowed types) or has another type.
+/// dynobs::RequireTopic of the bag.
 std::string RequireTopic(const Topics& topics, const std::string& path, const std::string& topic,
                          const std::vector<std::string>& allowed, const std::string& role) {
-    const auto it = topics.find(topic);
-    if (it == topics.end()) {
-        std::vector<std::string> alike;
-        for (const auto& [name, types] : topics)
-            for (const std::string& a : allowed)
-                if (types.count(a)) alike.push_back("'" + name + "'");
-        throw InputError(path + ": topic '" + topic + "' (" + role + ") is not in the bag; its " +
-                         Joined(allowed, " or ") +
-                         " topics: " + (alike.empty() ? "none" : Joined(alike, ", ")));
-    }
-    const std::set<std::string>& types = it->second;
-    if (types.size() != 1 ||
-        std::find(allowed.begin(), allowed.end(), *types.begin()) == allowed.end())
-        throw InputError(path + ": topic '" + topic + "' (" + role + ") has type '" +
-                         Joined({types.begin(), types.end()}, "', '") + "', expected " +
-                         Joined(allowed, " or "));
-    return *it->second.begin();
+    return dynobs::RequireTopic(topics, path, topic, allowed, role, "bag");
 }
 
 /// The first message of `topic`, or InputError when it cannot be read as M.
@@ -89,11 +62,7 @@ void OpenBag(rosbag::Bag& bag, const std::string& path) {
     std::error_code ec;
     if (!fs::exists(path, ec)) throw InputError(path + ": file not found");
     if (!fs::is_regular_file(path, ec)) throw InputError(path + ": not a file");
-    char head[sizeof kMagic - 1] = {};
-    std::ifstream in(path, std::ios::binary);
-    in.read(head, sizeof head);
-    if (in.gcount() != static_cast<std::streamsize>(sizeof head) ||
-        std::string(head, sizeof head) != kMagic)
+    if (!StartsWithMagic(path, kMagic))
         throw InputError(path + ": not a ROS 1 bag (it does not start with '" + kMagic +
                          "'; a ROS 2 bag, a folder of .db3 or .mcap files, is not read)");
     CheckBagStructure(path);  // librosbag trusts every length and offset in the file
@@ -101,7 +70,7 @@ void OpenBag(rosbag::Bag& bag, const std::string& path) {
 }
 
 BagTopics ReadTopics(rosbag::Bag& bag, const std::string& path, const BagOptions& o) {
-    const Topics topics = TopicTypes(bag, path);
+    const Topics topics = ReadTopicTypes(bag, path);
     BagTopics out;
     out.left_type = RequireTopic(topics, path, o.left_topic, {kImage, kCompressed}, "--left-topic");
     out.right_type =
@@ -129,17 +98,6 @@ StereoCameraModel ReadCamera(rosbag::Bag& bag, const std::string& path, const Ba
                          o.right_info()};
     return CameraFromInfo(*left, *right, o.rectify,
                           path + ": " + o.left_info() + " and " + o.right_info());
-}
-
-std::string CameraNote(const std::string& path, const BagOptions& o,
-                       const StereoCameraModel& model) {
-    const PinholeCamera& c = model.camera;
-    std::ostringstream note;
-    note << path << ": camera from " << o.left_info() << " and " << o.right_info() << ": fx "
-         << c.fx << ", fy " << c.fy << ", cx " << c.cx << ", cy " << c.cy << " px, baseline "
-         << c.baseline_m << " m, " << c.width << "x" << c.height;
-    if (model.maps) note << "; the raw images are rectified with their K, D, R and P";
-    return note.str();
 }
 
 std::map<std::int64_t, std::vector<Box2D>> ReadPeople(rosbag::Bag& bag, const std::string& path,

@@ -41,9 +41,6 @@ BagTopics ReadTopics(rosbag::Bag& bag, const std::string& path, const BagOptions
 /// of `topics`.
 StereoCameraModel ReadCamera(rosbag::Bag& bag, const std::string& path, const BagOptions& options,
                              BagTopics& topics);
-/// "BAG: camera from L and R: fx ..., baseline ... m, WxH (raw images rectified ...)".
-std::string CameraNote(const std::string& path, const BagOptions& options,
-                       const StereoCameraModel& model);
 
 /// Every message of the people topic, by stamp [ns] (ToBoxes checks each box).
 std::map<std::int64_t, std::vector<Box2D>> ReadPeople(rosbag::Bag& bag, const std::string& path,

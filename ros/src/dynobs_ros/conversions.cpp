@@ -3,15 +3,15 @@
 #include <cv_bridge/cv_bridge.h>
 #include <sensor_msgs/image_encodings.h>
 
-#include <charconv>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <opencv2/calib3d.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/io/image_decode.hpp"
+#include "dynobs/io/stereo_recording.hpp"
 
 namespace dynobs::ros1 {
 namespace {
@@ -29,11 +29,13 @@ cv::Mat Converted(const cv_bridge::CvImageConstPtr& image, const std::string& to
     return image->image;
 }
 
-bool Finite(double v) { return std::isfinite(v); }
-
 }  // namespace
 
 cv::Mat ImageToMat(const sensor_msgs::Image& msg, const std::string& topic) {
+    if (IsDecodableEncoding(msg.encoding))
+        return DecodeRawImage({msg.encoding, msg.width, msg.height, msg.step,
+                               msg.is_bigendian != 0, msg.data.data(), msg.data.size()},
+                              topic);
     if (msg.width == 0 || msg.height == 0)
         throw InputError(topic + ": image of size " + std::to_string(msg.width) + "x" +
                          std::to_string(msg.height));
@@ -72,84 +74,29 @@ cv::Mat ImageToMat(const sensor_msgs::Image& msg, const std::string& topic) {
 }
 
 cv::Mat ImageToMat(const sensor_msgs::CompressedImage& msg, const std::string& topic) {
-    if (msg.data.empty()) throw InputError(topic + ": empty compressed image");
-    cv::Mat decoded;
-    try {
-        decoded = cv::imdecode(msg.data, cv::IMREAD_ANYCOLOR);
-    } catch (const cv::Exception& e) {
-        throw InputError(topic + ": cannot decode the compressed image (" + e.what() + ")");
-    }
-    if (decoded.empty())
-        throw InputError(topic + ": cannot decode the compressed image (format '" + msg.format +
-                         "')");
-    if (decoded.channels() == 4) cv::cvtColor(decoded, decoded, cv::COLOR_BGRA2BGR);
-    if (decoded.depth() != CV_8U) {
-        cv::Mat scaled;
-        cv::normalize(decoded, scaled, 0, 255, cv::NORM_MINMAX, CV_8U);
-        decoded = scaled;
-    }
-    return decoded;
+    return DecodeCompressedImage(msg.data.data(), msg.data.size(), msg.format, topic);
 }
+
+namespace {
+
+CameraInfoArrays ArraysOf(const sensor_msgs::CameraInfo& info) {
+    CameraInfoArrays a;
+    a.width = info.width;
+    a.height = info.height;
+    a.distortion_model = info.distortion_model;
+    a.D = info.D;
+    std::copy(info.K.begin(), info.K.end(), a.K.begin());
+    std::copy(info.R.begin(), info.R.end(), a.R.begin());
+    std::copy(info.P.begin(), info.P.end(), a.P.begin());
+    return a;
+}
+
+}  // namespace
 
 StereoCameraModel CameraFromInfo(const sensor_msgs::CameraInfo& left,
                                  const sensor_msgs::CameraInfo& right, bool rectify,
                                  const std::string& where) {
-    const auto fail = [&](const std::string& field, const std::string& what) {
-        throw InputError(where + ": field '" + field + "': " + what);
-    };
-    if (left.width == 0 || left.height == 0) fail("width", "the left camera_info has no size");
-    if (right.width != left.width || right.height != left.height)
-        fail("width", "left " + std::to_string(left.width) + "x" + std::to_string(left.height) +
-                          " and right " + std::to_string(right.width) + "x" +
-                          std::to_string(right.height) + " differ");
-    for (const double v : left.P) if (!Finite(v)) fail("P", "the left P has a non-finite value");
-    for (const double v : right.P) if (!Finite(v)) fail("P", "the right P has a non-finite value");
-    const double fx = left.P[0], fy = left.P[5];
-    if (!(fx > 0.0) || !(fy > 0.0))
-        fail("P", "the left P's focal lengths must be positive (P is all zero for an "
-                  "uncalibrated camera)");
-    if (std::abs(right.P[0] - fx) > 1e-6 * fx || std::abs(right.P[5] - fy) > 1e-6 * fy)
-        fail("P", "left and right P have different focal lengths: not a rectified pair");
-    const double baseline = -right.P[3] / right.P[0];
-    if (!(baseline > 0.0))
-        fail("P", "the right P(0,3) must be -fx * baseline < 0 (got " +
-                      std::to_string(right.P[3]) + "): is the right camera_info the left one's?");
-    StereoCameraModel model;
-    model.camera.fx = fx;
-    model.camera.fy = fy;
-    model.camera.cx = left.P[2];
-    model.camera.cy = left.P[6];
-    model.camera.width = static_cast<int>(left.width);
-    model.camera.height = static_cast<int>(left.height);
-    model.camera.baseline_m = baseline;
-    if (!rectify) return model;
-
-    const cv::Size size(static_cast<int>(left.width), static_cast<int>(left.height));
-    RectifyMaps maps;
-    const auto map = [&](const sensor_msgs::CameraInfo& info, const char* side, cv::Mat& m1,
-                         cv::Mat& m2) {
-        if (info.distortion_model != "plumb_bob" && info.distortion_model != "rational_polynomial" &&
-            !(info.distortion_model.empty() && info.D.empty()))
-            fail("distortion_model", std::string("the ") + side + " camera's model '" +
-                                         info.distortion_model +
-                                         "' is not plumb_bob or rational_polynomial");
-        for (const double v : info.K) if (!Finite(v)) fail("K", "non-finite value");
-        for (const double v : info.R) if (!Finite(v)) fail("R", "non-finite value");
-        for (const double v : info.D) if (!Finite(v)) fail("D", "non-finite value");
-        if (!(info.K[0] > 0.0) || !(info.K[4] > 0.0))
-            fail("K", std::string("the ") + side + " camera's focal lengths must be positive");
-        const cv::Matx33d K(info.K.data()), R(info.R.data());
-        const cv::Matx34d P(info.P.data());
-        cv::initUndistortRectifyMap(K, cv::Mat(info.D, true), R, P.get_minor<3, 3>(0, 0), size,
-                                    CV_16SC2, m1, m2);
-    };
-    map(left, "left", maps.left1, maps.left2);
-    map(right, "right", maps.right1, maps.right2);
-    model.maps = std::move(maps);
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) model.R_rect_raw(r, c) = left.R[static_cast<size_t>(3 * r + c)];
-    if (!model.R_rect_raw.isUnitary(1e-3)) fail("R", "the left R is not a rotation");
-    return model;
+    return CameraFromArrays(ArraysOf(left), ArraysOf(right), rectify, where);
 }
 
 sensor_msgs::CameraInfo MakeCameraInfo(const PinholeCamera& camera, bool right) {
@@ -210,13 +157,7 @@ geometry_msgs::Transform ToTransformMsg(const Eigen::Isometry3d& T) {
     return t;
 }
 
-double ToSeconds(const ros::Time& t) {
-    char text[32];
-    const int n = std::snprintf(text, sizeof text, "%u.%09u", t.sec, t.nsec);
-    double seconds = 0.0;
-    std::from_chars(text, text + n, seconds);  // correctly rounded, whatever the locale
-    return seconds;
-}
+double ToSeconds(const ros::Time& t) { return StampSeconds(t.sec, t.nsec); }
 
 ros::Time ToRosTime(double s, const std::string& what) {
     if (!std::isfinite(s) || s < 0.0 ||

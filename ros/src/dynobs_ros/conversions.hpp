@@ -17,30 +17,19 @@
 
 #include "dynobs/core/types.hpp"
 #include "dynobs/io/calibration.hpp"
+#include "dynobs/io/stereo_camera_model.hpp"
 
 namespace dynobs::ros1 {
 
 /// The image as the pipeline takes it: mono8 for one-channel encodings, bgr8 for colour (16-bit
-/// and float mono images are scaled to 8 bits as cv_bridge does). InputError "topic: ..." for an
+/// and float mono images are scaled to 8 bits as cv_bridge does): DecodeRawImage
+/// (io/image_decode.hpp) for the encodings it knows, cv_bridge for the others (Bayer, YUV...). InputError "topic: ..." for an
 /// unknown encoding, a size that does not match the data, or an empty image.
 cv::Mat ImageToMat(const sensor_msgs::Image& msg, const std::string& topic);
-/// A sensor_msgs/CompressedImage (JPEG, PNG) decoded as ImageToMat does.
+/// A sensor_msgs/CompressedImage (JPEG, PNG) decoded as ImageToMat does (DecodeCompressedImage).
 cv::Mat ImageToMat(const sensor_msgs::CompressedImage& msg, const std::string& topic);
 
-/// The rectified stereo camera of a pair of camera_info messages.
-struct StereoCameraModel {
-    PinholeCamera camera;  ///< rectified left camera at full resolution, baseline from P
-    /// Set when the images are raw (rectify): the maps from raw to rectified pixels.
-    std::optional<RectifyMaps> maps;
-    /// The left camera_info's R: X_rect = R_rect_raw * X_raw (identity for rectified images).
-    Eigen::Matrix3d R_rect_raw{Eigen::Matrix3d::Identity()};
-};
-
-/// The camera of image_proc's convention: fx, fy, cx, cy from the left P, baseline -P'(0,3)/fx'
-/// from the right one. With `rectify` the images are raw and get rectified with (K, D, R, P) per
-/// camera, as image_proc does; else they must already be rectified. InputError "where: field"
-/// for a zero size, non-finite or non-positive focal lengths, a non-positive baseline, left and
-/// right sizes or focal lengths that differ, or an unknown distortion model.
+/// CameraFromArrays (io/stereo_camera_model.hpp) of the two messages' K, D, R, P.
 StereoCameraModel CameraFromInfo(const sensor_msgs::CameraInfo& left,
                                  const sensor_msgs::CameraInfo& right, bool rectify,
                                  const std::string& where);
@@ -48,15 +37,6 @@ StereoCameraModel CameraFromInfo(const sensor_msgs::CameraInfo& left,
 /// camera_info of a rectified pinhole camera (plumb_bob, D zero, R identity); the right one has
 /// P(0,3) = -fx * baseline.
 sensor_msgs::CameraInfo MakeCameraInfo(const PinholeCamera& camera, bool right);
-
-/// T_world_rectified of the rectified left camera from tf's T_world_camera of the camera_info's
-/// (raw) optical frame: the rectified camera is the raw one rotated by R_rect_raw.
-inline Eigen::Isometry3d RectifiedPose(const Eigen::Isometry3d& T_world_camera,
-                                       const StereoCameraModel& model) {
-    Eigen::Isometry3d T = T_world_camera;
-    T.linear() = T_world_camera.linear() * model.R_rect_raw.transpose();
-    return T;
-}
 
 /// Boxes of a dynobs_msgs/ImageBoxArray as the pipeline takes them (untracked). InputError
 /// "topic: box K: ..." for a non-finite value, a non-positive size or a score outside [0, 1].

@@ -1,8 +1,9 @@
 #pragma once
 /// Pairs the left and right images of a stereo camera by their header stamps as they stream in
-/// (a bag's record order): equal stamps only, as message_filters' ExactTime, or each left image
-/// with the nearest right one within max_dt. The queues are bounded, so that images that never
-/// get a partner (a camera that drops frames, a clock offset) cannot grow memory.
+/// (a ROS 1 bag's or an MCAP file's record order): equal stamps only, as message_filters'
+/// ExactTime, or each left image with the nearest right one within max_dt. The queues are
+/// bounded, so that images that never get a partner (a camera that drops frames, a clock offset)
+/// cannot grow memory.
 #include <cstdint>
 #include <cstdlib>
 #include <deque>
@@ -10,7 +11,7 @@
 #include <optional>
 #include <utility>
 
-namespace dynobs::ros1 {
+namespace dynobs {
 
 struct StereoPairingConfig {
     /// 0: only equal stamps pair; > 0: each left image takes the nearest right image whose stamp
@@ -20,7 +21,7 @@ struct StereoPairingConfig {
     size_t queue_size{30};
 };
 
-/// Stamps are ROS times in ns; each side's stamps are assumed to increase (a later one that
+/// Stamps are ROS times in ns (ROS 1 or ROS 2); each side's stamps are assumed to increase (a later one that
 /// does not is paired as well as it can be, never a crash). T: what travels with a stamp.
 template <typename T>
 class StereoPairer {
@@ -37,6 +38,16 @@ public:
 
     void AddLeft(std::int64_t stamp_ns, T value) { Add(true, stamp_ns, std::move(value)); }
     void AddRight(std::int64_t stamp_ns, T value) { Add(false, stamp_ns, std::move(value)); }
+    /// AddLeft (is_left) or AddRight.
+    void Add(bool is_left, std::int64_t stamp, T value) {
+        std::deque<Item>& queue = is_left ? left_ : right_;
+        std::optional<std::int64_t>& newest = is_left ? newest_left_ : newest_right_;
+        if (!newest || stamp > *newest) newest = stamp;
+        queue.push_back({stamp, std::move(value)});
+        if (queue.size() <= config_.queue_size) return;
+        Dropped(queue.front(), is_left);
+        queue.pop_front();
+    }
 
     /// The next pair that is decided by what came so far; `final`: nothing more will come, so
     /// everything is decided (what does not pair is dropped). nullopt: wait for more images.
@@ -80,16 +91,6 @@ public:
 private:
     static std::int64_t Gap(std::int64_t a, std::int64_t b) { return a > b ? a - b : b - a; }
 
-    void Add(bool is_left, std::int64_t stamp, T value) {
-        std::deque<Item>& queue = is_left ? left_ : right_;
-        std::optional<std::int64_t>& newest = is_left ? newest_left_ : newest_right_;
-        if (!newest || stamp > *newest) newest = stamp;
-        queue.push_back({stamp, std::move(value)});
-        if (queue.size() <= config_.queue_size) return;
-        Dropped(queue.front(), is_left);
-        queue.pop_front();
-    }
-
     /// Right images older than any left image still to come (left stamps increase) by more
     /// than max_dt can never pair.
     void DropStaleRights() {
@@ -120,4 +121,4 @@ private:
     std::optional<std::int64_t> nearest_gap_;
 };
 
-}  // namespace dynobs::ros1
+}  // namespace dynobs

@@ -112,7 +112,8 @@ add_library(dynobs_io STATIC
   src/dynobs/io/yaml_file.cpp
   src/dynobs/io/stereo_recording.cpp
   src/dynobs/io/stereo_camera_model.cpp
-  src/dynobs/io/image_decode.cpp)
+  src/dynobs/io/image_decode.cpp
+  src/dynobs/io/tf_buffer.cpp)
 target_link_libraries(dynobs_io PUBLIC dynobs_pipeline dynobs_eval
                                 PRIVATE dynobs_detectors yaml-cpp opencv_imgcodecs)
 dynobs_target_options(dynobs_io)

@@ -19,6 +19,14 @@ add_library(dynobs_ros2 STATIC
   src/dynobs_ros2/ros2_messages_dynobs.cpp
   src/dynobs_ros2/ros2_schemas.cpp)
 target_include_directories(dynobs_ros2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+
+# Reading a ROS 2 recording (docs/ros2.md): McapStream plays a .mcap file or a rosbag2 folder
+# (metadata.yaml, read with yaml-cpp) as a dataset: `dynobs run X.mcap`.
+target_sources(dynobs_ros2 PRIVATE
+  src/dynobs_ros2/mcap_recording.cpp
+  src/dynobs_ros2/mcap_contents.cpp
+  src/dynobs_ros2/mcap_stream.cpp)
+target_link_libraries(dynobs_ros2 PRIVATE yaml-cpp)
 target_link_libraries(dynobs_ros2 PUBLIC dynobs_io PRIVATE PkgConfig::DYNOBS_LZ4
                                                           PkgConfig::DYNOBS_ZSTD)
 dynobs_target_options(dynobs_ros2)

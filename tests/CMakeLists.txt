@@ -154,6 +154,8 @@ if(DYNOBS_HAVE_MCAP)
   foreach(name test_mcap test_cdr test_ros2_messages)
     dynobs_test(${name} dynobs_ros2)
   endforeach()
+  # Reading a ROS 2 recording (docs/ros2.md): McapStream.
+  dynobs_test(test_mcap_stream dynobs_ros2 opencv_imgcodecs)
 endif()
 
 # Bags (issue 14, docs/ros.md "Bags"): built where the ROS 1 packages are (DYNOBS_HAVE_ROS).

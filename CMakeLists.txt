@@ -283,6 +283,10 @@ endif()
 if(DYNOBS_LZ4_FOUND AND DYNOBS_ZSTD_FOUND)
   set(DYNOBS_HAVE_MCAP ON)
   add_subdirectory(ros2)
+  # `dynobs run X.mcap` / a rosbag2 folder (apps/mcap_input.cpp, docs/ros2.md).
+  target_sources(dynobs PRIVATE apps/mcap_input.cpp)
+  target_link_libraries(dynobs PRIVATE dynobs_ros2)
+  target_compile_definitions(dynobs PRIVATE DYNOBS_HAVE_MCAP=1)
 else()
   message(STATUS "liblz4 or libzstd not found (pkg-config liblz4, libzstd): MCAP support "
                  "(dynobs_ros2) is not built (scripts/install-deps.sh installs them)")

@@ -11,9 +11,7 @@
 #include "dynobs/report/run_recorder.hpp"
 #include "dynobs/sim/renderer.hpp"
 
-#ifdef DYNOBS_HAVE_ROS
-#include "dynobs_ros/bag_stream.hpp"
-#endif
+#include "dynobs/io/stereo_recording.hpp"
 
 namespace dynobs::cli {
 namespace {
@@ -50,17 +48,14 @@ std::vector<OptionSpec> RecorderOptionSpecs(const std::string& default_out) {
              "write a classified PLY cloud every N frames, 0 = never " + Default(d.ply_every)}};
 }
 
-/// The options of a bag input (bag_io.hpp's BagInputOptions), defaults from BagOptions; listed
-/// in every build, so that a build without ROS refuses them by saying why.
+/// The options of a bag or ROS 2 recording input (bag_io.hpp's BagInputOptions), defaults from
+/// RecordingOptions; listed in every build, so that a build without ROS or MCAP refuses them by
+/// saying why.
 std::vector<OptionSpec> BagOptionSpecs() {
-#ifdef DYNOBS_HAVE_ROS
-    const ros1::BagOptions d;
-    const std::string bag = "bag: ", left = " " + Default(d.left_topic),
+    const RecordingOptions d;
+    const std::string bag = "bag, ROS 2 recording: ", left = " " + Default(d.left_topic),
                       right = " " + Default(d.right_topic), world = " " + Default(d.world_frame),
                       dt = " " + Default(d.max_stereo_dt_s);
-#else
-    const std::string bag = "bag (this build has no ROS): ", left, right, world, dt;
-#endif
     return {
         {"left-topic", "T", bag + "left images, sensor_msgs/Image or CompressedImage" + left},
         {"right-topic", "T", bag + "right images" + right},
@@ -85,9 +80,9 @@ std::vector<OptionSpec> BagOptionSpecs() {
 const CommandSpec& RunSpec() {
     static const CommandSpec spec = [] {
         CommandSpec s{"run",
-                      "DATASET | RECORDING.bag",
-                      "Run the pipeline on a dataset folder (docs/dataset-format.md) or a ROS 1 bag "
-                      "(docs/ros.md).",
+                      "DATASET | RECORDING.bag | RECORDING.mcap | ROSBAG2_FOLDER",
+                      "Run the pipeline on a dataset folder (docs/dataset-format.md), a ROS 1 bag "
+                      "(docs/ros.md) or a ROS 2 recording (docs/ros2.md).",
                       {kConfig}};
         for (const OptionSpec& o : RecorderOptionSpecs(kRunDefaultOut))
             s.options.push_back(o);
@@ -95,6 +90,9 @@ const CommandSpec& RunSpec() {
                              "also write the results as a ROS 1 bag: tracks, markers, cost "
                              "layers, cloud, overlay and the camera's tf (docs/ros.md)"});
         for (const OptionSpec& o : BagOptionSpecs()) s.options.push_back(o);
+        s.options.push_back({"odom-topic", "T",
+                             "ROS 2 recording: nav_msgs/msg/Odometry poses where tf has no "
+                             "world frame -> camera (docs/ros2.md; default: none)"});
         s.options.push_back(kMaxFrames);
         s.options.push_back({"loop", "N",
                              "play the dataset N times, each pass shifted in time by the "

@@ -16,6 +16,7 @@
 #include "dynobs/sim_io/scenario_yaml.hpp"
 #include "dynobs/sim_io/sim_writer.hpp"
 #include "front_end.hpp"
+#include "mcap_input.hpp"
 
 namespace dynobs::cli {
 
@@ -60,10 +61,12 @@ int RunAndReport(FrameStream& stream, const PipelineConfig& config, const Output
     return ExitCodeOfStop(summary.stop_signal);
 }
 
-/// The recording of `dynobs run`: a bag (bag_io.hpp), or a dataset folder, which refuses the
-/// options of a bag.
+/// The recording of `dynobs run`: a ROS 2 recording (mcap_input.hpp), a bag (bag_io.hpp), or a
+/// dataset folder, which refuses the options of a bag.
 std::unique_ptr<FrameStream> OpenRecording(const Args& args) {
     const std::string& path = args.positional[0];
+    if (IsMcapPath(path)) return OpenMcapStream(path, args);
+    RefuseMcapOptions(args, path);
     if (IsBagPath(path)) return OpenBagStream(path, args);
     for (const std::string& name : BagInputOptions())
         if (args.Has(name) || args.options.count(name))
@@ -78,7 +81,7 @@ std::unique_ptr<FrameStream> OpenRecording(const Args& args) {
 
 int RunCommand(int argc, char** argv) {
     const Args args = Parse(argc, argv, 2, RunSpec());
-    args.RequirePositional(1, "one DATASET folder or RECORDING.bag");
+    args.RequirePositional(1, "one DATASET folder, RECORDING.bag, RECORDING.mcap or ROSBAG2 folder");
     const PipelineConfig config = ConfigFrom(args);
     RunLimits limits{args.GetInt("max-frames", 1 << 30, 1), &StopOnInterrupt()};
     limits.loops = args.GetInt("loop", 1, 1);
@@ -91,7 +94,7 @@ int RunCommand(int argc, char** argv) {
                                                  args.Has("force"));
     const int code =
         RunAndReport(*stream, config, out, args, limits, bag ? bag->Observer() : ResultObserver{});
-    if (const std::string pass = PassSummary(*stream); !pass.empty())
+    if (const std::string pass = PassSummary(*stream) + McapPassSummary(*stream); !pass.empty())
         std::fprintf(stderr, "dynobs run: %s\n", pass.c_str());
     if (bag) std::printf("results bag %s\n", bag->Close().c_str());
     return code;

@@ -154,8 +154,11 @@ if(DYNOBS_HAVE_MCAP)
   foreach(name test_mcap test_cdr test_ros2_messages)
     dynobs_test(${name} dynobs_ros2)
   endforeach()
-  # Reading a ROS 2 recording (docs/ros2.md): McapStream.
+  # Reading a ROS 2 recording (docs/ros2.md): McapStream, and `dynobs run` on the reference
+  # tooling's recordings (tools/ros2-reference; skipped, saying why, without node).
   dynobs_test(test_mcap_stream dynobs_ros2 opencv_imgcodecs)
+  dynobs_test(test_cli_mcap)
+  add_dependencies(test_cli_mcap dynobs)
 endif()
 
 # Bags (issue 14, docs/ros.md "Bags"): built where the ROS 1 packages are (DYNOBS_HAVE_ROS).

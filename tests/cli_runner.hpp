@@ -17,9 +17,9 @@ struct CliResult {
     std::string output;  ///< stdout and stderr together
 };
 
-/// `dynobs ARGUMENTS` through the shell; exit code -1 when it did not exit normally.
-inline CliResult RunCli(const std::string& arguments) {
-    const std::string command = std::string(DYNOBS_CLI) + " " + arguments + " 2>&1";
+/// `command` through the shell, stderr with stdout; exit code -1 when it did not exit normally.
+inline CliResult RunShell(const std::string& command_line) {
+    const std::string command = command_line + " 2>&1";
     CliResult r;
     FILE* pipe = popen(command.c_str(), "r");
     if (pipe == nullptr) return r;
@@ -29,6 +29,11 @@ inline CliResult RunCli(const std::string& arguments) {
     const int status = pclose(pipe);
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
+}
+
+/// `dynobs ARGUMENTS` through the shell; exit code -1 when it did not exit normally.
+inline CliResult RunCli(const std::string& arguments) {
+    return RunShell(std::string(DYNOBS_CLI) + " " + arguments);
 }
 
 /// `dynobs ARGUMENTS` started in the background, its stdout and stderr into `log`; the pid.

@@ -21,6 +21,7 @@
 #include <string>
 
 #include "cli_runner.hpp"
+#include "crossing_scenario.hpp"
 #include "dynobs_ros/bag_file.hpp"
 #include "temp_dir.hpp"
 
@@ -33,20 +34,8 @@ using test::ReadFile;
 using test::RunCli;
 using test::TempDir;
 
-/// 1.5 s at 20 Hz, 376x240: the camera drives along x at 0.5 m/s while a person crosses 4 m
-/// ahead at 1.2 m/s (the simulated detector boxes them).
-constexpr const char* kScenario = R"(name: bag_crossing
-duration_s: 1.5
-rig: {width: 376, height: 240}
-camera:
-  path: {waypoints: [[0, 0], [4, 0]], speed_mps: 0.5}
-world:
-  - {type: room, min: [-2, -4], max: [10, 6]}
-agents:
-  - {type: person, path: {waypoints: [[4, -2], [4, 2]], speed_mps: 1.2}}
-writer: {static_map_spacing_m: 0}
-)";
-constexpr int kFrames = 30;
+constexpr const char* kScenario = test::kCrossingScenario;
+constexpr int kFrames = test::kCrossingFrames;
 
 /// The scenario rendered into DIR/data and, with `flags`, DIR/NAME.
 fs::path Render(const TempDir& dir, const std::string& name, const std::string& flags = "") {

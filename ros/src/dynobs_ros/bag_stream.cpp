@@ -120,30 +120,18 @@ cv::Mat BagStream::Impl::Decode(const ImageMessage& image, const std::string& to
 std::optional<StereoFrame> BagStream::Impl::MakeFrame(const ImageMessage& left,
                                                       const ImageMessage& right) {
     const ros::Time& stamp = left.header().stamp;
-    StereoFrame frame;
-    frame.time_s = ToSeconds(stamp);
-    frame.camera = model.camera;
-    frame.image_name = StampText(stamp);
-    frame.has_pose = has_poses;
-    if (has_poses) {
-        const BagPoses::Lookup pose =
-            poses->At(options.world_frame, left.header().frame_id, stamp, options.pose_tolerance_s);
-        if (!pose.T_target_source && options.skip_frames_without_pose) {
-            pass.SkippedWithoutPose();
-            return std::nullopt;
-        }
-        if (!pose.T_target_source)
-            ThrowNoPose(path, options, frame.time_s,
-                        "tf '" + options.world_frame + "' -> '" + left.header().frame_id + "'",
-                        pose.error);
-        frame.T_world_camera = RectifiedPose(*pose.T_target_source, model);
-    }
+    const std::string& frame_id = left.header().frame_id;
+    std::optional<StereoFrame> frame = pass.PosedFrame(
+        ToSeconds(stamp), StampText(stamp), model, has_poses,
+        [&] { return poses->At(options.world_frame, frame_id, stamp, options.pose_tolerance_s); },
+        path, options, "tf '" + options.world_frame + "' -> '" + frame_id + "'");
+    if (!frame) return std::nullopt;
     const cv::Mat l = Decode(left, options.left_topic, topics.left_size);  // the left one first
-    SetFrameImages(frame, l, Decode(right, options.right_topic, topics.right_size), model, path,
+    SetFrameImages(*frame, l, Decode(right, options.right_topic, topics.right_size), model, path,
                    options);
     if (const auto boxes = people.find(static_cast<std::int64_t>(stamp.toNSec()));
         boxes != people.end())
-        frame.people = boxes->second;
+        frame->people = boxes->second;
     return frame;
 }
 

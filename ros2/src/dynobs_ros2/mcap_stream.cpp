@@ -123,30 +123,20 @@ cv::Mat McapStream::Impl::Decode(const Ros2Image& image, const std::string& topi
 std::optional<StereoFrame> McapStream::Impl::MakeFrame(const Ros2Image& left,
                                                        const Ros2Image& right) {
     const Time& stamp = left.header.stamp;
-    StereoFrame frame;
-    frame.time_s = StampSeconds(stamp.sec, stamp.nanosec);
-    frame.camera = model.camera;
-    frame.image_name = StampText(stamp.sec, stamp.nanosec);
-    frame.has_pose = poses != Poses::kNone;
-    if (frame.has_pose) {
-        const bool tf = poses == Poses::kTf;
-        const std::string& target = tf ? options.world_frame : contents.odom_frame;
-        const std::string& source = left.header.frame_id;
-        const TfBuffer::Lookup pose = (tf ? contents.tf : contents.odometry)
-                                          .At(target, source, StampNs(stamp, path),
-                                              options.pose_tolerance_s);
-        if (!pose.T_target_source && options.skip_frames_without_pose) {
-            pass.SkippedWithoutPose();
-            return std::nullopt;
-        }
-        if (!pose.T_target_source)
-            ThrowNoPose(path, options, frame.time_s,
-                        (tf ? "tf '" : options.odom_topic + " '") + target + "' -> '" + source + "'",
-                        pose.error);
-        frame.T_world_camera = RectifiedPose(*pose.T_target_source, model);
-    }
+    const bool tf = poses == Poses::kTf;
+    const std::string& target = tf ? options.world_frame : contents.odom_frame;
+    const std::string& source = left.header.frame_id;
+    std::optional<StereoFrame> frame = pass.PosedFrame(
+        StampSeconds(stamp.sec, stamp.nanosec), StampText(stamp.sec, stamp.nanosec), model,
+        poses != Poses::kNone,
+        [&] {
+            return (tf ? contents.tf : contents.odometry)
+                .At(target, source, StampNs(stamp, path), options.pose_tolerance_s);
+        },
+        path, options, (tf ? "tf '" : options.odom_topic + " '") + target + "' -> '" + source + "'");
+    if (!frame) return std::nullopt;
     const cv::Mat l = Decode(left, options.left_topic, contents.left_info, options.left_info());
-    SetFrameImages(frame, l,
+    SetFrameImages(*frame, l,
                    Decode(right, options.right_topic, contents.right_info, options.right_info()),
                    model, path, options);
     return frame;

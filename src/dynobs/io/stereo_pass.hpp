@@ -1,7 +1,7 @@
 #pragma once
 /// One pass over a ROS recording's stereo images, ROS 1 bag (BagStream) or ROS 2 MCAP
 /// (McapStream) alike: the images a source adds are paired by stamp (StereoPairer), each pair
-/// made into a frame (or skipped, having no pose), and what was left out counted. The first frame
+/// made into a frame (PosedFrame: or skipped, having no pose), and what was left out counted. The first frame
 /// is read when the stream opens, so that a recording without one fails there, and is kept for
 /// the first Next.
 #include <cmath>
@@ -31,7 +31,7 @@ public:
 
     /// The next frame. `add(pairer)` adds the source's next image to `pairer` (AddLeft or
     /// AddRight with its stamp) and returns false when none is left; `make(left, right)` makes
-    /// the frame of a pair, nullopt to skip it (SkippedWithoutPose).
+    /// the frame of a pair, nullopt to skip it (PosedFrame).
     template <typename Add, typename Make>
     std::optional<StereoFrame> Next(Add&& add, Make&& make) {
         if (first_) return std::exchange(first_, std::nullopt);
@@ -59,8 +59,31 @@ public:
                              " at the left image stamps)");
     }
 
-    /// Counts a pair that `make` skipped for want of a pose.
-    void SkippedWithoutPose() { ++no_pose_; }
+    /// A frame at `time_s` named `name`, without its images yet: the model's camera and, where
+    /// `has_pose`, the rectified T_world_camera that `look_up()` finds (a struct with
+    /// optional T_target_source and error). nullopt when it finds none and the options skip such
+    /// frames (counted); else ThrowNoPose naming `edge`.
+    template <typename LookUp>
+    std::optional<StereoFrame> PosedFrame(double time_s, std::string name,
+                                          const StereoCameraModel& model, bool has_pose,
+                                          LookUp&& look_up, const std::string& path,
+                                          const RecordingOptions& options,
+                                          const std::string& edge) {
+        StereoFrame frame;
+        frame.time_s = time_s;
+        frame.camera = model.camera;
+        frame.image_name = std::move(name);
+        frame.has_pose = has_pose;
+        if (!has_pose) return frame;
+        const auto pose = look_up();
+        if (!pose.T_target_source && options.skip_frames_without_pose) {
+            ++no_pose_;
+            return std::nullopt;
+        }
+        if (!pose.T_target_source) ThrowNoPose(path, options, time_s, edge, pose.error);
+        frame.T_world_camera = RectifiedPose(*pose.T_target_source, model);
+        return frame;
+    }
     /// PassSummaryText of the pass so far.
     std::string Summary(const std::string& path) const {
         return PassSummaryText(path, frames_, pairer_.left_dropped(), pairer_.right_dropped(),

@@ -109,7 +109,11 @@ add_library(dynobs_io STATIC
   src/dynobs/io/mot_csv.cpp
   src/dynobs/io/detections_csv.cpp
   src/dynobs/io/detector_factory.cpp
-  src/dynobs/io/yaml_file.cpp)
+  src/dynobs/io/yaml_file.cpp
+  src/dynobs/io/stereo_recording.cpp
+  src/dynobs/io/stereo_camera_model.cpp
+  src/dynobs/io/image_decode.cpp
+  src/dynobs/io/tf_buffer.cpp)
 target_link_libraries(dynobs_io PUBLIC dynobs_pipeline dynobs_eval
                                 PRIVATE dynobs_detectors yaml-cpp opencv_imgcodecs)
 dynobs_target_options(dynobs_io)
@@ -279,6 +283,10 @@ endif()
 if(DYNOBS_LZ4_FOUND AND DYNOBS_ZSTD_FOUND)
   set(DYNOBS_HAVE_MCAP ON)
   add_subdirectory(ros2)
+  # `dynobs run X.mcap` / a rosbag2 folder (apps/mcap_input.cpp, docs/ros2.md).
+  target_sources(dynobs PRIVATE apps/mcap_input.cpp)
+  target_link_libraries(dynobs PRIVATE dynobs_ros2)
+  target_compile_definitions(dynobs PRIVATE DYNOBS_HAVE_MCAP=1)
 else()
   message(STATUS "liblz4 or libzstd not found (pkg-config liblz4, libzstd): MCAP support "
                  "(dynobs_ros2) is not built (scripts/install-deps.sh installs them)")

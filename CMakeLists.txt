@@ -144,6 +144,15 @@ target_link_libraries(dynobs_viz PUBLIC dynobs_pipeline dynobs_eval opencv_video
                                  PRIVATE dynobs_io)
 dynobs_target_options(dynobs_viz)
 
+# What the ROS 1 and ROS 2 front ends publish (issue 15): the results and the stereo recordings'
+# content, free of ROS; ros/ and ros2/ fill their own message types from it (message_fill.hpp).
+add_library(dynobs_messages STATIC
+  src/dynobs/messages/result_content.cpp
+  src/dynobs/messages/result_markers.cpp
+  src/dynobs/messages/stereo_content.cpp)
+target_link_libraries(dynobs_messages PUBLIC dynobs_viz PRIVATE dynobs_io opencv_imgcodecs)
+dynobs_target_options(dynobs_messages)
+
 # Reports: what a run writes, the evaluation of a run folder and its reports, the scored suite.
 add_library(dynobs_report STATIC
   src/dynobs/report/run_dataset.cpp
@@ -191,7 +200,7 @@ add_executable(dynobs
   apps/front_end.cpp
   apps/bag_io.cpp)
 target_link_libraries(dynobs PRIVATE dynobs_report dynobs_config dynobs_sim_io dynobs_io
-                                     dynobs_faults)
+                                     dynobs_faults dynobs_messages)
 target_include_directories(dynobs PRIVATE ${CMAKE_BINARY_DIR}/generated)
 dynobs_target_options(dynobs)
 set_target_properties(dynobs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -4,6 +4,8 @@
 #include <fstream>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/messages/result_content.hpp"
+#include "dynobs/messages/stereo_content.hpp"
 
 #ifdef DYNOBS_HAVE_ROS
 #include "dynobs_ros/bag_stream.hpp"
@@ -44,6 +46,24 @@ const std::vector<std::string>& BagInputOptions() {
     return names;
 }
 
+std::string ResultsWorldFrame(const FrameStream& stream, const PipelineConfig& config) {
+    const std::string& source = config.odometry.source;
+    const bool external = source == "external" || (source == "auto" && stream.has_poses());
+    if (!external) return kOdometryFrame;
+#ifdef DYNOBS_HAVE_ROS
+    if (const auto* bag = dynamic_cast<const ros1::BagStream*>(&stream))
+        return bag->options().world_frame;
+#endif
+    return ResultFrames{}.world_frame;
+}
+
+void RefuseTheRecording(const std::string& path, const FrameStream& stream,
+                        const std::string& option) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(path, stream.name(), ec))
+        throw InputError(path + ": is the recording that this run plays; choose another " + option);
+}
+
 #ifdef DYNOBS_HAVE_ROS
 
 std::unique_ptr<FrameStream> OpenBagStream(const std::string& path, const Args& args) {
@@ -71,17 +91,9 @@ struct ResultsBagOutput::Impl {
 
 ResultsBagOutput::ResultsBagOutput(const std::string& path, const FrameStream& stream,
                                    const PipelineConfig& config, bool force) {
-    std::error_code ec;
-    if (std::filesystem::equivalent(path, stream.name(), ec))
-        throw InputError(path + ": is the recording that this run plays; choose another --out-bag");
+    RefuseTheRecording(path, stream, "--out-bag");
     ros1::ResultsBagOptions options;
-    const std::string& source = config.odometry.source;
-    const bool external = source == "external" || (source == "auto" && stream.has_poses());
-    const auto* bag = dynamic_cast<const ros1::BagStream*>(&stream);
-    if (!external)
-        options.world_frame = ros1::kOdometryFrame;
-    else if (bag)
-        options.world_frame = bag->options().world_frame;
+    options.world_frame = ResultsWorldFrame(stream, config);
     impl_.reset(new Impl{ros1::ResultsBag(path, options, force)});
 }
 
@@ -118,11 +130,8 @@ FrameObserver SimBagOutput::Observer() {
 
 std::string SimBagOutput::Close() {
     impl_->writer.Close();
-    const ros1::StereoBagOptions& o = impl_->options;
-    const std::string suffix = o.compressed ? "/compressed (PNG)" : "";
-    return std::to_string(impl_->writer.frames()) + " frames: " + o.left_image + suffix + ", " +
-           o.right_image + suffix + ", their camera_info, /tf " + o.world_frame + " -> " +
-           o.left_frame + (impl_->people ? ", people boxes on " + o.people : "");
+    return std::to_string(impl_->writer.frames()) + " frames: " +
+           DescribeRecording(impl_->options, impl_->options.compressed, impl_->people);
 }
 
 #else  // no ROS in this build

@@ -25,6 +25,14 @@ std::unique_ptr<FrameStream> OpenBagStream(const std::string& path, const Args& 
 /// What a bag's pass left out (BagStream::PassSummary); empty for another stream.
 std::string PassSummary(const FrameStream& stream);
 
+/// The world frame of a run's results (--out-bag, --out-mcap): the recording's (a bag's
+/// --world-frame, "world" for a folder) where the poses come from it, else the stereo
+/// odometry's ("dynobs_odom", as the node names it).
+std::string ResultsWorldFrame(const FrameStream& stream, const PipelineConfig& config);
+/// InputError when `path` is the recording that the run plays (`option`: the output's flag).
+void RefuseTheRecording(const std::string& path, const FrameStream& stream,
+                        const std::string& option);
+
 /// The results bag of `dynobs run --out-bag` (ResultsBag), fed by the run's ResultObserver.
 class ResultsBagOutput {
 public:

@@ -48,7 +48,7 @@ add_library(dynobs_ros STATIC
   src/dynobs_ros/node_params.cpp)
 target_include_directories(dynobs_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(dynobs_ros SYSTEM PUBLIC ${DYNOBS_ROS_INCLUDE_DIRS})
-target_link_libraries(dynobs_ros PUBLIC dynobs_msgs dynobs_pipeline dynobs_io dynobs_viz
+target_link_libraries(dynobs_ros PUBLIC dynobs_msgs dynobs_pipeline dynobs_io dynobs_messages
                                         dynobs_config opencv_imgcodecs ${DYNOBS_ROS_LIBRARIES}
                                  PRIVATE yaml-cpp)
 dynobs_target_options(dynobs_ros)

@@ -163,3 +163,6 @@ if(DYNOBS_HAVE_ROS)
     add_dependencies(${name} dynobs)
   endforeach()
 endif()
+
+# What the ROS 1 and ROS 2 front ends publish (issue 15): the content shared by both, free of ROS.
+dynobs_test(test_result_content dynobs_messages)

@@ -3,13 +3,10 @@
 #include <cv_bridge/cv_bridge.h>
 #include <dynobs_msgs/ImageBoxArray.h>
 #include <sensor_msgs/CompressedImage.h>
-#include <sensor_msgs/image_encodings.h>
 #include <tf2_msgs/TFMessage.h>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "dynobs/io/errors.hpp"
-#include "dynobs_ros/bag_stream.hpp"
+#include "dynobs/messages/message_fill.hpp"
 #include "dynobs_ros/conversions.hpp"
 
 namespace dynobs::ros1 {
@@ -33,24 +30,21 @@ StereoBagWriter::StereoBagWriter(const std::string& path, const PinholeCamera& c
 
 void StereoBagWriter::WriteImage(const std::string& topic, const std::string& frame,
                                  const ros::Time& stamp, const cv::Mat& image) {
-    if (image.type() != CV_8UC1 && image.type() != CV_8UC3)
+    const std::string encoding = RawImageEncoding(image);
+    if (encoding.empty())
         throw InputError(file_.path() + ": " + topic + ": images must be CV_8UC1 or CV_8UC3");
     std_msgs::Header header;
     header.stamp = stamp;
     header.frame_id = frame;
-    const bool mono = image.channels() == 1;
     if (!options_.compressed) {
-        namespace enc = sensor_msgs::image_encodings;
-        file_.Write(topic, stamp,
-                    *cv_bridge::CvImage(header, mono ? enc::MONO8 : enc::BGR8, image).toImageMsg());
+        file_.Write(topic, stamp, *cv_bridge::CvImage(header, encoding, image).toImageMsg());
         return;
     }
+    PngImage png = EncodePng(image, file_.path() + ": " + topic);
     sensor_msgs::CompressedImage msg;
     msg.header = header;
-    msg.format =
-        mono ? "mono8; png compressed " : "bgr8; png compressed bgr8";  // as image_transport
-    if (!cv::imencode(".png", image, msg.data))
-        throw InputError(file_.path() + ": " + topic + ": cannot encode the image as PNG");
+    msg.format = png.format;
+    msg.data = std::move(png.data);
     file_.Write(topic + "/compressed", stamp, msg);
 }
 
@@ -71,23 +65,15 @@ void StereoBagWriter::Add(double time_s, const cv::Mat& left, const cv::Mat& rig
         info.header.stamp = stamp;
         info.header.frame_id = is_right ? options_.right_frame : options_.left_frame;
         const std::string& image_topic = is_right ? options_.right_image : options_.left_image;
-        file_.Write(InfoTopicOf(image_topic), stamp, info);
+        file_.Write(is_right ? options_.right_info : options_.left_info, stamp, info);
         WriteImage(image_topic, info.header.frame_id, stamp, is_right ? right : left);
     }
     if (people) {
-        dynobs_msgs::ImageBoxArray boxes;
-        boxes.header.stamp = stamp;
-        boxes.header.frame_id = options_.left_frame;
-        for (const Box2D& b : *people) {
-            dynobs_msgs::ImageBox box;
-            box.x = b.x;
-            box.y = b.y;
-            box.width = b.w;
-            box.height = b.h;
-            box.score = b.score;
-            boxes.boxes.push_back(box);
-        }
-        file_.Write(options_.people, stamp, boxes);
+        std_msgs::Header header;
+        header.stamp = stamp;
+        header.frame_id = options_.left_frame;
+        file_.Write(options_.people, stamp,
+                    FillImageBoxes<dynobs_msgs::ImageBoxArray>(*people, header));
     }
     ++frames_;
 }

@@ -8,19 +8,13 @@
 #include <vector>
 
 #include "dynobs/core/types.hpp"
+#include "dynobs/messages/stereo_content.hpp"
 #include "dynobs_ros/bag_file.hpp"
 
 namespace dynobs::ros1 {
 
-struct StereoBagOptions {
-    /// sensor_msgs/Image topics; their camera_info goes to InfoTopicOf (NS/camera_info).
-    std::string left_image{"/stereo/left/image_rect"};
-    std::string right_image{"/stereo/right/image_rect"};
-    /// dynobs_msgs/ImageBoxArray of the people boxes given to Add, stamped as the left image.
-    std::string people{"/stereo/left/people"};
-    std::string world_frame{"world"};                 ///< parent of left_frame on /tf
-    std::string left_frame{"stereo_left_optical"};    ///< the rectified left camera
-    std::string right_frame{"stereo_right_optical"};  ///< on /tf_static, baseline along left x
+/// The names of the recording (topics, frames: StereoRecordingNames) and its image messages.
+struct StereoBagOptions : StereoRecordingNames {
     /// PNG sensor_msgs/CompressedImage on IMAGE/compressed instead of sensor_msgs/Image.
     bool compressed{false};
 };

@@ -3,6 +3,7 @@
 #include <cv_bridge/cv_bridge.h>
 #include <sensor_msgs/image_encodings.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "dynobs/io/errors.hpp"
+#include "dynobs/messages/message_fill.hpp"
+#include "dynobs/messages/stereo_content.hpp"
 
 namespace dynobs::ros1 {
 namespace {
@@ -153,16 +156,15 @@ StereoCameraModel CameraFromInfo(const sensor_msgs::CameraInfo& left,
 }
 
 sensor_msgs::CameraInfo MakeCameraInfo(const PinholeCamera& camera, bool right) {
+    const CameraInfoMatrices m = RectifiedCameraInfo(camera, right);
     sensor_msgs::CameraInfo info;
     info.width = static_cast<uint32_t>(camera.width);
     info.height = static_cast<uint32_t>(camera.height);
     info.distortion_model = "plumb_bob";
-    info.D.assign(5, 0.0);
-    info.K = {camera.fx, 0.0, camera.cx, 0.0, camera.fy, camera.cy, 0.0, 0.0, 1.0};
-    info.R = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
-    info.P = {camera.fx, 0.0, camera.cx, right ? -camera.fx * camera.baseline_m : 0.0,
-              0.0, camera.fy, camera.cy, 0.0,
-              0.0, 0.0, 1.0, 0.0};
+    info.D = m.d;
+    std::copy(m.k.begin(), m.k.end(), info.K.begin());
+    std::copy(m.r.begin(), m.r.end(), info.R.begin());
+    std::copy(m.p.begin(), m.p.end(), info.P.begin());
     return info;
 }
 
@@ -198,16 +200,7 @@ Eigen::Isometry3d ToEigen(const geometry_msgs::Transform& t) {
 }
 
 geometry_msgs::Transform ToTransformMsg(const Eigen::Isometry3d& T) {
-    geometry_msgs::Transform t;
-    t.translation.x = T.translation().x();
-    t.translation.y = T.translation().y();
-    t.translation.z = T.translation().z();
-    const Eigen::Quaterniond q(T.rotation());
-    t.rotation.x = q.x();
-    t.rotation.y = q.y();
-    t.rotation.z = q.z();
-    t.rotation.w = q.w();
-    return t;
+    return FillTransform<geometry_msgs::Transform>(T);
 }
 
 double ToSeconds(const ros::Time& t) {

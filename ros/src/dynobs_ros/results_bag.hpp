@@ -13,21 +13,13 @@
 namespace dynobs::ros1 {
 
 /// The world of poses that the stereo odometry made (the node's default ~odometry_frame).
-inline constexpr const char* kOdometryFrame = "dynobs_odom";
+using dynobs::kOdometryFrame;
 
-struct ResultsBagOptions {
-    /// Frame of the results and parent of camera_frame: the poses' world (a bag's --world-frame,
-    /// "world" for a folder; the node's "dynobs_odom" where the stereo odometry made the poses).
-    std::string world_frame{"world"};
-    /// Child of the processed camera pose (the rectified left camera) on /tf, and the overlay's
-    /// frame: a name of its own, so that playing this bag beside the recording gives no frame
-    /// of the recording a second parent.
-    std::string camera_frame{"dynobs_camera"};
-    double trail_s{5.0};  ///< the markers' trails cover this time [s]
-};
+/// The frames of the results (world, camera) and the trails' time.
+using ResultsBagOptions = ResultFrames;
 
-/// The topics of a results bag, in the order written per frame.
-const std::vector<std::string>& ResultsBagTopics();
+/// The topics of a results bag, in the order written per frame (ResultTopics).
+inline const std::vector<std::string>& ResultsBagTopics() { return ResultTopics(); }
 
 class ResultsBag {
 public:
@@ -45,7 +37,7 @@ public:
 private:
     BagFile file_;
     ResultsBagOptions options_;
-    MarkerBuilder markers_;
+    ResultMarkers markers_;
     size_t frames_{0};
 };
 

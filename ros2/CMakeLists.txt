@@ -22,3 +22,19 @@ target_include_directories(dynobs_ros2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dynobs_ros2 PUBLIC dynobs_io PRIVATE PkgConfig::DYNOBS_LZ4
                                                           PkgConfig::DYNOBS_ZSTD)
 dynobs_target_options(dynobs_ros2)
+
+# ROS 2 recordings that dynobs writes (docs/ros2.md, "Writing ROS 2 recordings and results"):
+# `dynobs sim --mcap` (stereo_mcap.*), `dynobs run --out-mcap` (results_mcap.*) and
+# `--out-foxglove` (Foxglove's JSON schemas: foxglove_*), on
+# Ros2Recording (the output file's policy, channels with rosbag2's metadata) and the messages'
+# content that ROS 1 shares (dynobs_messages).
+add_library(dynobs_ros2_output STATIC
+  src/dynobs_ros2/ros2_conversions.cpp
+  src/dynobs_ros2/ros2_recording.cpp
+  src/dynobs_ros2/stereo_mcap.cpp
+  src/dynobs_ros2/results_mcap.cpp
+  src/dynobs_ros2/foxglove_schemas.cpp
+  src/dynobs_ros2/foxglove_json.cpp
+  src/dynobs_ros2/foxglove_results.cpp)
+target_link_libraries(dynobs_ros2_output PUBLIC dynobs_ros2 dynobs_messages)
+dynobs_target_options(dynobs_ros2_output)

@@ -166,3 +166,7 @@ endif()
 
 # What the ROS 1 and ROS 2 front ends publish (issue 15): the content shared by both, free of ROS.
 dynobs_test(test_result_content dynobs_messages)
+# The ROS 2 recordings and results that dynobs writes (dynobs_ros2_output, docs/ros2.md).
+if(DYNOBS_HAVE_MCAP)
+  dynobs_test(test_ros2_output dynobs_ros2_output)
+endif()

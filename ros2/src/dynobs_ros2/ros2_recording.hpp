@@ -1,0 +1,65 @@
+#pragma once
+/// A ROS 2 recording that dynobs writes (`dynobs sim --mcap`, `dynobs run --out-mcap`): an MCAP
+/// file as `ros2 bag record -s mcap` makes it (profile ros2, ros2msg schemas as rosbag2 stores
+/// them, CDR messages, zstd chunks with message indexes, the summary), on McapWriter. The output
+/// policy of the ROS 1 bags (ros/src/dynobs_ros/bag_file.hpp): dynobs replaces only a recording
+/// it wrote itself, and only when told to (--force); any other file is refused, never
+/// overwritten or moved. Written under a hidden partial name and renamed when complete.
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "dynobs_ros2/mcap_writer.hpp"
+#include "dynobs_ros2/ros2_messages.hpp"
+
+namespace dynobs::ros2 {
+
+/// True when `path` is a whole MCAP file whose header says dynobs wrote it (library "dynobs",
+/// McapWriterOptions' default).
+bool IsDynobsMcap(const std::string& path);
+
+class Ros2Recording {
+public:
+    /// Claims `path`: a new name, or a recording dynobs wrote (IsDynobsMcap) when `replace`;
+    /// else InputError naming it. `profile`: the header's ("ros2"; "" for a file of Foxglove's
+    /// JSON schemas, which the ros2 profile does not admit).
+    Ros2Recording(const std::string& path, bool replace, const std::string& profile = "ros2");
+
+    /// `msg` on `topic` at log and publish time `time_ns`, sequence 0 (as rosbag2 writes). The
+    /// first message of a topic adds its channel (and its type's schema) with rosbag2's
+    /// metadata: offered_qos_profiles reliable and volatile, or transient local when `latched`
+    /// (/tf_static), and an empty topic_type_hash.
+    template <class M>
+    void Write(const std::string& topic, std::uint64_t time_ns, const M& msg,
+               bool latched = false) {
+        const std::vector<std::uint8_t> bytes = Encode(msg);
+        WriteBytes(topic, {M::kTypeName, "ros2msg", "", "cdr"}, time_ns,
+                   std::string(bytes.begin(), bytes.end()), latched);
+    }
+    /// A JSON message on `topic` of the schema `schema_name` (`schema`: its JSON Schema text),
+    /// log and publish time `time_ns`.
+    void WriteJson(const std::string& topic, const std::string& schema_name,
+                   const std::string& schema, std::uint64_t time_ns, const std::string& json) {
+        WriteBytes(topic, {schema_name, "jsonschema", schema, "json"}, time_ns, json, false);
+    }
+    /// Completes the recording under its name; InputError if a file that dynobs did not write
+    /// appeared there meanwhile, or the file cannot be written.
+    void Close();
+    const std::string& path() const { return writer_.path(); }
+    /// Messages written so far per topic.
+    const std::map<std::string, std::uint64_t>& counts() const { return counts_; }
+
+private:
+    /// A channel's schema and encodings; an empty ros2msg schema text is Ros2MsgSchema(name).
+    struct ChannelType {
+        std::string schema_name, schema_encoding, schema, message_encoding;
+    };
+    void WriteBytes(const std::string& topic, const ChannelType& type, std::uint64_t time_ns,
+                    const std::string& bytes, bool latched);
+
+    McapWriter writer_;
+    std::map<std::string, std::uint16_t> schemas_, channels_;
+    std::map<std::string, std::uint64_t> counts_;
+};
+
+}  // namespace dynobs::ros2

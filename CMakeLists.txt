@@ -198,7 +198,8 @@ add_executable(dynobs
   apps/bench_command.cpp
   apps/fault_command.cpp
   apps/front_end.cpp
-  apps/bag_io.cpp)
+  apps/bag_io.cpp
+  apps/mcap_output.cpp)
 target_link_libraries(dynobs PRIVATE dynobs_report dynobs_config dynobs_sim_io dynobs_io
                                      dynobs_faults dynobs_messages)
 target_include_directories(dynobs PRIVATE ${CMAKE_BINARY_DIR}/generated)
@@ -288,6 +289,8 @@ endif()
 if(DYNOBS_LZ4_FOUND AND DYNOBS_ZSTD_FOUND)
   set(DYNOBS_HAVE_MCAP ON)
   add_subdirectory(ros2)
+  target_link_libraries(dynobs PRIVATE dynobs_ros2_output)  # sim --mcap, run --out-mcap
+  target_compile_definitions(dynobs PRIVATE DYNOBS_HAVE_MCAP=1)
 else()
   message(STATUS "liblz4 or libzstd not found (pkg-config liblz4, libzstd): MCAP support "
                  "(dynobs_ros2) is not built (scripts/install-deps.sh installs them)")

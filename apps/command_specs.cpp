@@ -94,6 +94,12 @@ const CommandSpec& RunSpec() {
         s.options.push_back({"out-bag", "FILE",
                              "also write the results as a ROS 1 bag: tracks, markers, cost "
                              "layers, cloud, overlay and the camera's tf (docs/ros.md)"});
+        s.options.push_back({"out-mcap", "FILE",
+                             "also write the results as a ROS 2 recording (MCAP), the topics "
+                             "of --out-bag (docs/ros2.md)"});
+        s.options.push_back({"out-foxglove", "FILE",
+                             "also write the results in Foxglove's schemas (MCAP, JSON): "
+                             "foxglove.SceneUpdate markers, foxglove.Grid cost layers"});
         for (const OptionSpec& o : BagOptionSpecs()) s.options.push_back(o);
         s.options.push_back(kMaxFrames);
         s.options.push_back({"loop", "N",
@@ -103,7 +109,8 @@ const CommandSpec& RunSpec() {
                              "skip frames without a pose in poses.txt or tf (default: an "
                              "error)"});
         s.options.push_back({kForce.name, "",
-                             kForce.help + "; with --out-bag: replace a bag that dynobs wrote"});
+                             kForce.help + "; with --out-bag, --out-mcap, --out-foxglove: "
+                                           "replace a file that dynobs wrote"});
         return s;
     }();
     return spec;
@@ -233,8 +240,12 @@ const CommandSpec& SimSpec() {
          {"bag", "FILE",
           "also write the frames as a ROS 1 bag (docs/ros.md): images, camera_info, /tf and "
           "the simulated people boxes; with --out, where the ground truth stays"},
-         {"compressed", "", "with --bag: PNG sensor_msgs/CompressedImage on IMAGE/compressed"},
-         {kForce.name, "", kForce.help + "; with --bag: replace a bag that dynobs wrote"}}};
+         {"mcap", "FILE",
+          "also write the frames as a ROS 2 recording, MCAP (docs/ros2.md): the topics of "
+          "--bag"},
+         {"compressed", "",
+          "with --bag, --mcap: PNG sensor_msgs/CompressedImage on IMAGE/compressed"},
+         {kForce.name, "", kForce.help + "; with --bag, --mcap: replace a file that dynobs wrote"}}};
     return spec;
 }
 

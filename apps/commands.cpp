@@ -16,6 +16,7 @@
 #include "dynobs/sim_io/scenario_yaml.hpp"
 #include "dynobs/sim_io/sim_writer.hpp"
 #include "front_end.hpp"
+#include "mcap_output.hpp"
 
 namespace dynobs::cli {
 
@@ -89,11 +90,13 @@ int RunCommand(int argc, char** argv) {
     if (args.options.count("out-bag"))
         bag = std::make_unique<ResultsBagOutput>(args.options.at("out-bag"), *stream, config,
                                                  args.Has("force"));
-    const int code =
-        RunAndReport(*stream, config, out, args, limits, bag ? bag->Observer() : ResultObserver{});
+    ResultsMcapOutput mcap(args, *stream, config);  // --out-mcap, --out-foxglove
+    const int code = RunAndReport(*stream, config, out, args, limits,
+                                  Chain(bag ? bag->Observer() : ResultObserver{}, mcap.Observer()));
     if (const std::string pass = PassSummary(*stream); !pass.empty())
         std::fprintf(stderr, "dynobs run: %s\n", pass.c_str());
     if (bag) std::printf("results bag %s\n", bag->Close().c_str());
+    std::fputs(mcap.Close().c_str(), stdout);
     return code;
 }
 

@@ -14,6 +14,7 @@
 #include "dynobs/io/writers.hpp"
 #include "dynobs/sim_io/scenario_yaml.hpp"
 #include "dynobs/sim_io/sim_writer.hpp"
+#include "mcap_output.hpp"
 
 namespace dynobs::cli {
 
@@ -24,8 +25,10 @@ int SimCommand(int argc, char** argv) {
         throw UsageError("needs --out DIR (or --preview PNG)");
     if (args.options.count("bag") && !args.options.count("out"))
         throw UsageError("--bag needs --out DIR too: the ground truth is written there");
-    if (args.Has("compressed") && !args.options.count("bag"))
-        throw UsageError("--compressed is an option of --bag FILE");
+    if (args.options.count("mcap") && !args.options.count("out"))
+        throw UsageError("--mcap needs --out DIR too: the ground truth is written there");
+    if (args.Has("compressed") && !args.options.count("bag") && !args.options.count("mcap"))
+        throw UsageError("--compressed is an option of --bag FILE and --mcap FILE");
     Scenario scenario = LoadScenario(args.positional[0]);
     if (args.options.count("seed"))
         scenario.seed = static_cast<std::uint64_t>(args.GetInt("seed", 1, 0));
@@ -57,6 +60,11 @@ int SimCommand(int argc, char** argv) {
         bag = std::make_unique<SimBagOutput>(args.options.at("bag"), sim.camera(),
                                              args.Has("compressed"),
                                              scenario.writer.write_detections, args.Has("force"));
+    std::unique_ptr<SimMcapOutput> mcap;
+    if (args.options.count("mcap"))
+        mcap = std::make_unique<SimMcapOutput>(args.options.at("mcap"), sim.camera(),
+                                               args.Has("compressed"),
+                                               scenario.writer.write_detections, args.Has("force"));
     const auto start = std::chrono::steady_clock::now();
     int last_decile = -1;
     const auto progress = [&](int done, int total) {
@@ -68,11 +76,13 @@ int SimCommand(int argc, char** argv) {
                      done, total, done / std::max(s, 1e-9));
     };
     const double render_hz = WriteSimulation(sim, out, scenario.writer, progress,
-                                             bag ? bag->Observer() : FrameObserver{});
+                                             Chain(bag ? bag->Observer() : FrameObserver{},
+                                                   mcap ? mcap->Observer() : FrameObserver{}));
     std::printf("%s: %d stereo frames of %dx%d rendered at %.1f frames/s into %s\n",
                 scenario.name.c_str(), sim.num_frames(), scenario.scene.rig.width,
                 scenario.scene.rig.height, render_hz, out.c_str());
     if (bag) std::printf("%s: %s\n", args.options.at("bag").c_str(), bag->Close().c_str());
+    if (mcap) std::printf("%s: %s\n", args.options.at("mcap").c_str(), mcap->Close().c_str());
     return 0;
 }
 

@@ -167,6 +167,11 @@ endif()
 # What the ROS 1 and ROS 2 front ends publish (issue 15): the content shared by both, free of ROS.
 dynobs_test(test_result_content dynobs_messages)
 # The ROS 2 recordings and results that dynobs writes (dynobs_ros2_output, docs/ros2.md).
+# `dynobs sim --mcap`, `dynobs run --out-mcap` and `--out-foxglove` as a user runs them, read back
+# and checked by tools/ros2-reference (those tests skip, saying why, without node or its
+# node_modules).
 if(DYNOBS_HAVE_MCAP)
   dynobs_test(test_ros2_output dynobs_ros2_output)
+  dynobs_test(test_cli_mcap_out dynobs_ros2)
+  add_dependencies(test_cli_mcap_out dynobs)
 endif()

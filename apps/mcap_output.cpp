@@ -4,7 +4,6 @@
 #include "dynobs/io/errors.hpp"
 
 #ifdef DYNOBS_HAVE_MCAP
-#include "dynobs_ros2/foxglove_results.hpp"
 #include "dynobs_ros2/results_mcap.hpp"
 #include "dynobs_ros2/stereo_mcap.hpp"
 #endif
@@ -14,8 +13,8 @@ namespace dynobs::cli {
 #ifdef DYNOBS_HAVE_MCAP
 
 struct ResultsMcapOutput::Impl {
-    std::unique_ptr<ros2::ResultsMcap> ros;               ///< --out-mcap
-    std::unique_ptr<ros2::FoxgloveResultsMcap> foxglove;  ///< --out-foxglove
+    std::unique_ptr<ros2::ResultsMcap> ros;       ///< --out-mcap
+    std::unique_ptr<ros2::ResultsMcap> foxglove;  ///< --out-foxglove
 };
 
 ResultsMcapOutput::ResultsMcapOutput(const Args& args, const FrameStream& stream,
@@ -32,7 +31,8 @@ ResultsMcapOutput::ResultsMcapOutput(const Args& args, const FrameStream& stream
     if (args.options.count("out-foxglove")) {
         const std::string& path = args.options.at("out-foxglove");
         RefuseTheRecording(path, stream, "--out-foxglove");
-        impl_->foxglove = std::make_unique<ros2::FoxgloveResultsMcap>(path, frames, force);
+        impl_->foxglove = std::make_unique<ros2::ResultsMcap>(path, frames, force,
+                                                              ros2::ResultSchemas::kFoxglove);
     }
 }
 
@@ -40,7 +40,7 @@ ResultObserver ResultsMcapOutput::Observer() {
     if (!impl_->ros && !impl_->foxglove) return {};
     return [this](const StereoFrame& frame, const FrameResult& result, const CostGrid& grid) {
         if (impl_->ros) impl_->ros->Add(frame, result, grid);
-        if (impl_->foxglove) impl_->foxglove->Add(result, grid);
+        if (impl_->foxglove) impl_->foxglove->Add(frame, result, grid);
     };
 }
 

@@ -13,7 +13,7 @@
 namespace dynobs::cli {
 
 /// The results recordings of `dynobs run`: --out-mcap FILE (ROS 2 messages, ros2::ResultsMcap)
-/// and --out-foxglove FILE (Foxglove's schemas, ros2::FoxgloveResultsMcap), fed by the run's
+/// and --out-foxglove FILE (Foxglove's schemas, ResultSchemas::kFoxglove), fed by the run's
 /// ResultObserver.
 class ResultsMcapOutput {
 public:

@@ -34,7 +34,6 @@ add_library(dynobs_ros2_output STATIC
   src/dynobs_ros2/stereo_mcap.cpp
   src/dynobs_ros2/results_mcap.cpp
   src/dynobs_ros2/foxglove_schemas.cpp
-  src/dynobs_ros2/foxglove_json.cpp
-  src/dynobs_ros2/foxglove_results.cpp)
+  src/dynobs_ros2/foxglove_json.cpp)
 target_link_libraries(dynobs_ros2_output PUBLIC dynobs_ros2 dynobs_messages)
 dynobs_target_options(dynobs_ros2_output)

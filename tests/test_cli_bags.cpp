@@ -21,6 +21,7 @@
 #include <string>
 
 #include "cli_runner.hpp"
+#include "crossing_scenario.hpp"
 #include "dynobs_ros/bag_file.hpp"
 #include "temp_dir.hpp"
 
@@ -33,28 +34,12 @@ using test::ReadFile;
 using test::RunCli;
 using test::TempDir;
 
-/// 1.5 s at 20 Hz, 376x240: the camera drives along x at 0.5 m/s while a person crosses 4 m
-/// ahead at 1.2 m/s (the simulated detector boxes them).
-constexpr const char* kScenario = R"(name: bag_crossing
-duration_s: 1.5
-rig: {width: 376, height: 240}
-camera:
-  path: {waypoints: [[0, 0], [4, 0]], speed_mps: 0.5}
-world:
-  - {type: room, min: [-2, -4], max: [10, 6]}
-agents:
-  - {type: person, path: {waypoints: [[4, -2], [4, 2]], speed_mps: 1.2}}
-writer: {static_map_spacing_m: 0}
-)";
-constexpr int kFrames = 30;
+constexpr int kFrames = test::kCrossingFrames;
+using test::PersonTrack;
 
-/// The scenario rendered into DIR/data and, with `flags`, DIR/NAME.
+/// The scenario rendered into DIR/data and DIR/NAME (--bag) with `flags`; DIR/NAME.
 fs::path Render(const TempDir& dir, const std::string& name, const std::string& flags = "") {
-    const std::string scenario = dir.Write("scenario.yaml", kScenario);
-    const CliResult r = RunCli("sim " + scenario + " --out " + dir.dir() + "/data --no-gt-images" +
-                               " --bag " + dir.dir() + "/" + name + " " + flags);
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return dir.path / name;
+    return test::RenderCrossing(dir, "--bag", name, flags);
 }
 
 /// `dynobs run INPUT --out DIR/OUT` with `flags`; the run folder.
@@ -129,20 +114,6 @@ TEST(CliBags, WithoutTheWorldFrameInTfTheStereoOdometryMakesThePoses) {
               std::string::npos);
 }
 
-/// gt/objects.csv: the person's x-y by frame time (rounded to ms).
-std::map<long, Eigen::Vector2d> PersonTrack(const fs::path& objects_csv) {
-    std::map<long, Eigen::Vector2d> track;
-    std::istringstream in(ReadFile(objects_csv));
-    std::string line;
-    std::getline(in, line);  // header: frame,time,id,class,x,y,...
-    while (std::getline(in, line)) {
-        std::vector<std::string> f;
-        std::istringstream fields(line);
-        for (std::string v; std::getline(fields, v, ',');) f.push_back(v);
-        track[std::lround(std::stod(f[1]) * 1000)] = {std::stod(f[4]), std::stod(f[5])};
-    }
-    return track;
-}
 
 TEST(CliBags, OutBagHoldsEveryTopicPerFrameAndTheMovingPersonNearTheGroundTruth) {
     const TempDir dir("cli_bags");

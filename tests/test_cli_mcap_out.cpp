@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "crossing_scenario.hpp"
 #include "dynobs_ros2/mcap_reader.hpp"
 #include "dynobs_ros2/ros2_messages.hpp"
 #include "temp_dir.hpp"
@@ -29,28 +30,12 @@ using test::ReadFile;
 using test::RunCli;
 using test::TempDir;
 
-/// 1.5 s at 20 Hz, 376x240: the camera drives along x at 0.5 m/s while a person crosses 4 m
-/// ahead at 1.2 m/s (the simulated detector boxes them); the scenario of test_cli_bags.cpp.
-constexpr const char* kScenario = R"(name: mcap_crossing
-duration_s: 1.5
-rig: {width: 376, height: 240}
-camera:
-  path: {waypoints: [[0, 0], [4, 0]], speed_mps: 0.5}
-world:
-  - {type: room, min: [-2, -4], max: [10, 6]}
-agents:
-  - {type: person, path: {waypoints: [[4, -2], [4, 2]], speed_mps: 1.2}}
-writer: {static_map_spacing_m: 0}
-)";
-constexpr int kFrames = 30;
+constexpr int kFrames = test::kCrossingFrames;
+using test::PersonTrack;
 
-/// The scenario rendered into DIR/data and, with `flags`, DIR/NAME as --mcap.
+/// The scenario rendered into DIR/data and DIR/NAME (--mcap) with `flags`; DIR/NAME.
 fs::path Render(const TempDir& dir, const std::string& name, const std::string& flags = "") {
-    const std::string scenario = dir.Write("scenario.yaml", kScenario);
-    const CliResult r = RunCli("sim " + scenario + " --out " + dir.dir() + "/data --no-gt-images" +
-                               " --mcap " + dir.dir() + "/" + name + " " + flags);
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return dir.path / name;
+    return test::RenderCrossing(dir, "--mcap", name, flags);
 }
 
 /// `dynobs run DIR/data --out DIR/run --out-mcap DIR/NAME` with `flags`; the recording.
@@ -80,21 +65,6 @@ std::vector<M> Messages(const fs::path& file, const std::string& topic) {
         out.push_back(
             ros2::Decode<M>(reinterpret_cast<const std::uint8_t*>(m->data.data()), m->data.size()));
     return out;
-}
-
-/// gt/objects.csv: the person's x-y by frame time (rounded to ms).
-std::map<long, Eigen::Vector2d> PersonTrack(const fs::path& objects_csv) {
-    std::map<long, Eigen::Vector2d> track;
-    std::istringstream in(ReadFile(objects_csv));
-    std::string line;
-    std::getline(in, line);  // header: frame,time,id,class,x,y,...
-    while (std::getline(in, line)) {
-        std::vector<std::string> f;
-        std::istringstream fields(line);
-        for (std::string v; std::getline(fields, v, ',');) f.push_back(v);
-        track[std::lround(std::stod(f[1]) * 1000)] = {std::stod(f[4]), std::stod(f[5])};
-    }
-    return track;
 }
 
 double Seconds(const ros2::Time& t) { return t.sec + 1e-9 * t.nanosec; }
@@ -192,16 +162,24 @@ std::string ReferenceToolingMissing() {
     if (const std::string why = ReferenceToolingMissing(); !why.empty()) \
     GTEST_SKIP() << "SKIPPED: the reference check needs Node.js and its packages: " << why
 
+/// The output of the shell command `command` (its exit status into `status` when given).
+std::string Output(const std::string& command, int* status = nullptr) {
+    std::string output;
+    FILE* pipe = popen(command.c_str(), "r");
+    for (char buffer[4096]; pipe && std::fgets(buffer, sizeof buffer, pipe);) output += buffer;
+    const int code = pipe ? pclose(pipe) : -1;
+    if (status) *status = code;
+    return output;
+}
+
 /// check-mcap.mjs --strict on `file`; its JSON summary's path, or empty after a failure.
 fs::path CheckMcap(const fs::path& file) {
     const fs::path json = file.string() + ".json";
     const std::string command = "node " + std::string(DYNOBS_SOURCE_DIR) +
                                 "/tools/ros2-reference/check-mcap.mjs " + file.string() +
                                 " --strict --quiet --json " + json.string() + " 2>&1";
-    std::string output;
-    FILE* pipe = popen(command.c_str(), "r");
-    for (char buffer[4096]; pipe && std::fgets(buffer, sizeof buffer, pipe);) output += buffer;
-    const int status = pipe ? pclose(pipe) : -1;
+    int status = -1;
+    const std::string output = Output(command, &status);
     EXPECT_EQ(status, 0) << command << "\n" << output;
     return status == 0 ? json : fs::path();
 }
@@ -215,11 +193,7 @@ std::string Summary(const fs::path& json, const std::string& expression,
         "\")); const r = " +
         (second.empty() ? "null" : "JSON.parse(fs.readFileSync(\"" + second.string() + "\"))") +
         "; process.stdout.write(JSON.stringify(" + expression + "));";
-    std::string output;
-    FILE* pipe = popen(("node -e '" + script + "' 2>&1").c_str(), "r");
-    for (char buffer[4096]; pipe && std::fgets(buffer, sizeof buffer, pipe);) output += buffer;
-    if (pipe) pclose(pipe);
-    return output;
+    return Output("node -e '" + script + "' 2>&1");
 }
 
 TEST(CliMcapOut, TheReferenceImplementationReadsAndDecodesSimMcap) {
@@ -325,9 +299,8 @@ TEST(CliMcapOut, SimMcapAgreesWithTheReferenceWriterOnTheSameDataset) {
             (d, k) => d + a.transform.rotation[k] * b.transform.rotation[k], 0);
         return same && t && Math.abs(dot) > 1 - 1e-9;
     })())";
-    EXPECT_EQ(Summary(ours, tf_agrees, theirs), "true")
-        << Summary(ours, "[s.topics[\"/tf\"].first_message, r.topics[\"/tf\"].first_message]",
-                   theirs);
+    EXPECT_EQ(Summary(ours, tf_agrees, theirs), "true") << Summary(
+        ours, "[s.topics[\"/tf\"].first_message, r.topics[\"/tf\"].first_message]", theirs);
     // An MCAP recording that dynobs did not write (the reference writer's) is refused, even with
     // --force, and left as it was.
     const std::uintmax_t size = fs::file_size(reference);
@@ -365,11 +338,7 @@ process.stdout.write(bad.length ? bad.slice(0, 5).join("; ") : "conforms");
 )";
     script.replace(script.find("MESSAGE"), 7, dir.Write("message.json", message));
     script.replace(script.find("SCHEMA"), 6, dir.Write("schema.json", schema));
-    std::string output;
-    FILE* pipe = popen(("node -e '" + script + "' 2>&1").c_str(), "r");
-    for (char buffer[4096]; pipe && std::fgets(buffer, sizeof buffer, pipe);) output += buffer;
-    if (pipe) pclose(pipe);
-    return output;
+    return Output("node -e '" + script + "' 2>&1");
 }
 
 TEST(CliMcapOut, OutFoxgloveHoldsSceneAndGridsThatTheReferenceReadsAndThatFitTheirSchemas) {
@@ -451,7 +420,7 @@ TEST(CliMcapOut, RefusesAFileDynobsDidNotWriteAndReplacesItsOwnOnlyWithForce) {
 
 TEST(CliMcapOut, CompressedNeedsBagOrMcapAndMcapNeedsOut) {
     const TempDir dir("cli_mcap_out");
-    const std::string scenario = dir.Write("scenario.yaml", kScenario);
+    const std::string scenario = dir.Write("scenario.yaml", test::kCrossingScenario);
     CliResult r = RunCli("sim " + scenario + " --out " + dir.dir() + "/data --compressed");
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("--compressed is an option of --bag FILE and --mcap FILE"),

@@ -8,30 +8,15 @@
 #include "dynobs/messages/result_content.hpp"
 #include "dynobs/messages/result_markers.hpp"
 #include "dynobs/messages/stereo_content.hpp"
+#include "result_fixtures.hpp"
 
 namespace dynobs {
 namespace {
 
-/// A person (track 7, two points) and a point of no cluster; a lost track 3.
+/// The fixture's frame with a covariance that tells rows from columns.
 FrameResult TwoObjectResult() {
-    FrameResult r;
-    r.time_s = 2.5;
-    r.filtered = {{1.f, 2.f, 0.5f}, {1.1f, 2.f, 1.5f}, {5.f, 0.f, 1.f}};
-    r.point_labels = {0, 0, -1};
-    TrackedObject person;
-    person.track_id = 7;
-    person.object_class = ObjectClass::kPerson;
-    person.cluster = MakeCluster(r.filtered, {0, 1});
-    person.filtered_position = {1.05, 2.0};
-    person.velocity = {0.8, -0.1};
-    person.covariance = Eigen::Matrix4d::Identity() * 0.01;
-    person.covariance(0, 1) = 0.002;
-    r.objects.push_back(person);
-    MovingObject lost;
-    lost.track_id = 3;
-    lost.position = {4.0, 1.0};
-    lost.lost = true;
-    r.lost.push_back(lost);
+    FrameResult r = test::TwoObjectResult();
+    r.objects[0].covariance(0, 1) = 0.002;
     return r;
 }
 
@@ -127,11 +112,7 @@ TEST(ResultContent, MarkersClearFirstThenBoxLabelArrowOfAMovingObjectAndTheLostD
 }
 
 TEST(StereoContent, RightCameraInfoHasMinusFxTimesTheBaselineAndTheNamesTheReferenceWriters) {
-    PinholeCamera camera;
-    camera.fx = camera.fy = 300.0;
-    camera.cx = 160.0;
-    camera.cy = 120.0;
-    camera.baseline_m = 0.12;
+    const PinholeCamera camera = test::TestCamera();
     const CameraInfoMatrices left = RectifiedCameraInfo(camera, false);
     const CameraInfoMatrices right = RectifiedCameraInfo(camera, true);
     EXPECT_DOUBLE_EQ(left.p[3], 0.0);

@@ -8,11 +8,11 @@
 
 #include "dynobs/io/errors.hpp"
 #include "dynobs_ros2/foxglove_json.hpp"
-#include "dynobs_ros2/foxglove_results.hpp"
 #include "dynobs_ros2/mcap_reader.hpp"
 #include "dynobs_ros2/results_mcap.hpp"
 #include "dynobs_ros2/ros2_conversions.hpp"
 #include "dynobs_ros2/stereo_mcap.hpp"
+#include "result_fixtures.hpp"
 #include "temp_dir.hpp"
 
 namespace dynobs::ros2 {
@@ -21,15 +21,21 @@ namespace {
 namespace fs = std::filesystem;
 using test::TempDir;
 
-PinholeCamera Camera() {
-    PinholeCamera c;
-    c.fx = c.fy = 300.0;
-    c.cx = 160.0;
-    c.cy = 120.0;
-    c.width = 32;
-    c.height = 24;
-    c.baseline_m = 0.12;
-    return c;
+using test::TestCamera;
+using test::TwoObjectResult;
+
+/// The fixture's frame at `time_s`.
+FrameResult ResultAt(double time_s) {
+    FrameResult r = TwoObjectResult();
+    r.time_s = time_s;
+    return r;
+}
+
+/// An empty 20 x 20 cost grid.
+CostGrid SmallGrid() {
+    CostGridConfig config;
+    config.width_cells = config.height_cells = 20;
+    return CostGrid(config);
 }
 
 /// Every message of `file` per topic, its bytes; and each channel's schema name by topic.
@@ -80,8 +86,8 @@ TEST(Ros2Conversions, ImagesAreMono8OrBgr8RowsWithoutPaddingAndOthersAreRefused)
 TEST(StereoMcapWriter, WritesTheReferenceTopicsWithTfStaticLatchedOnce) {
     const TempDir dir("ros2_output");
     const fs::path file = dir.path / "stereo.mcap";
-    StereoMcapWriter writer(file.string(), Camera(), StereoMcapOptions{}, false);
-    const cv::Mat grey(24, 32, CV_8UC1, cv::Scalar(100));
+    StereoMcapWriter writer(file.string(), TestCamera(), StereoMcapOptions{}, false);
+    const cv::Mat grey(240, 320, CV_8UC1, cv::Scalar(100));
     const std::vector<Box2D> people{Box2D{1.f, 2.f, 3.f, 4.f, 0.5f, -1}};
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.translation() = Eigen::Vector3d(1.0, 2.0, 3.0);
@@ -99,7 +105,7 @@ TEST(StereoMcapWriter, WritesTheReferenceTopicsWithTfStaticLatchedOnce) {
     const auto info = DecodeBytes<CameraInfo>(c.messages.at("/stereo/right/camera_info")[1]);
     EXPECT_DOUBLE_EQ(info.p[3], -36.0);
     EXPECT_EQ(info.header.stamp.nanosec, 50'000'000u);
-    EXPECT_EQ(info.width, 32u);
+    EXPECT_EQ(info.width, 320u);
     const auto tf = DecodeBytes<TFMessage>(c.messages.at("/tf")[0]);
     EXPECT_DOUBLE_EQ(tf.transforms[0].transform.translation.y, 2.0);
     EXPECT_DOUBLE_EQ(tf.transforms[0].transform.rotation.w, 1.0);
@@ -114,8 +120,8 @@ TEST(StereoMcapWriter, CompressedWritesPngOnImageCompressedOnly) {
     const fs::path file = dir.path / "png.mcap";
     StereoMcapOptions options;
     options.compressed = true;
-    StereoMcapWriter writer(file.string(), Camera(), options, false);
-    const cv::Mat grey(24, 32, CV_8UC1, cv::Scalar(100));
+    StereoMcapWriter writer(file.string(), TestCamera(), options, false);
+    const cv::Mat grey(240, 320, CV_8UC1, cv::Scalar(100));
     writer.Add(1.0, grey, grey, Eigen::Isometry3d::Identity(), nullptr);
     writer.Close();
     const Contents c = Read(file);
@@ -126,37 +132,15 @@ TEST(StereoMcapWriter, CompressedWritesPngOnImageCompressedOnly) {
     EXPECT_EQ(png.format, "mono8; png compressed ");
 }
 
-/// A frame with a person (track 7) and a lost track 3, on a small grid.
-FrameResult PersonResult(double time_s) {
-    FrameResult r;
-    r.time_s = time_s;
-    r.filtered = {{1.f, 2.f, 0.5f}, {1.1f, 2.f, 1.5f}, {5.f, 0.f, 1.f}};
-    r.point_labels = {0, 0, -1};
-    dynobs::TrackedObject person;
-    person.track_id = 7;
-    person.object_class = ObjectClass::kPerson;
-    person.cluster = MakeCluster(r.filtered, {0, 1});
-    person.filtered_position = {1.05, 2.0};
-    person.velocity = {0.8, -0.1};
-    r.objects.push_back(person);
-    MovingObject lost;
-    lost.track_id = 3;
-    lost.position = {4.0, 1.0};
-    r.lost.push_back(lost);
-    return r;
-}
-
 TEST(ResultsMcap, EveryTopicOncePerFrameInTheWorldFrameWithTheSharedContent) {
     const TempDir dir("ros2_output");
     const fs::path file = dir.path / "results.mcap";
-    CostGridConfig grid_config;
-    grid_config.width_cells = grid_config.height_cells = 20;
-    const CostGrid grid(grid_config);
+    const CostGrid grid = SmallGrid();
     StereoFrame frame;
-    frame.left = cv::Mat(24, 32, CV_8UC1, cv::Scalar(80));
-    frame.camera = Camera();
+    frame.left = cv::Mat(240, 320, CV_8UC1, cv::Scalar(80));
+    frame.camera = TestCamera();
     ResultsMcap results(file.string(), ResultFrames{}, false);
-    for (int i = 0; i < 2; ++i) results.Add(frame, PersonResult(1.0 + 0.1 * i), grid);
+    for (int i = 0; i < 2; ++i) results.Add(frame, ResultAt(1.0 + 0.1 * i), grid);
     results.Close();
     EXPECT_EQ(results.frames(), 2u);
     const Contents c = Read(file);
@@ -178,14 +162,14 @@ TEST(ResultsMcap, EveryTopicOncePerFrameInTheWorldFrameWithTheSharedContent) {
     EXPECT_EQ(occupancy.info.width, 20u);
     EXPECT_EQ(occupancy.data, OccupancyValues(grid.static_layer()));
     const auto cloud = DecodeBytes<PointCloud2>(c.messages.at("/dynobs/cloud")[0]);
-    EXPECT_EQ(cloud.data, ClassifiedCloudPoints(PersonResult(1.0)).data);
+    EXPECT_EQ(cloud.data, ClassifiedCloudPoints(ResultAt(1.0)).data);
     EXPECT_EQ(cloud.row_step, 3u * 24u);
     ASSERT_EQ(cloud.fields.size(), 6u);
     EXPECT_EQ(cloud.fields[4].name, "track_id");
     const auto overlay = DecodeBytes<Image>(c.messages.at("/dynobs/overlay")[0]);
     EXPECT_EQ(overlay.encoding, "bgr8");
     EXPECT_EQ(overlay.header.frame_id, "dynobs_camera");
-    EXPECT_EQ(overlay.width, 32u);
+    EXPECT_EQ(overlay.width, 320u);
 }
 
 TEST(FoxgloveJson, Base64IsRfc4648WithPadding) {
@@ -212,25 +196,24 @@ TEST(FoxgloveJson, GridIsTheOccupancyValuesAndSceneStartsByDeletingEverything) {
     EXPECT_NE(grid.find("\"position\":{\"x\":-1,"), std::string::npos) << grid;
     EXPECT_NE(grid.find("\"type\":2}],\"data\":\"AGRj\"}"), std::string::npos) << grid;
     ResultMarkers builder;
-    const std::string scene = FoxgloveSceneJson(builder.Build(PersonResult(1.0)), 7, "world");
-    EXPECT_EQ(scene.rfind("{\"deletions\":[{\"timestamp\":{\"sec\":0,\"nsec\":7},\"type\":1", 0), 0u)
+    const std::string scene = FoxgloveSceneJson(builder.Build(ResultAt(1.0)), 7, "world");
+    EXPECT_EQ(scene.rfind("{\"deletions\":[{\"timestamp\":{\"sec\":0,\"nsec\":7},\"type\":1", 0),
+              0u)
         << scene;
-    for (const char* part : {"\"id\":\"boxes/7\"", "\"cubes\":[", "\"texts\":[", "\"text\":\"7 person\"",
-                             "\"arrows\":[", "\"cylinders\":["})
+    for (const char* part : {"\"id\":\"boxes/7\"", "\"cubes\":[", "\"texts\":[",
+                             "\"text\":\"7 person\"", "\"arrows\":[", "\"cylinders\":["})
         EXPECT_NE(scene.find(part), std::string::npos) << part << " in " << scene;
     EXPECT_NE(FoxgloveGridSchema().find("\"title\":\"foxglove.Grid\""), std::string::npos);
     EXPECT_NE(FoxgloveSceneUpdateSchema().find("\"title\":\"foxglove.CubePrimitive\""),
               std::string::npos);
 }
 
-TEST(FoxgloveResultsMcap, FiveJsonTopicsPerFrameInAFileOfNoProfile) {
+TEST(ResultsMcap, FoxgloveSchemasAreFiveJsonTopicsPerFrameInAFileOfNoProfile) {
     const TempDir dir("ros2_output");
     const fs::path file = dir.path / "scene.mcap";
-    CostGridConfig grid_config;
-    grid_config.width_cells = grid_config.height_cells = 20;
-    const CostGrid grid(grid_config);
-    FoxgloveResultsMcap scene(file.string(), ResultFrames{}, false);
-    for (int i = 0; i < 2; ++i) scene.Add(PersonResult(1.0 + 0.1 * i), grid);
+    const CostGrid grid = SmallGrid();
+    ResultsMcap scene(file.string(), ResultFrames{}, false, ResultSchemas::kFoxglove);
+    for (int i = 0; i < 2; ++i) scene.Add(StereoFrame{}, ResultAt(1.0 + 0.1 * i), grid);
     scene.Close();
     McapReader reader(file.string());
     EXPECT_EQ(reader.header().profile, "");

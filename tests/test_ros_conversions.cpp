@@ -11,20 +11,12 @@
 #include "dynobs_ros/conversions.hpp"
 #include "dynobs_ros/node_params.hpp"
 #include "dynobs_ros/result_messages.hpp"
+#include "result_fixtures.hpp"
 
 namespace dynobs::ros1 {
 namespace {
 
-PinholeCamera Camera() {
-    PinholeCamera c;
-    c.fx = c.fy = 300.0;
-    c.cx = 160.0;
-    c.cy = 120.0;
-    c.width = 320;
-    c.height = 240;
-    c.baseline_m = 0.12;
-    return c;
-}
+PinholeCamera Camera() { return test::TestCamera(); }
 
 template <typename F>
 std::string ErrorOf(F&& f) {
@@ -155,26 +147,7 @@ TEST(RosConversions, OccupancyFollowsCostmap2dAndUnknownIsMinusOne) {
     }
 }
 
-FrameResult TwoObjectResult() {
-    FrameResult r;
-    r.time_s = 2.5;
-    r.filtered = {{1.f, 2.f, 0.5f}, {1.1f, 2.f, 1.5f}, {5.f, 0.f, 1.f}};
-    r.point_labels = {0, 0, -1};
-    TrackedObject person;
-    person.track_id = 7;
-    person.object_class = ObjectClass::kPerson;
-    person.cluster = MakeCluster(r.filtered, {0, 1});
-    person.filtered_position = {1.05, 2.0};
-    person.velocity = {0.8, -0.1};
-    person.covariance = Eigen::Matrix4d::Identity() * 0.01;
-    r.objects.push_back(person);
-    MovingObject lost;
-    lost.track_id = 3;
-    lost.position = {4.0, 1.0};
-    lost.lost = true;
-    r.lost.push_back(lost);
-    return r;
-}
+using test::TwoObjectResult;
 
 TEST(RosConversions, TracksCarryClassStateBoxAndTheLostOnes) {
     std_msgs::Header header;

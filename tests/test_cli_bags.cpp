@@ -36,14 +36,11 @@ using test::TempDir;
 
 constexpr const char* kScenario = test::kCrossingScenario;
 constexpr int kFrames = test::kCrossingFrames;
+using test::PersonTrack;
 
-/// The scenario rendered into DIR/data and, with `flags`, DIR/NAME.
+/// The scenario rendered into DIR/data and DIR/NAME (--bag) with `flags`; DIR/NAME.
 fs::path Render(const TempDir& dir, const std::string& name, const std::string& flags = "") {
-    const std::string scenario = dir.Write("scenario.yaml", kScenario);
-    const CliResult r = RunCli("sim " + scenario + " --out " + dir.dir() + "/data --no-gt-images" +
-                               " --bag " + dir.dir() + "/" + name + " " + flags);
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return dir.path / name;
+    return test::RenderCrossing(dir, "--bag", name, flags);
 }
 
 /// `dynobs run INPUT --out DIR/OUT` with `flags`; the run folder.
@@ -118,20 +115,6 @@ TEST(CliBags, WithoutTheWorldFrameInTfTheStereoOdometryMakesThePoses) {
               std::string::npos);
 }
 
-/// gt/objects.csv: the person's x-y by frame time (rounded to ms).
-std::map<long, Eigen::Vector2d> PersonTrack(const fs::path& objects_csv) {
-    std::map<long, Eigen::Vector2d> track;
-    std::istringstream in(ReadFile(objects_csv));
-    std::string line;
-    std::getline(in, line);  // header: frame,time,id,class,x,y,...
-    while (std::getline(in, line)) {
-        std::vector<std::string> f;
-        std::istringstream fields(line);
-        for (std::string v; std::getline(fields, v, ',');) f.push_back(v);
-        track[std::lround(std::stod(f[1]) * 1000)] = {std::stod(f[4]), std::stod(f[5])};
-    }
-    return track;
-}
 
 TEST(CliBags, OutBagHoldsEveryTopicPerFrameAndTheMovingPersonNearTheGroundTruth) {
     const TempDir dir("cli_bags");

@@ -161,7 +161,7 @@ if(DYNOBS_HAVE_MCAP)
   # Reading a ROS 2 recording (docs/ros2.md): McapStream, and `dynobs run` on the reference
   # tooling's recordings (tools/ros2-reference; skipped, saying why, without node).
   dynobs_test(test_mcap_stream dynobs_ros2 opencv_imgcodecs)
-  dynobs_test(test_cli_mcap)
+  dynobs_test(test_cli_mcap Eigen3::Eigen)  # crossing_scenario.hpp reads the ground truth with Eigen
   add_dependencies(test_cli_mcap dynobs)
 endif()
 

@@ -22,7 +22,7 @@ void UseProcessThreads(const PipelineConfig& config);
 /// - The trim threshold at 8 MiB and one arena for all threads: with the fixed threshold glibc
 ///   also stops adapting its trim threshold (128 kB), so it gave the top of the heap back to the
 ///   system after every frame, and the stereo worker's arena was unmapped whenever it emptied;
-///   the next frame faulted all of it in again (docs/RELIABILITY.md, "Allocator": 30 % of a
+///   the next frame faulted all of it in again (docs/RELIABILITY.md, "Allocator": 27 % of a
 ///   run's time in page faults and zeroing). At most 8 MiB of freed heap stays resident.
 void SetUpMallocForFrames();
 

@@ -267,6 +267,22 @@ if(DYNOBS_BUILD_ROS)
   endif()
 endif()
 
+# Foxglove live view (issue 15, foxglove/): a WebSocket server speaking foxglove.websocket.v1,
+# on Debian's header-only websocketpp, standalone asio and nlohmann-json. Built where the three
+# are found; DYNOBS_HAVE_FOXGLOVE tells the CLI and tests/.
+find_package(websocketpp QUIET)
+find_package(nlohmann_json 3 QUIET)
+find_path(DYNOBS_ASIO_INCLUDE_DIR asio.hpp)
+if(websocketpp_FOUND AND nlohmann_json_FOUND AND DYNOBS_ASIO_INCLUDE_DIR)
+  set(DYNOBS_HAVE_FOXGLOVE ON)
+  add_subdirectory(foxglove)
+else()
+  set(DYNOBS_HAVE_FOXGLOVE OFF)
+  message(STATUS "websocketpp, standalone asio or nlohmann-json not found: the Foxglove server "
+                 "(dynobs_foxglove, --foxglove) is not built (scripts/install-deps.sh installs "
+                 "libwebsocketpp-dev libasio-dev nlohmann-json3-dev)")
+endif()
+
 if(DYNOBS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -7,6 +7,8 @@ packages=(
   libeigen3-dev libopencv-dev libopencv-contrib-dev libyaml-cpp-dev libnanoflann-dev
   libgtest-dev libbenchmark-dev
   libpcl-dev  # optional PCL baseline (issue 6); CMake skips it when absent
+  # the Foxglove live view (issue 15, foxglove/): header-only; CMake skips it when absent
+  libwebsocketpp-dev libasio-dev nlohmann-json3-dev
   # the fuzz build (scripts/fuzz.sh): clang, and its libFuzzer runtime (libclang_rt.fuzzer),
   # which clang only recommends
   clang libclang-rt-14-dev

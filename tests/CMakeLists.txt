@@ -146,3 +146,8 @@ if(DYNOBS_HAVE_ROS)
     add_dependencies(${name} dynobs)
   endforeach()
 endif()
+
+# Foxglove live view (issue 15, foxglove/): the protocol's encoding and the server over loopback.
+if(DYNOBS_HAVE_FOXGLOVE)
+  dynobs_test(test_foxglove_server dynobs_foxglove dynobs_websocketpp nlohmann_json::nlohmann_json)
+endif()

@@ -12,6 +12,7 @@ target_compile_definitions(dynobs_websocketpp INTERFACE ASIO_STANDALONE
 
 add_library(dynobs_foxglove STATIC
   src/dynobs_foxglove/protocol.cpp
+  src/dynobs_foxglove/subscriptions.cpp
   src/dynobs_foxglove/ws_server.cpp)
 target_include_directories(dynobs_foxglove PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dynobs_foxglove PUBLIC Threads::Threads

@@ -17,6 +17,7 @@
 #include "dynobs/core/config_error.hpp"
 #include "dynobs/io/errors.hpp"
 #include "dynobs_foxglove/protocol.hpp"
+#include "dynobs_foxglove/subscriptions.hpp"
 #include "dynobs_foxglove/ws_server.hpp"
 
 namespace dynobs::foxglove {
@@ -288,6 +289,31 @@ TEST(FoxgloveProtocol, ChannelNeedsATopicAndAnEncoding) {
     EXPECT_NE(Validate(no_encoding).find("encoding"), std::string::npos);
 }
 
+TEST(ClientSubscriptions, KeepsTheClientsIdPerChannelAndRefusesWhatTheSpecForbids) {
+    const std::map<std::uint32_t, Channel> channels{{1, TracksChannel()}, {2, TracksChannel()}};
+    ClientSubscriptions subscriptions;
+    EXPECT_TRUE(subscriptions.Subscribe({{7, 1}}, channels).empty());
+    EXPECT_EQ(subscriptions.SubscriptionFor(1), 7u);
+    EXPECT_EQ(subscriptions.SubscriptionFor(2), std::nullopt);
+    const std::vector<std::string> refused =
+        subscriptions.Subscribe({{8, 3}, {7, 2}, {9, 1}, {10, 2}}, channels);
+    ASSERT_EQ(refused.size(), 3u);  // no channel 3, id 7 in use, channel 1 already subscribed
+    EXPECT_NE(refused[0].find("no channel 3"), std::string::npos);
+    EXPECT_NE(refused[1].find("in use"), std::string::npos);
+    EXPECT_NE(refused[2].find("already subscribed"), std::string::npos);
+    EXPECT_EQ(subscriptions.SubscriptionFor(2), 10u);
+}
+
+TEST(ClientSubscriptions, UnsubscribeFreesTheIdAndTheChannel) {
+    const std::map<std::uint32_t, Channel> channels{{1, TracksChannel()}};
+    ClientSubscriptions subscriptions;
+    subscriptions.Subscribe({{7, 1}}, channels);
+    EXPECT_TRUE(subscriptions.Unsubscribe({7}).empty());
+    EXPECT_EQ(subscriptions.SubscriptionFor(1), std::nullopt);
+    EXPECT_EQ(subscriptions.Unsubscribe({7}).size(), 1u);              // no longer a subscription
+    EXPECT_TRUE(subscriptions.Subscribe({{7, 1}}, channels).empty());  // the id may be reused
+}
+
 TEST(FoxgloveServerOptions, DefaultsAreLoopbackThePortFoxgloveUsesAnd8MiB) {
     const FoxgloveServerOptions options;
     EXPECT_EQ(options.address, "127.0.0.1");
@@ -496,6 +522,24 @@ TEST(FoxgloveServer, StopClosesConnectedClientsAndLaterPublishesAreIgnored) {
     f.server->Stop();                                   // idempotent
     EXPECT_EQ(f.Log().find("cut"), std::string::npos);  // closed by handshake, not cut
     EXPECT_THROW(f.server->Publish(tracks + 1, 1, "no such channel"), std::out_of_range);
+}
+
+TEST(FoxgloveServer, StopEndsEvenWhenAClientNeverReadsAgain) {
+    Fixture f(256 * 1024);
+    const int cloud = f.server->AddChannel({"/dynobs/cloud", "cdr", "PointCloud2", "", ""});
+    f.server->Start();
+    TestClient stalled(64 * 1024);
+    ASSERT_TRUE(stalled.Connect(f.server->Port()));
+    stalled.Send(SubscribeMessage(1, cloud));
+    stalled.Barrier();
+    stalled.Stall();
+    const std::string payload(64 * 1024, 'x');
+    for (int i = 0; i < 200; ++i) f.server->Publish(cloud, 0, payload);
+    // The close frame waits behind full buffers: the close handshake times out (1 s), the
+    // connection is dropped, and the client's losses are reported.
+    f.server->Stop();
+    EXPECT_TRUE(f.server->Clients().empty());
+    EXPECT_NE(f.Log().find("dropped (it read too slowly)"), std::string::npos) << f.Log();
 }
 
 TEST(FoxgloveServer, APortInUseIsAnErrorNamingTheAddressAndPort) {

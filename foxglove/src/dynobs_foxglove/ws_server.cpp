@@ -13,6 +13,7 @@
 
 #include "dynobs/core/config_error.hpp"
 #include "dynobs/io/errors.hpp"
+#include "dynobs_foxglove/subscriptions.hpp"
 
 namespace dynobs::foxglove {
 namespace {
@@ -29,8 +30,7 @@ constexpr auto kStopGrace = std::chrono::seconds(2);
 struct Client {
     std::uint64_t key{0};  ///< order of connection: the key of its stats
     std::string remote;
-    std::map<std::uint32_t, std::uint32_t> channel_by_subscription;
-    std::map<std::uint32_t, std::uint32_t> subscription_by_channel;
+    ClientSubscriptions subscriptions;
     bool warned_dropping{false};
 };
 
@@ -66,8 +66,7 @@ private:
     void OnOpen(Hdl hdl);
     void OnClose(Hdl hdl);
     void OnMessage(Hdl hdl, const WsServer::message_ptr& message);
-    void Subscribe(Hdl hdl, Client& client, const std::vector<Subscription>& subscriptions);
-    void Unsubscribe(Hdl hdl, Client& client, const std::vector<std::uint32_t>& ids);
+    void Refuse(Hdl hdl, StatusLevel level, const std::vector<std::string>& refusals);
     void Deliver(std::uint32_t channel_id, std::uint64_t timestamp_ns,
                  const std::shared_ptr<const std::string>& payload, std::size_t size);
     bool SendFrame(Hdl hdl, std::uint32_t subscription_id, std::uint64_t timestamp_ns,
@@ -275,10 +274,12 @@ void FoxgloveServer::Impl::OnMessage(Hdl hdl, const WsServer::message_ptr& messa
     const ClientRequest request = DecodeClientRequest(message->get_payload());
     switch (request.kind) {
         case ClientRequest::Kind::kSubscribe:
-            Subscribe(hdl, it->second, request.subscriptions);
+            Refuse(hdl, StatusLevel::kError,
+                   it->second.subscriptions.Subscribe(request.subscriptions, channels_));
             break;
         case ClientRequest::Kind::kUnsubscribe:
-            Unsubscribe(hdl, it->second, request.subscription_ids);
+            Refuse(hdl, StatusLevel::kWarning,
+                   it->second.subscriptions.Unsubscribe(request.subscription_ids));
             break;
         case ClientRequest::Kind::kUnsupported:
             SendStatus(hdl, StatusLevel::kWarning, "unsupported op '" + request.op + "' ignored");
@@ -289,37 +290,9 @@ void FoxgloveServer::Impl::OnMessage(Hdl hdl, const WsServer::message_ptr& messa
     }
 }
 
-void FoxgloveServer::Impl::Subscribe(Hdl hdl, Client& client,
-                                     const std::vector<Subscription>& subscriptions) {
-    for (const Subscription& s : subscriptions) {
-        std::string refusal;
-        if (!channels_.count(s.channel_id))
-            refusal = "no channel " + std::to_string(s.channel_id);
-        else if (client.channel_by_subscription.count(s.id))
-            refusal = "subscription id " + std::to_string(s.id) + " is in use";
-        else if (client.subscription_by_channel.count(s.channel_id))
-            refusal = "already subscribed to channel " + std::to_string(s.channel_id);
-        if (!refusal.empty()) {
-            SendStatus(hdl, StatusLevel::kError, "subscribe: " + refusal);
-            continue;
-        }
-        client.channel_by_subscription[s.id] = s.channel_id;
-        client.subscription_by_channel[s.channel_id] = s.id;
-    }
-}
-
-void FoxgloveServer::Impl::Unsubscribe(Hdl hdl, Client& client,
-                                       const std::vector<std::uint32_t>& ids) {
-    for (const std::uint32_t id : ids) {
-        const auto it = client.channel_by_subscription.find(id);
-        if (it == client.channel_by_subscription.end()) {
-            SendStatus(hdl, StatusLevel::kWarning,
-                       "unsubscribe: no subscription " + std::to_string(id));
-            continue;
-        }
-        client.subscription_by_channel.erase(it->second);
-        client.channel_by_subscription.erase(it);
-    }
+void FoxgloveServer::Impl::Refuse(Hdl hdl, StatusLevel level,
+                                  const std::vector<std::string>& refusals) {
+    for (const std::string& refusal : refusals) SendStatus(hdl, level, refusal);
 }
 
 void FoxgloveServer::Impl::Deliver(std::uint32_t channel_id, std::uint64_t timestamp_ns,
@@ -327,9 +300,10 @@ void FoxgloveServer::Impl::Deliver(std::uint32_t channel_id, std::uint64_t times
                                    std::size_t size) {
     if (payload) pending_bytes_ -= size;
     for (auto& [hdl, client] : clients_) {
-        const auto subscription = client.subscription_by_channel.find(channel_id);
-        if (subscription == client.subscription_by_channel.end()) continue;
-        const bool sent = payload && SendFrame(hdl, subscription->second, timestamp_ns, *payload);
+        const std::optional<std::uint32_t> subscription =
+            client.subscriptions.SubscriptionFor(channel_id);
+        if (!subscription) continue;
+        const bool sent = payload && SendFrame(hdl, *subscription, timestamp_ns, *payload);
         CountFrame(client, !sent);
         if (!sent && !client.warned_dropping) {
             client.warned_dropping = true;

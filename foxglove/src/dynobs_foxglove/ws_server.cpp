@@ -69,8 +69,8 @@ private:
     void Refuse(Hdl hdl, StatusLevel level, const std::vector<std::string>& refusals);
     void Deliver(std::uint32_t channel_id, std::uint64_t timestamp_ns,
                  const std::shared_ptr<const std::string>& payload, std::size_t size);
-    bool SendFrame(Hdl hdl, std::uint32_t subscription_id, std::uint64_t timestamp_ns,
-                   const std::string& payload);
+    bool SendFrame(WsServer::connection_type& connection, std::uint32_t subscription_id,
+                   std::uint64_t timestamp_ns, const std::string& payload);
     void SendText(Hdl hdl, const std::string& text);
     void SendStatus(Hdl hdl, StatusLevel level, const std::string& message);
     void CloseAll();
@@ -302,28 +302,35 @@ void FoxgloveServer::Impl::Deliver(std::uint32_t channel_id, std::uint64_t times
     for (auto& [hdl, client] : clients_) {
         const std::optional<std::uint32_t> subscription =
             client.subscriptions.SubscriptionFor(channel_id);
-        if (!subscription) continue;
-        const bool sent = payload && SendFrame(hdl, *subscription, timestamp_ns, *payload);
-        CountFrame(client, !sent);
-        if (!sent && !client.warned_dropping) {
-            client.warned_dropping = true;
-            log_("warning: client " + client.remote + " reads too slowly: dropping frames (over " +
-                 std::to_string(options_.send_queue_limit_bytes) + " bytes queued)");
+        asio::error_code ec;
+        const WsServer::connection_ptr connection = server_.get_con_from_hdl(hdl, ec);
+        if (!subscription || ec || connection->get_state() != websocketpp::session::state::open)
+            continue;    // closing: the frame is neither sent nor dropped
+        if (!payload) {  // dropped in Publish: this thread was that far behind
+            CountFrame(client, true);
+            continue;
         }
+        if (connection->get_buffered_amount() > options_.send_queue_limit_bytes) {
+            CountFrame(client, true);
+            if (!client.warned_dropping)
+                log_("warning: client " + client.remote + " reads too slowly: dropping frames " +
+                     "(over " + std::to_string(options_.send_queue_limit_bytes) + " bytes queued)");
+            client.warned_dropping = true;
+            continue;
+        }
+        CountFrame(client, !SendFrame(*connection, *subscription, timestamp_ns, *payload));
     }
 }
 
-bool FoxgloveServer::Impl::SendFrame(Hdl hdl, std::uint32_t subscription_id,
-                                     std::uint64_t timestamp_ns, const std::string& payload) {
-    asio::error_code ec;
-    const WsServer::connection_ptr connection = server_.get_con_from_hdl(hdl, ec);
-    if (ec || connection->get_buffered_amount() > options_.send_queue_limit_bytes) return false;
+bool FoxgloveServer::Impl::SendFrame(WsServer::connection_type& connection,
+                                     std::uint32_t subscription_id, std::uint64_t timestamp_ns,
+                                     const std::string& payload) {
     const auto header = EncodeMessageDataHeader(subscription_id, timestamp_ns);
     const WsServer::message_ptr message =
-        connection->get_message(websocketpp::frame::opcode::binary, header.size() + payload.size());
+        connection.get_message(websocketpp::frame::opcode::binary, header.size() + payload.size());
     message->append_payload(header.data(), header.size());
     message->append_payload(payload);
-    return !connection->send(message);
+    return !connection.send(message);
 }
 
 void FoxgloveServer::Impl::CountFrame(const Client& client, bool dropped) {

@@ -183,9 +183,9 @@ struct Fixture {
         for (const std::string& line : log) all += line + "\n";
         return all;
     }
-    std::unique_ptr<FoxgloveServer> server;
     std::mutex log_mutex;
     std::vector<std::string> log;
+    std::unique_ptr<FoxgloveServer> server;  // last: stopped before the log it writes to goes
 };
 
 json SubscribeMessage(std::uint32_t id, int channel_id) {

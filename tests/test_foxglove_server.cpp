@@ -72,10 +72,11 @@ public:
     }
     ~TestClient() {
         Resume();
-        if (connection_ && state_ == State::kOpen) {
-            std::error_code ec;
-            connection_->close(websocketpp::close::status::normal, "", ec);
-        }
+        if (connection_)  // on the client's own thread, which may be closing it already
+            asio::post(ws_.get_io_service(), [this] {
+                std::error_code ec;
+                connection_->close(websocketpp::close::status::normal, "", ec);
+            });
         if (thread_.joinable()) thread_.join();
     }
 

@@ -186,3 +186,7 @@ if(DYNOBS_HAVE_MCAP)
   dynobs_test(test_cli_mcap_out dynobs_ros2)
   add_dependencies(test_cli_mcap_out dynobs)
 endif()
+# Foxglove live view (issue 15, foxglove/): the protocol's encoding and the server over loopback.
+if(DYNOBS_HAVE_FOXGLOVE)
+  dynobs_test(test_foxglove_server dynobs_foxglove dynobs_websocketpp nlohmann_json::nlohmann_json)
+endif()

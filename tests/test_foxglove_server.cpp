@@ -433,6 +433,36 @@ TEST(FoxgloveServer, UnsubscribeStopsTheChannelsMessages) {
     EXPECT_EQ(Decode(frames[1]).subscription_id, 2u);
 }
 
+TEST(FoxgloveServer, HasSubscribersFollowsSubscribeUnsubscribeAndDisconnect) {
+    Fixture f;
+    const int tracks = f.server->AddChannel(TracksChannel());
+    const int grid = f.server->AddChannel({"/dynobs/grid", "json", "dynobs.Grid", "{}", ""});
+    f.server->Start();
+    EXPECT_FALSE(f.server->HasSubscribers(tracks));
+    {
+        TestClient client;
+        ASSERT_TRUE(client.Connect(f.server->Port()));
+        client.Send(SubscribeMessage(1, tracks));
+        client.Barrier();
+        EXPECT_TRUE(f.server->HasSubscribers(tracks));
+        EXPECT_FALSE(f.server->HasSubscribers(grid));  // nobody watches it: not worth building
+        client.Send({{"op", "unsubscribe"}, {"subscriptionIds", {1}}});
+        client.Barrier();
+        EXPECT_FALSE(f.server->HasSubscribers(tracks));
+        client.Send(SubscribeMessage(2, grid));
+        client.Barrier();
+        EXPECT_TRUE(f.server->HasSubscribers(grid));
+    }  // the client goes
+    bool left = false;
+    for (int i = 0; i < 200 && !left; ++i) {
+        left = !f.server->HasSubscribers(grid);
+        if (!left) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    EXPECT_TRUE(left) << "a client that left is no subscriber";
+    EXPECT_FALSE(f.server->HasSubscribers(99));
+    EXPECT_THROW(f.server->SetSendQueueLimit(0), std::invalid_argument);
+}
+
 TEST(FoxgloveServer, AChannelAddedAfterConnectIsAdvertisedToConnectedAndLaterClients) {
     Fixture f;
     f.server->Start();

@@ -21,6 +21,10 @@ public:
     std::vector<std::string> Unsubscribe(const std::vector<std::uint32_t>& subscription_ids);
     /// The client's subscription id for the channel, if it has one.
     std::optional<std::uint32_t> SubscriptionFor(std::uint32_t channel_id) const;
+    /// The channels the client is subscribed to, each with the client's subscription id.
+    const std::map<std::uint32_t, std::uint32_t>& ByChannel() const {
+        return subscription_by_channel_;
+    }
 
 private:
     std::map<std::uint32_t, std::uint32_t> channel_by_subscription_;

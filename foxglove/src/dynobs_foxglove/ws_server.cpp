@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 #include <websocketpp/config/asio_no_tls.hpp>
@@ -57,6 +58,8 @@ public:
     int Port() const { return port_.load(); }
     int AddChannel(const Channel& channel);
     void Publish(int channel_id, std::uint64_t timestamp_ns, const void* data, std::size_t size);
+    bool HasSubscribers(int channel_id) const;
+    void SetSendQueueLimit(std::size_t bytes);
     std::vector<FoxgloveClientStats> Clients() const;
     void Stop();
 
@@ -75,6 +78,7 @@ private:
     void SendStatus(Hdl hdl, StatusLevel level, const std::string& message);
     void CloseAll();
     void CountFrame(const Client& client, bool dropped);
+    void UpdateSubscribed();
     std::string Where() const;
 
     FoxgloveServerOptions options_;
@@ -93,6 +97,9 @@ private:
     std::atomic<std::uint32_t> next_channel_id_{1};
     /// Payload bytes handed to the server thread that it has not yet queued to the clients.
     std::atomic<std::size_t> pending_bytes_{0};
+    std::atomic<std::size_t> send_queue_limit_bytes_;
+    mutable std::mutex subscribed_mutex_;
+    std::set<std::uint32_t> subscribed_;  ///< channels with at least one subscriber
     mutable std::mutex stats_mutex_;
     std::map<std::uint64_t, FoxgloveClientStats> stats_;
     std::mutex done_mutex_;
@@ -101,7 +108,9 @@ private:
 };
 
 FoxgloveServer::Impl::Impl(FoxgloveServerOptions options, FoxgloveLog log)
-    : options_(std::move(options)), log_(std::move(log)) {
+    : options_(std::move(options)),
+      log_(std::move(log)),
+      send_queue_limit_bytes_(options_.send_queue_limit_bytes) {
     ThrowIfInvalid("foxglove", Validate(options_));
     if (!log_)
         log_ = [](const std::string& line) {
@@ -176,7 +185,7 @@ void FoxgloveServer::Impl::Publish(int channel_id, std::uint64_t timestamp_ns, c
     // A null payload tells the server thread to count a drop for each subscriber: the thread
     // is this far behind, so the bytes are not even copied.
     std::shared_ptr<const std::string> payload;
-    if (pending_bytes_.load() <= options_.send_queue_limit_bytes) {
+    if (pending_bytes_.load() <= send_queue_limit_bytes_.load()) {
         payload = std::make_shared<const std::string>(static_cast<const char*>(data), size);
         pending_bytes_ += size;
     }
@@ -261,6 +270,7 @@ void FoxgloveServer::Impl::OnClose(Hdl hdl) {
              " frames sent, " + std::to_string(stats.frames_dropped) +
              " dropped (it read too slowly)");
     clients_.erase(it);
+    UpdateSubscribed();
 }
 
 void FoxgloveServer::Impl::OnMessage(Hdl hdl, const WsServer::message_ptr& message) {
@@ -276,10 +286,12 @@ void FoxgloveServer::Impl::OnMessage(Hdl hdl, const WsServer::message_ptr& messa
         case ClientRequest::Kind::kSubscribe:
             Refuse(hdl, StatusLevel::kError,
                    it->second.subscriptions.Subscribe(request.subscriptions, channels_));
+            UpdateSubscribed();
             break;
         case ClientRequest::Kind::kUnsubscribe:
             Refuse(hdl, StatusLevel::kWarning,
                    it->second.subscriptions.Unsubscribe(request.subscription_ids));
+            UpdateSubscribed();
             break;
         case ClientRequest::Kind::kUnsupported:
             SendStatus(hdl, StatusLevel::kWarning, "unsupported op '" + request.op + "' ignored");
@@ -310,11 +322,12 @@ void FoxgloveServer::Impl::Deliver(std::uint32_t channel_id, std::uint64_t times
             CountFrame(client, true);
             continue;
         }
-        if (connection->get_buffered_amount() > options_.send_queue_limit_bytes) {
+        const std::size_t limit = send_queue_limit_bytes_.load();
+        if (connection->get_buffered_amount() > limit) {
             CountFrame(client, true);
             if (!client.warned_dropping)
                 log_("warning: client " + client.remote + " reads too slowly: dropping frames " +
-                     "(over " + std::to_string(options_.send_queue_limit_bytes) + " bytes queued)");
+                     "(over " + std::to_string(limit) + " bytes queued)");
             client.warned_dropping = true;
             continue;
         }
@@ -331,6 +344,25 @@ bool FoxgloveServer::Impl::SendFrame(WsServer::connection_type& connection,
     message->append_payload(header.data(), header.size());
     message->append_payload(payload);
     return !connection.send(message);
+}
+
+void FoxgloveServer::Impl::UpdateSubscribed() {
+    std::set<std::uint32_t> subscribed;
+    for (const auto& [hdl, client] : clients_)
+        for (const auto& [channel, subscription] : client.subscriptions.ByChannel())
+            subscribed.insert(channel);
+    std::lock_guard<std::mutex> lock(subscribed_mutex_);
+    subscribed_.swap(subscribed);
+}
+
+bool FoxgloveServer::Impl::HasSubscribers(int channel_id) const {
+    std::lock_guard<std::mutex> lock(subscribed_mutex_);
+    return channel_id > 0 && subscribed_.count(static_cast<std::uint32_t>(channel_id)) > 0;
+}
+
+void FoxgloveServer::Impl::SetSendQueueLimit(std::size_t bytes) {
+    if (bytes == 0) throw std::invalid_argument("FoxgloveServer::SetSendQueueLimit: 0 bytes");
+    send_queue_limit_bytes_ = bytes;
 }
 
 void FoxgloveServer::Impl::CountFrame(const Client& client, bool dropped) {
@@ -358,6 +390,10 @@ void FoxgloveServer::Publish(int channel_id, std::uint64_t timestamp_ns, const v
                              std::size_t size) {
     impl_->Publish(channel_id, timestamp_ns, data, size);
 }
+bool FoxgloveServer::HasSubscribers(int channel_id) const {
+    return impl_->HasSubscribers(channel_id);
+}
+void FoxgloveServer::SetSendQueueLimit(std::size_t bytes) { impl_->SetSendQueueLimit(bytes); }
 std::vector<FoxgloveClientStats> FoxgloveServer::Clients() const { return impl_->Clients(); }
 void FoxgloveServer::Stop() { impl_->Stop(); }
 

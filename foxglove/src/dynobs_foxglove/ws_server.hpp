@@ -62,6 +62,14 @@ public:
     void Publish(int channel_id, std::uint64_t timestamp_ns, const std::string& bytes) {
         Publish(channel_id, timestamp_ns, bytes.data(), bytes.size());
     }
+    /// True when a connected client is subscribed to the channel: what is published on a channel
+    /// nobody watches need not be built. Any thread; it lags a subscribe by the server thread's
+    /// handling of it.
+    bool HasSubscribers(int channel_id) const;
+    /// Changes options.send_queue_limit_bytes (> 0) for the frames published from now on; any
+    /// thread. The live view keeps it at one frame's bytes, so a client is at most that far
+    /// behind.
+    void SetSendQueueLimit(std::size_t bytes);
     /// The clients connected now (after their handshake), in order of connection.
     std::vector<FoxgloveClientStats> Clients() const;
     /// Closes every connection and joins the server thread. Idempotent.

@@ -64,17 +64,16 @@ bool IsDynobsMcap(const std::string& path) {
 Ros2Recording::Ros2Recording(const std::string& path, bool replace, const std::string& profile)
     : writer_(Claimed(path, replace), WithProfile(profile)) {}
 
-void Ros2Recording::WriteBytes(const std::string& topic, const ChannelType& type,
+void Ros2Recording::WriteBytes(const std::string& topic, const MessageType& type,
                                std::uint64_t time_ns, const std::string& bytes, bool latched) {
     auto channel = channels_.find(topic);
     if (channel == channels_.end()) {
         auto schema = schemas_.find(type.schema_name);
         if (schema == schemas_.end()) {
-            const std::string text =
-                type.schema.empty() ? Ros2MsgSchema(type.schema_name) : type.schema;
             schema = schemas_
                          .emplace(type.schema_name,
-                                  writer_.AddSchema(type.schema_name, type.schema_encoding, text))
+                                  writer_.AddSchema(type.schema_name, type.schema_encoding,
+                                                    type.SchemaText()))
                          .first;
         }
         mcap::KeyValues metadata;  // rosbag2's, for the ROS 2 channels

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "dynobs_ros2/mcap_writer.hpp"
+#include "dynobs_ros2/message_sink.hpp"
 #include "dynobs_ros2/ros2_messages.hpp"
 
 namespace dynobs::ros2 {
@@ -18,30 +19,19 @@ namespace dynobs::ros2 {
 /// McapWriterOptions' default).
 bool IsDynobsMcap(const std::string& path);
 
-class Ros2Recording {
+class Ros2Recording : public MessageSink {
 public:
     /// Claims `path`: a new name, or a recording dynobs wrote (IsDynobsMcap) when `replace`;
     /// else InputError naming it. `profile`: the header's ("ros2"; "" for a file of Foxglove's
     /// JSON schemas, which the ros2 profile does not admit).
     Ros2Recording(const std::string& path, bool replace, const std::string& profile = "ros2");
 
-    /// `msg` on `topic` at log and publish time `time_ns`, sequence 0 (as rosbag2 writes). The
-    /// first message of a topic adds its channel (and its type's schema) with rosbag2's
-    /// metadata: offered_qos_profiles reliable and volatile, or transient local when `latched`
-    /// (/tf_static), and an empty topic_type_hash.
-    template <class M>
-    void Write(const std::string& topic, std::uint64_t time_ns, const M& msg,
-               bool latched = false) {
-        const std::vector<std::uint8_t> bytes = Encode(msg);
-        WriteBytes(topic, {M::kTypeName, "ros2msg", "", "cdr"}, time_ns,
-                   std::string(bytes.begin(), bytes.end()), latched);
-    }
-    /// A JSON message on `topic` of the schema `schema_name` (`schema`: its JSON Schema text),
-    /// log and publish time `time_ns`.
-    void WriteJson(const std::string& topic, const std::string& schema_name,
-                   const std::string& schema, std::uint64_t time_ns, const std::string& json) {
-        WriteBytes(topic, {schema_name, "jsonschema", schema, "json"}, time_ns, json, false);
-    }
+    /// A message on `topic` at log and publish time `time_ns`, sequence 0 (as rosbag2 writes).
+    /// The first message of a topic adds its channel (and its type's schema) with rosbag2's
+    /// metadata for CDR channels: offered_qos_profiles reliable and volatile, or transient local
+    /// when `latched` (/tf_static), and an empty topic_type_hash.
+    void WriteBytes(const std::string& topic, const MessageType& type, std::uint64_t time_ns,
+                    const std::string& bytes, bool latched) override;
     /// Completes the recording under its name; InputError if a file that dynobs did not write
     /// appeared there meanwhile, or the file cannot be written.
     void Close();
@@ -50,13 +40,6 @@ public:
     const std::map<std::string, std::uint64_t>& counts() const { return counts_; }
 
 private:
-    /// A channel's schema and encodings; an empty ros2msg schema text is Ros2MsgSchema(name).
-    struct ChannelType {
-        std::string schema_name, schema_encoding, schema, message_encoding;
-    };
-    void WriteBytes(const std::string& topic, const ChannelType& type, std::uint64_t time_ns,
-                    const std::string& bytes, bool latched);
-
     McapWriter writer_;
     std::map<std::string, std::uint16_t> schemas_, channels_;
     std::map<std::string, std::uint64_t> counts_;

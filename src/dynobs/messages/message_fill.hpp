@@ -133,24 +133,37 @@ ArrayMsg FillMarkers(const std::vector<SceneMarker>& markers, const HeaderMsg& h
     return array;
 }
 
-/// The messages of the first seven ResultTopics of a frame, each handed to `write(topic,
-/// message)` in topic order: the tracks, the markers, the static, dynamic, uncertain and
-/// aggregated cost layers (the grid after the frame) and the classified cloud, all with `header`
-/// (the world frame). The overlay and /tf are the front end's own (its image and transform
-/// types).
+/// The messages of the first seven ResultTopics of a frame that `wants(topic)`, each handed to
+/// `write(topic, message)` in topic order: the tracks, the markers, the static, dynamic,
+/// uncertain and aggregated cost layers (the grid after the frame) and the classified cloud, all
+/// with `header` (the world frame). A topic not wanted is not built. The overlay and /tf are the
+/// front end's own (its image and transform types).
+template <class TracksMsg, class MarkersMsg, class GridMsg, class CloudMsg, class HeaderMsg,
+          class Wants, class Write>
+void ForEachResultMessage(const FrameResult& result, const CostGrid& grid,
+                          const std::vector<SceneMarker>& markers, const HeaderMsg& header,
+                          Wants&& wants, Write&& write) {
+    const std::vector<std::string>& topic = ResultTopics();
+    if (wants(topic[0])) write(topic[0], FillTracks<TracksMsg>(result, header));
+    if (wants(topic[1])) write(topic[1], FillMarkers<MarkersMsg>(markers, header));
+    if (wants(topic[2])) write(topic[2], FillOccupancyGrid<GridMsg>(grid.static_layer(), header));
+    if (wants(topic[3])) write(topic[3], FillOccupancyGrid<GridMsg>(grid.dynamic_layer(), header));
+    if (wants(topic[4]))
+        write(topic[4], FillOccupancyGrid<GridMsg>(grid.uncertain_layer(result.time_s), header));
+    if (wants(topic[5]))
+        write(topic[5], FillOccupancyGrid<GridMsg>(grid.Aggregate(result.time_s), header));
+    if (wants(topic[6])) write(topic[6], FillClassifiedCloud<CloudMsg>(result, header));
+}
+
+/// Every one of the seven messages (a recording, which wants them all).
 template <class TracksMsg, class MarkersMsg, class GridMsg, class CloudMsg, class HeaderMsg,
           class Write>
 void ForEachResultMessage(const FrameResult& result, const CostGrid& grid,
                           const std::vector<SceneMarker>& markers, const HeaderMsg& header,
                           Write&& write) {
-    const std::vector<std::string>& topic = ResultTopics();
-    write(topic[0], FillTracks<TracksMsg>(result, header));
-    write(topic[1], FillMarkers<MarkersMsg>(markers, header));
-    write(topic[2], FillOccupancyGrid<GridMsg>(grid.static_layer(), header));
-    write(topic[3], FillOccupancyGrid<GridMsg>(grid.dynamic_layer(), header));
-    write(topic[4], FillOccupancyGrid<GridMsg>(grid.uncertain_layer(result.time_s), header));
-    write(topic[5], FillOccupancyGrid<GridMsg>(grid.Aggregate(result.time_s), header));
-    write(topic[6], FillClassifiedCloud<CloudMsg>(result, header));
+    ForEachResultMessage<TracksMsg, MarkersMsg, GridMsg, CloudMsg>(
+        result, grid, markers, header, [](const std::string&) { return true; },
+        std::forward<Write>(write));
 }
 
 /// People boxes as a dynobs_msgs ImageBoxArray [px].

@@ -19,6 +19,7 @@
 #include "crossing_scenario.hpp"
 #include "dynobs_ros2/mcap_reader.hpp"
 #include "dynobs_ros2/ros2_messages.hpp"
+#include "reference_tooling.hpp"
 #include "temp_dir.hpp"
 
 namespace dynobs {
@@ -119,6 +120,27 @@ TEST(CliMcapOut, OutMcapHoldsEveryTopicPerFrameAndTheMovingPersonNearTheGroundTr
     EXPECT_EQ(markers.back().markers[0].action, ros2::Marker::kDeleteAll);
 }
 
+TEST(CliMcapOut, PeopleTopicOfSimMcapGivesTheBoxesOfTheFoldersDetectionsCsv) {
+    const TempDir dir("cli_mcap_out");
+    const fs::path recording = Render(dir, "people.mcap");
+    const std::string config =
+        dir.Write("file.yaml",
+                  "detect_people: true\npeople_detector:\n  backend: file\n  model: " + dir.dir() +
+                      "/data/detections.csv\n  confidence_threshold: 0.0\n");
+    const CliResult folder = RunCli("run " + dir.dir() + "/data --out " + dir.dir() +
+                                    "/folder --pictures-every 0 --config " + config);
+    ASSERT_EQ(folder.exit_code, 0) << folder.output;
+    const std::string folder_tracks = ReadFile(dir.path / "folder/tracks.csv");
+    EXPECT_NE(folder_tracks.find(",person,"), std::string::npos) << folder_tracks;
+    const CliResult mcap = RunCli("run " + recording.string() + " --out " + dir.dir() +
+                                  "/mcap --pictures-every 0 --people-topic /stereo/left/people");
+    ASSERT_EQ(mcap.exit_code, 0) << mcap.output;
+    EXPECT_NE(mcap.output.find("people boxes of /stereo/left/people (30 messages)"),
+              std::string::npos)
+        << mcap.output;
+    EXPECT_EQ(ReadFile(dir.path / "mcap/tracks.csv"), folder_tracks);
+}
+
 TEST(CliMcapOut, SimMcapHoldsImagesCameraInfoTfAndPeopleOfEveryFrame) {
     const TempDir dir("cli_mcap_out");
     const fs::path recording = Render(dir, "crossing.mcap");
@@ -146,21 +168,6 @@ TEST(CliMcapOut, SimMcapHoldsImagesCameraInfoTfAndPeopleOfEveryFrame) {
         boxes += static_cast<int>(people.boxes.size());
     EXPECT_GT(boxes, 0) << "the simulated detector boxes the person";
 }
-
-/// Why the reference tooling cannot run here (empty when it can).
-std::string ReferenceToolingMissing() {
-    if (std::system("node --version > /dev/null 2>&1") != 0)
-        return "node is not on the PATH (scripts/install-deps.sh installs Debian's nodejs)";
-    const fs::path modules = fs::path(DYNOBS_SOURCE_DIR) / "tools/ros2-reference/node_modules";
-    if (!fs::is_directory(modules))
-        return modules.string() +
-               " is missing: npm ci --prefix tools/ros2-reference --ignore-scripts installs it";
-    return "";
-}
-
-#define SKIP_WITHOUT_REFERENCE_TOOLING()                                 \
-    if (const std::string why = ReferenceToolingMissing(); !why.empty()) \
-    GTEST_SKIP() << "SKIPPED: the reference check needs Node.js and its packages: " << why
 
 /// The output of the shell command `command` (its exit status into `status` when given).
 std::string Output(const std::string& command, int* status = nullptr) {

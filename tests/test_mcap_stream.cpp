@@ -44,6 +44,9 @@ struct Spec {
     bool compressed{false};        ///< PNG CompressedImage on IMAGE/compressed
     std::int64_t right_offset_ns{0};
     std::string message_encoding{"cdr"}, schema_encoding{"ros2msg"};  ///< of the left images
+    /// /people: one box at x = 10 i px in every other frame (from frame 0), of this score;
+    /// negative: no people topic.
+    float people_score{-1.0f};
 };
 
 Time StampOf(std::int64_t ns) {
@@ -127,6 +130,7 @@ void WriteRecording(const std::string& path, const Spec& s, int begin = 0, int e
     r.Topic("/tf", TFMessage::kTypeName);
     r.Topic("/tf_static", TFMessage::kTypeName);
     r.Topic("/odom", Odometry::kTypeName);
+    if (s.people_score >= 0.0f) r.Topic("/people", ImageBoxArray::kTypeName);
     r.Put("/tf_static", kT0, TFMessage{{TfOf("base", "cam_left", kT0, 0.0, 0.5)}});
     for (int i = begin; i < (end < 0 ? s.frames : end); ++i) {
         const std::int64_t ns = kT0 + i * 100 * kMs;
@@ -142,6 +146,10 @@ void WriteRecording(const std::string& path, const Spec& s, int begin = 0, int e
             r.Put("/cam/left/camera_info", ns, InfoOf(s, false));
             r.Put("/cam/right/camera_info", ns, InfoOf(s, true));
         }
+        if (s.people_score >= 0.0f && i % 2 == 0)
+            r.Put("/people", ns,
+                  ImageBoxArray{{StampOf(ns), "cam_left"},
+                                {{10.0f * i, 2.0f, 12.0f, 30.0f, s.people_score}}});
         PutImage(r, kLeft, ns, Picture(i, s, 0), "cam_left", s.compressed);
         PutImage(r, kRight, ns + s.right_offset_ns, Picture(i, s, 3), "cam_right", s.compressed);
     }
@@ -191,7 +199,7 @@ TEST(McapStream, DefaultsAreTheBagsPlusNoOdometryTopic) {
 
 TEST(McapStream, ValidateNamesTheBadField) {
     McapOptions o;
-    o.people_topic = "/people";
+    o.people_topic = o.left_topic;
     EXPECT_TRUE(Has(Validate(o), "people_topic")) << Validate(o);
     o = {};
     o.right_info_topic = o.left_info();
@@ -228,6 +236,46 @@ TEST(McapStream, PlaysEveryFrameWithItsStampImagesAndTfPose) {
     stream.Rewind();  // --loop
     EXPECT_EQ(ReadAll(stream).size(), 4u);
     EXPECT_TRUE(Has(stream.PassSummary(), "4 frames; 0 left and 0 right")) << stream.PassSummary();
+}
+
+TEST(McapStream, PeopleTopicGivesEachFrameTheBoxesOfItsStamp) {
+    const TempDir dir("mcap_stream");
+    const std::string path = dir.dir() + "/people.mcap";
+    Spec s;
+    s.people_score = 0.75f;
+    WriteRecording(path, s);
+    McapOptions o = Options();
+    o.people_topic = "/people";
+    McapStream stream(path, o);
+    EXPECT_TRUE(AnyHas(stream.messages(), "people boxes of /people (2 messages)"));
+    const std::vector<StereoFrame> frames = ReadAll(stream);
+    ASSERT_EQ(frames.size(), 4u);
+    for (int i = 0; i < 4; ++i) {
+        const std::vector<Box2D>& people = frames[static_cast<size_t>(i)].people;
+        if (i % 2 == 1) {
+            EXPECT_TRUE(people.empty()) << i;  // no message at its stamp
+            continue;
+        }
+        ASSERT_EQ(people.size(), 1u) << i;
+        EXPECT_EQ(people[0].x, 10.0f * i);
+        EXPECT_EQ(people[0].h, 30.0f);
+        EXPECT_EQ(people[0].score, 0.75f);
+    }
+}
+
+TEST(McapStream, BadPeopleBoxesAndAMissingPeopleTopicAreNamed) {
+    const TempDir dir("mcap_stream");
+    const std::string path = dir.dir() + "/people.mcap";
+    Spec s;
+    s.people_score = 2.0f;
+    WriteRecording(path, s);
+    McapOptions o = Options();
+    o.people_topic = "/people";
+    const std::string bad = OpenError(path, o);
+    EXPECT_TRUE(Has(bad, "/people") && Has(bad, "box 0: score must be in [0, 1]")) << bad;
+    o.people_topic = "/detections";
+    const std::string missing = OpenError(path, o);
+    EXPECT_TRUE(Has(missing, "/detections")) << missing;
 }
 
 TEST(McapStream, CompressedPngImagesGiveTheSamePixels) {

@@ -56,9 +56,7 @@ void BagStream::Impl::Open() {
     DecidePoses();
     if (!options.people_topic.empty()) {
         people = ReadPeople(bag, path, options.people_topic);
-        messages.push_back(path + ": people boxes of " + options.people_topic + " (" +
-                           std::to_string(people.size()) +
-                           " messages), matched to the left images by stamp");
+        messages.push_back(PeopleNote(path, options.people_topic, people.size()));
     }
     expected = ReadingBag(path, [&] {
         rosbag::View left(bag, rosbag::TopicQuery(options.left_topic));

@@ -116,24 +116,7 @@ sensor_msgs::CameraInfo MakeCameraInfo(const PinholeCamera& camera, bool right) 
 }
 
 std::vector<Box2D> ToBoxes(const dynobs_msgs::ImageBoxArray& msg, const std::string& topic) {
-    std::vector<Box2D> boxes;
-    boxes.reserve(msg.boxes.size());
-    for (const dynobs_msgs::ImageBox& b : msg.boxes) {
-        const std::string where = topic + ": box " + std::to_string(boxes.size()) + ": ";
-        for (const float v : {b.x, b.y, b.width, b.height, b.score})
-            if (!std::isfinite(v)) throw InputError(where + "non-finite value");
-        if (!(b.width > 0.f) || !(b.height > 0.f))
-            throw InputError(where + "width and height must be positive");
-        if (b.score < 0.f || b.score > 1.f) throw InputError(where + "score must be in [0, 1]");
-        Box2D box;
-        box.x = b.x;
-        box.y = b.y;
-        box.w = b.width;
-        box.h = b.height;
-        box.score = b.score;
-        boxes.push_back(box);
-    }
-    return boxes;
+    return ReadPeopleBoxes(msg, topic);
 }
 
 Eigen::Isometry3d ToEigen(const geometry_msgs::Transform& t) {

@@ -89,6 +89,10 @@ McapContents ReadContents(McapRecording& rec, const McapOptions& o) {
         rec.Require(o.odom_topic, {Odometry::kTypeName}, "--odom-topic");
         topics.insert(o.odom_topic);
     }
+    if (!o.people_topic.empty()) {
+        rec.Require(o.people_topic, {ImageBoxArray::kTypeName}, "--people-topic");
+        topics.insert(o.people_topic);
+    }
     for (const char* tf : {"/tf", "/tf_static"})
         if (rec.topics().count(tf)) {
             rec.Require(tf, {TFMessage::kTypeName}, "transforms");
@@ -103,6 +107,11 @@ McapContents ReadContents(McapRecording& rec, const McapOptions& o) {
         if (topic == o.left_info() && !left_info) left_info = rec.Decode<CameraInfo>(*m);
         if (topic == o.right_info() && !right_info) right_info = rec.Decode<CameraInfo>(*m);
         if (topic == o.odom_topic) AddOdometry(c, rec.Decode<Odometry>(*m));
+        if (topic == o.people_topic) {
+            const std::string where = McapRecording::Where(*m);
+            const ImageBoxArray boxes = rec.Decode<ImageBoxArray>(*m);
+            c.people[StampNs(boxes.header.stamp, where)] = ReadPeopleBoxes(boxes, where);
+        }
         if (topic != "/tf" && topic != "/tf_static") continue;
         const bool is_static = topic == "/tf_static";
         for (const TransformStamped& t : rec.Decode<TFMessage>(*m).transforms) {

@@ -1,11 +1,13 @@
 #pragma once
 /// What McapStream reads from a ROS 2 recording before it plays it: the topics and their types,
-/// the first camera_info of each camera, /tf and /tf_static, the odometry topic; and one image
-/// message. Every problem is an InputError naming the file and topic.
+/// the first camera_info of each camera, /tf and /tf_static, the odometry topic, the people
+/// boxes; and one image message. Every problem is an InputError naming the file and topic.
 #include <cstdint>
+#include <map>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dynobs/io/stereo_camera_model.hpp"
 #include "dynobs/io/tf_buffer.hpp"
@@ -39,6 +41,8 @@ struct McapContents {
     TfBuffer odometry;  ///< the odometry topic's poses and /tf_static
     std::string odom_frame, odom_child;  ///< of the first odometry message
     size_t odometry_messages{0}, odometry_refused{0};
+    /// The people topic's boxes by header stamp [ns] (ReadPeopleBoxes checks each box).
+    std::map<std::int64_t, std::vector<Box2D>> people;
 };
 
 /// Checks that every topic of `options` is in the recording with its type and encodings, then

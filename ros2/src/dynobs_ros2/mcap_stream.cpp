@@ -12,8 +12,9 @@ std::string Validate(const McapOptions& o) {
         return error;
     if (o.left_info() == o.right_info())
         return "left_info_topic and right_info_topic must differ (both " + o.left_info() + ")";
-    if (!o.people_topic.empty())
-        return "people_topic: people boxes are not read from ROS 2 recordings yet";
+    if (!o.people_topic.empty() && (o.people_topic == o.left_topic ||
+                                    o.people_topic == o.right_topic))
+        return "people_topic must not be an image topic";
     if (o.odom_topic == o.left_topic || o.odom_topic == o.right_topic)
         return "odom_topic must not be an image topic";
     return {};
@@ -49,6 +50,8 @@ void McapStream::Impl::Open() {
     CheckPrincipalPoint(path + ": " + options.left_info(), model.camera);
     messages.push_back(PairingNote(path, options));
     messages.push_back(CameraNote(path, options, model));
+    if (!options.people_topic.empty())
+        messages.push_back(PeopleNote(path, options.people_topic, contents.people.size()));
     DecidePoses();
     Restart();
     pass.ReadFirst([this](auto& pairer) { return AddNext(pairer); },
@@ -135,6 +138,9 @@ std::optional<StereoFrame> McapStream::Impl::MakeFrame(const Ros2Image& left,
         },
         path, options, (tf ? "tf '" : options.odom_topic + " '") + target + "' -> '" + source + "'");
     if (!frame) return std::nullopt;
+    if (const auto boxes = contents.people.find(StampNs(stamp, path));
+        boxes != contents.people.end())
+        frame->people = boxes->second;
     const cv::Mat l = Decode(left, options.left_topic, contents.left_info, options.left_info());
     SetFrameImages(*frame, l,
                    Decode(right, options.right_topic, contents.right_info, options.right_info()),

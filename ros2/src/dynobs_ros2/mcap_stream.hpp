@@ -21,7 +21,7 @@ struct McapOptions : RecordingOptions {
 };
 
 /// Empty string if valid, else a message naming the bad field (RecordingOptions' checks; the
-/// camera_info topics must differ; people_topic is not read from ROS 2 recordings yet).
+/// camera_info topics must differ; neither people_topic nor odom_topic is an image topic).
 std::string Validate(const McapOptions& options);
 
 class McapStream final : public FrameStream {

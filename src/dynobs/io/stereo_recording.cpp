@@ -95,6 +95,27 @@ std::string PairingNote(const std::string& path, const RecordingOptions& o) {
                 : std::string("equal header stamps"));
 }
 
+Box2D CheckedPeopleBox(float x, float y, float width, float height, float score,
+                       const std::string& where) {
+    for (const float v : {x, y, width, height, score})
+        if (!std::isfinite(v)) throw InputError(where + ": non-finite value");
+    if (!(width > 0.f) || !(height > 0.f))
+        throw InputError(where + ": width and height must be positive");
+    if (score < 0.f || score > 1.f) throw InputError(where + ": score must be in [0, 1]");
+    Box2D box;
+    box.x = x;
+    box.y = y;
+    box.w = width;
+    box.h = height;
+    box.score = score;
+    return box;
+}
+
+std::string PeopleNote(const std::string& path, const std::string& topic, size_t messages) {
+    return path + ": people boxes of " + topic + " (" + std::to_string(messages) +
+           " messages), matched to the left images by stamp";
+}
+
 std::string CameraNote(const std::string& path, const RecordingOptions& o,
                        const StereoCameraModel& model) {
     const PinholeCamera& c = model.camera;

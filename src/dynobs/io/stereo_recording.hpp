@@ -77,6 +77,26 @@ std::string PairingNote(const std::string& path, const RecordingOptions& options
 /// "PATH: camera from L and R: fx ..., baseline ... m, WxH (raw images rectified ...)".
 std::string CameraNote(const std::string& path, const RecordingOptions& options,
                        const StereoCameraModel& model);
+/// A people box of an ImageBoxArray message [px] as the pipeline takes it; InputError "where:
+/// ..." for a non-finite value, a width or height that is not positive, or a score outside
+/// [0, 1].
+Box2D CheckedPeopleBox(float x, float y, float width, float height, float score,
+                       const std::string& where);
+
+/// The boxes of an ImageBoxArray message (ROS 1's generated type or the ROS 2 struct), each
+/// checked by CheckedPeopleBox; `topic` names the message in errors.
+template <class ArrayMsg>
+std::vector<Box2D> ReadPeopleBoxes(const ArrayMsg& msg, const std::string& topic) {
+    std::vector<Box2D> boxes;
+    boxes.reserve(msg.boxes.size());
+    for (const auto& b : msg.boxes)
+        boxes.push_back(CheckedPeopleBox(b.x, b.y, b.width, b.height, b.score,
+                                         topic + ": box " + std::to_string(boxes.size())));
+    return boxes;
+}
+
+/// "PATH: people boxes of TOPIC (N messages), matched to the left images by stamp".
+std::string PeopleNote(const std::string& path, const std::string& topic, size_t messages);
 /// "PATH: poses from tf 'W' -> 'F' at each left image stamp (N transforms on /tf, M on
 /// /tf_static)".
 std::string TfPosesNote(const std::string& path, const std::string& world_frame,

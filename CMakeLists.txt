@@ -203,7 +203,8 @@ add_executable(dynobs
   apps/fault_command.cpp
   apps/front_end.cpp
   apps/bag_io.cpp
-  apps/mcap_output.cpp)
+  apps/mcap_output.cpp
+  apps/foxglove_live.cpp)
 target_link_libraries(dynobs PRIVATE dynobs_report dynobs_config dynobs_sim_io dynobs_io
                                      dynobs_faults dynobs_messages)
 target_include_directories(dynobs PRIVATE ${CMAKE_BINARY_DIR}/generated)
@@ -312,6 +313,11 @@ find_path(DYNOBS_ASIO_INCLUDE_DIR asio.hpp)
 if(websocketpp_FOUND AND nlohmann_json_FOUND AND DYNOBS_ASIO_INCLUDE_DIR)
   set(DYNOBS_HAVE_FOXGLOVE ON)
   add_subdirectory(foxglove)
+  # `dynobs run --foxglove` (apps/foxglove_live.cpp): the results' ROS 2 messages, so MCAP too.
+  if(DYNOBS_HAVE_MCAP)
+    target_link_libraries(dynobs PRIVATE dynobs_foxglove)
+    target_compile_definitions(dynobs PRIVATE DYNOBS_HAVE_FOXGLOVE=1)
+  endif()
 else()
   set(DYNOBS_HAVE_FOXGLOVE OFF)
   message(STATUS "websocketpp, standalone asio or nlohmann-json not found: the Foxglove server "

@@ -86,7 +86,9 @@ void OverrideFromFlag(const Args& args, const std::string& flag, Config& config,
 /// One option of a command: `--name VALUE` (value_name set) or a `--switch` (value_name empty).
 struct OptionSpec {
     std::string name;        ///< as typed, without the dashes
-    std::string value_name;  ///< "N", "FILE", ...; empty for a switch
+    /// "N", "FILE", ...; empty for a switch; in brackets ("[PORT]") a value that may be left
+    /// out: the next argument is taken only when it is a whole number, else it is a switch.
+    std::string value_name;
     std::string help;        ///< what it does, with its default
 };
 
@@ -138,7 +140,12 @@ inline Args Parse(int argc, char** argv, int first, const CommandSpec& spec) {
         if (option == spec.options.end())
             throw UsageError("unknown option --" + name + " (dynobs " + spec.name +
                              " --help lists the options)");
-        if (option->value_name.empty()) {
+        const bool optional = option->value_name.rfind("[", 0) == 0;
+        const auto is_number = [](const std::string& v) {
+            return !v.empty() && std::all_of(v.begin(), v.end(),
+                                             [](char c) { return c >= '0' && c <= '9'; });
+        };
+        if (option->value_name.empty() || (optional && !(i + 1 < argc && is_number(argv[i + 1])))) {
             a.switches.insert(name);
         } else {
             if (i + 1 >= argc) throw UsageError("--" + name + " needs a value");

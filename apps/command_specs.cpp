@@ -95,6 +95,16 @@ const CommandSpec& RunSpec() {
         s.options.push_back({"out-foxglove", "FILE",
                              "also write the results in Foxglove's schemas (MCAP, JSON): "
                              "foxglove.SceneUpdate markers, foxglove.Grid cost layers"});
+        s.options.push_back({"foxglove", "[PORT]",
+                             "serve the live view in Foxglove (WebSocket, foxglove.websocket.v1) "
+                             "while it runs: the topics of --out-mcap (default port 8765; 0: any "
+                             "free port; docs/ros2.md)"});
+        s.options.push_back({"foxglove-address", "ADDR",
+                             "the address --foxglove listens on (default 127.0.0.1; another "
+                             "lets any machine that reaches it watch, with no authentication)"});
+        s.options.push_back({"realtime", "",
+                             "play the recording at its own rate (its frame times), as the "
+                             "camera gave it; default: as fast as the pipeline runs"});
         for (const OptionSpec& o : BagOptionSpecs()) s.options.push_back(o);
         s.options.push_back({"odom-topic", "T",
                              "ROS 2 recording: nav_msgs/msg/Odometry poses where tf has no "

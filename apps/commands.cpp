@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <thread>
 
 #include "args.hpp"
 #include "bag_io.hpp"
@@ -15,6 +17,7 @@
 #include "dynobs/report/run_recorder.hpp"
 #include "dynobs/sim_io/scenario_yaml.hpp"
 #include "dynobs/sim_io/sim_writer.hpp"
+#include "foxglove_live.hpp"
 #include "front_end.hpp"
 #include "mcap_input.hpp"
 #include "mcap_output.hpp"
@@ -78,6 +81,32 @@ std::unique_ptr<FrameStream> OpenRecording(const Args& args) {
     return std::make_unique<DatasetStream>(path, options);
 }
 
+/// --realtime: holds each result until the wall clock has advanced as far as the frame times
+/// since the first frame, so that the run (and a live view of it) keeps the recording's rate. A
+/// gap of over a second (a pause in the recording, a frame time going back) is not waited out:
+/// the clock starts again from that frame.
+ResultObserver PaceToFrameTimes() {
+    using Clock = std::chrono::steady_clock;
+    struct Start {
+        bool set{false};
+        double time_s{0.0};
+        Clock::time_point wall;
+    };
+    const auto start = std::make_shared<Start>();
+    return [start](const StereoFrame&, const FrameResult& result, const CostGrid&) {
+        const Clock::time_point now = Clock::now();
+        const auto due = start->wall + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(result.time_s -
+                                                                         start->time_s));
+        if (!start->set || due < now - std::chrono::seconds(1) ||
+            due > now + std::chrono::seconds(1)) {
+            *start = {true, result.time_s, now};
+            return;
+        }
+        std::this_thread::sleep_until(due);
+    };
+}
+
 }  // namespace
 
 int RunCommand(int argc, char** argv) {
@@ -94,12 +123,17 @@ int RunCommand(int argc, char** argv) {
         bag = std::make_unique<ResultsBagOutput>(args.options.at("out-bag"), *stream, config,
                                                  args.Has("force"));
     ResultsMcapOutput mcap(args, *stream, config);  // --out-mcap, --out-foxglove
+    FoxgloveLiveOutput live(args, *stream, config);  // --foxglove
+    const ResultObserver outputs =
+        Chain(Chain(bag ? bag->Observer() : ResultObserver{}, mcap.Observer()), live.Observer());
     const int code = RunAndReport(*stream, config, out, args, limits,
-                                  Chain(bag ? bag->Observer() : ResultObserver{}, mcap.Observer()));
+                                  Chain(outputs, args.Has("realtime") ? PaceToFrameTimes()
+                                                                      : ResultObserver{}));
     if (const std::string pass = PassSummary(*stream) + McapPassSummary(*stream); !pass.empty())
         std::fprintf(stderr, "dynobs run: %s\n", pass.c_str());
     if (bag) std::printf("results bag %s\n", bag->Close().c_str());
     std::fputs(mcap.Close().c_str(), stdout);
+    std::fputs(live.Close().c_str(), stdout);
     return code;
 }
 

@@ -110,6 +110,9 @@ dynobs_test(test_dataset_faults dynobs_faults dynobs_io opencv_imgcodecs)
 # the program, run as a user does
 dynobs_test(test_cli dynobs_sim_io opencv_imgcodecs DATA cli)
 dynobs_test(test_cli_bench)
+# The CLI's parser (apps/args.hpp, header-only).
+dynobs_test(test_cli_args dynobs_io)
+target_include_directories(test_cli_args PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 dynobs_test(test_cli_output dynobs_sim_io opencv_imgcodecs yaml-cpp DATA crossing_376x240)
 dynobs_test(test_cli_faults dynobs_sim_io DATA crossing_376x240)
 dynobs_test(test_cli_odometry dynobs_sim_io)
@@ -189,4 +192,9 @@ endif()
 # Foxglove live view (issue 15, foxglove/): the protocol's encoding and the server over loopback.
 if(DYNOBS_HAVE_FOXGLOVE)
   dynobs_test(test_foxglove_server dynobs_foxglove dynobs_websocketpp nlohmann_json::nlohmann_json)
+  # `dynobs run --foxglove` with the protocol's reference client (tools/ros2-reference).
+  if(DYNOBS_HAVE_MCAP)
+    dynobs_test(test_cli_foxglove nlohmann_json::nlohmann_json Eigen3::Eigen)
+    add_dependencies(test_cli_foxglove dynobs)
+  endif()
 endif()

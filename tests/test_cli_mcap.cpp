@@ -13,6 +13,7 @@
 
 #include "cli_runner.hpp"
 #include "crossing_scenario.hpp"
+#include "reference_tooling.hpp"
 #include "temp_dir.hpp"
 
 namespace dynobs {
@@ -25,16 +26,7 @@ using test::RunCli;
 using test::RunShell;
 using test::TempDir;
 
-const fs::path kTooling = fs::path(DYNOBS_SOURCE_DIR) / "tools" / "ros2-reference";
-
-/// Why the reference tooling cannot run here; empty when it can.
-std::string NoTooling() {
-    if (std::system("command -v node > /dev/null 2>&1") != 0) return "node is not on the PATH";
-    if (!fs::exists(kTooling / "node_modules" / "@mcap" / "core"))
-        return (kTooling / "node_modules").string() +
-               " is absent (`npm ci --prefix tools/ros2-reference --ignore-scripts` installs it)";
-    return "";
-}
+const fs::path kTooling = test::ReferenceTooling();
 
 /// The scenario rendered once into DIR/data, written by write-reference.mjs as DIR/rec.mcap,
 /// the rosbag2 folder DIR/rosbag and, with PNG images too, DIR/png.mcap; the folder's run in
@@ -42,7 +34,7 @@ std::string NoTooling() {
 class CliMcap : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        if (!NoTooling().empty()) return;
+        if (!test::ReferenceToolingMissing().empty()) return;
         dir_ = std::make_unique<TempDir>("cli_mcap");
         const std::string scenario = dir_->Write("scenario.yaml", test::kCrossingScenario);
         const CliResult sim =
@@ -58,7 +50,7 @@ protected:
     }
     static void TearDownTestSuite() { dir_.reset(); }
     void SetUp() override {
-        if (const std::string why = NoTooling(); !why.empty())
+        if (const std::string why = test::ReferenceToolingMissing(); !why.empty())
             GTEST_SKIP() << "SKIPPED (the ROS 2 reference tooling is needed): " << why;
         ASSERT_NE(dir_, nullptr);
     }

@@ -9,7 +9,9 @@
 #   scripts/sanitize.sh thread [BUILD_DIR]   ThreadSanitizer: the tests of the threaded parts, the
 #                                            pipelined runner with its stereo worker and detector
 #                                            thread (what `dynobs run` runs) and the renderer's
-#                                            threads (build-tsan; only their libraries are built)
+#                                            threads, and the Foxglove server's thread beside the
+#                                            publishing one (build-tsan; only their libraries are
+#                                            built)
 # A sanitizer report fails the test that caused it (UBSan does not recover; ASan, LeakSanitizer
 # and TSan end the process with an error).
 set -euo pipefail
@@ -43,7 +45,15 @@ case "$kind" in
     # GCC's -g1: line tables and functions, no local variables (TSan's reports name the lines)
     flags=(-DDYNOBS_USE_TSAN=ON "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG")
     targets=(test_worker_thread test_pipelined_runner test_sim test_frame_mailbox)
-    select=(-R '^(WorkerThread\.|PipelinedRunner\.|Sim\.RenderIsDeterministic|FrameMailbox\.)')
+    select='^(WorkerThread\.|PipelinedRunner\.|Sim\.RenderIsDeterministic|FrameMailbox\.'
+    # The Foxglove server, where it is built (tests/CMakeLists.txt: DYNOBS_HAVE_FOXGLOVE).
+    cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${flags[@]}" >/dev/null
+    buildable=$(cmake --build "$build" --target help)  # (grep -q in a pipe: SIGPIPE, pipefail)
+    if grep -q ' test_foxglove_server$' <<<"$buildable"; then
+      targets+=(test_foxglove_server)
+      select+='|FoxgloveServer\.'
+    fi
+    select=(-R "$select)")
     export TSAN_OPTIONS=${TSAN_OPTIONS:-second_deadlock_stack=1}
     ;;
   *)

@@ -112,6 +112,11 @@ FoxgloveServer::Impl::Impl(FoxgloveServerOptions options, FoxgloveLog log)
       log_(std::move(log)),
       send_queue_limit_bytes_(options_.send_queue_limit_bytes) {
     ThrowIfInvalid("foxglove", Validate(options_));
+    // websocketpp's _htonll decides the byte order into a function-static int on its first call,
+    // unsynchronised (zaphoyd/websocketpp issue 1027, open; ThreadSanitizer reports it where two
+    // threads frame their first long message at once, here the server's and a client's in the
+    // tests). Its first call is made here, before any thread of the server or of a client exists.
+    websocketpp::lib::net::_htonll(0);
     if (!log_)
         log_ = [](const std::string& line) {
             std::fprintf(stderr, "foxglove: %s\n", line.c_str());

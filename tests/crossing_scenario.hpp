@@ -43,6 +43,15 @@ inline std::filesystem::path RenderCrossing(const TempDir& dir, const std::strin
     return dir.path / name;
 }
 
+/// DIR/file.yaml: a config whose people detector is the file backend on DIR/data/detections.csv
+/// (the simulated boxes that `sim --bag` and `sim --mcap` write as the people topic), every box
+/// kept; its path.
+inline std::string FileDetectorConfig(const TempDir& dir) {
+    return dir.Write("file.yaml",
+                     "detect_people: true\npeople_detector:\n  backend: file\n  model: " +
+                         dir.dir() + "/data/detections.csv\n  confidence_threshold: 0.0\n");
+}
+
 /// gt/objects.csv: the person's x-y by frame time (rounded to ms).
 inline std::map<long, Eigen::Vector2d> PersonTrack(const std::filesystem::path& objects_csv) {
     std::map<long, Eigen::Vector2d> track;

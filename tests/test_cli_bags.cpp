@@ -88,10 +88,7 @@ TEST(CliBags, CompressedRoundTripIsByteIdenticalToo) {  // PNG is lossless
 TEST(CliBags, PeopleTopicGivesTheBoxesOfTheFoldersDetectionsCsv) {
     const TempDir dir("cli_bags");
     const fs::path bag = Render(dir, "people.bag");
-    const std::string config =
-        dir.Write("file.yaml",
-                  "detect_people: true\npeople_detector:\n  backend: file\n  model: " + dir.dir() +
-                      "/data/detections.csv\n  confidence_threshold: 0.0\n");
+    const std::string config = test::FileDetectorConfig(dir);
     const std::string folder_tracks =
         ReadFile(RunInto(dir, dir.dir() + "/data", "folder", "--config " + config) / "tracks.csv");
     EXPECT_NE(folder_tracks.find(",person,"), std::string::npos) << folder_tracks;

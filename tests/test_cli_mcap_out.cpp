@@ -123,10 +123,7 @@ TEST(CliMcapOut, OutMcapHoldsEveryTopicPerFrameAndTheMovingPersonNearTheGroundTr
 TEST(CliMcapOut, PeopleTopicOfSimMcapGivesTheBoxesOfTheFoldersDetectionsCsv) {
     const TempDir dir("cli_mcap_out");
     const fs::path recording = Render(dir, "people.mcap");
-    const std::string config =
-        dir.Write("file.yaml",
-                  "detect_people: true\npeople_detector:\n  backend: file\n  model: " + dir.dir() +
-                      "/data/detections.csv\n  confidence_threshold: 0.0\n");
+    const std::string config = test::FileDetectorConfig(dir);
     const CliResult folder = RunCli("run " + dir.dir() + "/data --out " + dir.dir() +
                                     "/folder --pictures-every 0 --config " + config);
     ASSERT_EQ(folder.exit_code, 0) << folder.output;

@@ -238,15 +238,24 @@ TEST(McapStream, PlaysEveryFrameWithItsStampImagesAndTfPose) {
     EXPECT_TRUE(Has(stream.PassSummary(), "4 frames; 0 left and 0 right")) << stream.PassSummary();
 }
 
-TEST(McapStream, PeopleTopicGivesEachFrameTheBoxesOfItsStamp) {
-    const TempDir dir("mcap_stream");
+/// DIR/people.mcap: the frames of Spec with people boxes of `score` on /people; its path.
+std::string WritePeopleRecording(const TempDir& dir, float score) {
     const std::string path = dir.dir() + "/people.mcap";
     Spec s;
-    s.people_score = 0.75f;
+    s.people_score = score;
     WriteRecording(path, s);
+    return path;
+}
+
+McapOptions PeopleOptions() {
     McapOptions o = Options();
     o.people_topic = "/people";
-    McapStream stream(path, o);
+    return o;
+}
+
+TEST(McapStream, PeopleTopicGivesEachFrameTheBoxesOfItsStamp) {
+    const TempDir dir("mcap_stream");
+    McapStream stream(WritePeopleRecording(dir, 0.75f), PeopleOptions());
     EXPECT_TRUE(AnyHas(stream.messages(), "people boxes of /people (2 messages)"));
     const std::vector<StereoFrame> frames = ReadAll(stream);
     ASSERT_EQ(frames.size(), 4u);
@@ -265,12 +274,8 @@ TEST(McapStream, PeopleTopicGivesEachFrameTheBoxesOfItsStamp) {
 
 TEST(McapStream, BadPeopleBoxesAndAMissingPeopleTopicAreNamed) {
     const TempDir dir("mcap_stream");
-    const std::string path = dir.dir() + "/people.mcap";
-    Spec s;
-    s.people_score = 2.0f;
-    WriteRecording(path, s);
-    McapOptions o = Options();
-    o.people_topic = "/people";
+    const std::string path = WritePeopleRecording(dir, 2.0f);
+    McapOptions o = PeopleOptions();
     const std::string bad = OpenError(path, o);
     EXPECT_TRUE(Has(bad, "/people") && Has(bad, "box 0: score must be in [0, 1]")) << bad;
     o.people_topic = "/detections";

@@ -44,9 +44,9 @@ class ServerSink : public ros2::MessageSink {
 public:
     explicit ServerSink(foxglove::FoxgloveServer& server) : server_(server) {
         for (const ros2::ResultChannel& c : ros2::ResultChannels(ros2::ResultSchemas::kRos2))
-            ids_[c.topic] = server_.AddChannel(
-                {c.topic, c.type.message_encoding, c.type.schema_name, c.type.SchemaText(),
-                 c.type.schema_encoding});
+            ids_[c.topic] =
+                server_.AddChannel({c.topic, c.type.message_encoding, c.type.schema_name,
+                                    c.type.SchemaText(), c.type.schema_encoding});
     }
     bool Wants(const std::string& topic) const override {
         return server_.HasSubscribers(ids_.at(topic));

@@ -21,7 +21,7 @@ endif()
 
 # The libraries that fuzz/'s harnesses fuzz (the parsers of every input file).
 set(DYNOBS_FUZZED_LIBRARIES dynobs_io dynobs_config dynobs_sim_io dynobs_report dynobs_ros
-                            dynobs_ros2)
+                            dynobs_ros2 dynobs_foxglove)
 
 function(dynobs_target_options target)
   target_compile_features(${target} PUBLIC cxx_std_17)

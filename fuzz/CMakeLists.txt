@@ -34,3 +34,7 @@ endif()
 if(DYNOBS_HAVE_MCAP)
   dynobs_fuzzer(mcap dynobs_ros2)
 endif()
+# The Foxglove live view's client messages (foxglove/, DecodeClientRequest): from the network.
+if(DYNOBS_HAVE_FOXGLOVE)
+  dynobs_fuzzer(foxglove_request dynobs_foxglove)
+endif()

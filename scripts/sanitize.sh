@@ -32,8 +32,12 @@ case "$kind" in
     # 110 m rolling drive (CostGrid.* and CliOutput.ARollingGrid... roll the grid), two stereo
     # odometry drives (CliOdometry, PipelineOdometry's other tests, StereoOdometry.*), the
     # end-to-end scene (Pipeline.MovingObject... and PipelinedRunner.* on end_to_end_3) and the
-    # corrupt-byte sweep of a bag (fuzz_bag, in this build, fuzzes the same reader).
-    select=(-E '^(SuiteGolden[./]|RollingGrid\.OnA110m|PipelineOdometry\.(EstimatesItsOwnPoses|ATexturelessStretch)|EndToEnd\.MovingObject|BagStream\.CorruptBytes)')
+    # corrupt-byte sweep of a bag (fuzz_bag, in this build, fuzzes the same reader). And the
+    # checks against the ROS 2 reference implementations, whose time goes to Node (not
+    # instrumented) and whose verdicts (format conformance, the folder run's tracks) are the
+    # Release run's: the MCAP reader and writers run under ASan in McapStream.* (with its
+    # corrupt-byte sweep), Ros2Output.*, the other CliMcapOut tests and fuzz_mcap.
+    select=(-E '^(SuiteGolden[./]|RollingGrid\.OnA110m|PipelineOdometry\.(EstimatesItsOwnPoses|ATexturelessStretch)|EndToEnd\.MovingObject|BagStream\.CorruptBytes|CliMcap\.|CliMcapOut\.(TheReferenceImplementation|SimMcapAgreesWithTheReferenceWriter|OutFoxgloveHolds))')
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}
     export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
     # The ROS node's test plays its bag at a quarter of the real rate: the instrumented node is

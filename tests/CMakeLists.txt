@@ -18,15 +18,8 @@ foreach(data cli crossing_376x240 end_to_end_3)
   set_tests_properties(TestData.Unchanged.${data} PROPERTIES FIXTURES_CLEANUP test_data_${data})
 endforeach()
 
-# One test binary per module, test_<module>.cpp mirroring src/dynobs/, linking only the
-# targets whose headers it includes: dynobs_test(NAME TARGET... [DATA NAME] [COST SECONDS]),
-# DATA the shared rendering its tests read (each then requires that fixture and fails without
-# it), COST what ctest schedules by before it has timed a run (CTestCostData.txt): the longest
-# tests first, so that the others fill the other cores beside them, even on a fresh clone.
-function(dynobs_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "DATA;COST" "")
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main)
+# What every test file is compiled with (and the precompiled header below, which must match).
+function(dynobs_test_file_options name)
   target_compile_definitions(${name} PRIVATE
     DYNOBS_CLI="$<TARGET_FILE:dynobs>"
     DYNOBS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
@@ -38,6 +31,32 @@ function(dynobs_test name)
   # spend their time, is in the libraries, built as configured; -O3 on gtest's scaffolding cost
   # a third of each test file's compile time (test_cost_grid.cpp 15.0 s at -O3, 9.5 s at -O1).
   target_compile_options(${name} PRIVATE -O1)
+endfunction()
+
+# The headers that (nearly) every test file includes, parsed once: gtest, Eigen, OpenCV's core
+# and the standard library's, precompiled in dynobs_test_pch and reused by each test (REUSE_FROM:
+# the same compile options). They cost 1.3 s of the 3-5 s of a test file (test_tracker.cpp 3.2 s
+# alone, 1.9 s with the header; g++ -O1). A test file includes them itself all the same.
+add_library(dynobs_test_pch OBJECT test_pch.cpp)
+target_link_libraries(dynobs_test_pch PRIVATE GTest::gtest Eigen3::Eigen opencv_core)
+target_precompile_headers(dynobs_test_pch PRIVATE
+  <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <opencv2/core.hpp> <algorithm> <cmath>
+  <cstdint> <filesystem> <functional> <map> <memory> <optional> <set> <sstream> <string>
+  <vector>)
+dynobs_test_file_options(dynobs_test_pch)
+
+# One test binary per module, test_<module>.cpp mirroring src/dynobs/, linking only the
+# targets whose headers it includes: dynobs_test(NAME TARGET... [DATA NAME] [COST SECONDS]),
+# DATA the shared rendering its tests read (each then requires that fixture and fails without
+# it), COST what ctest schedules by before it has timed a run (CTestCostData.txt): the longest
+# tests first, so that the others fill the other cores beside them, even on a fresh clone.
+function(dynobs_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "DATA;COST" "")
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main
+                                        Eigen3::Eigen opencv_core)
+  dynobs_test_file_options(${name})
+  target_precompile_headers(${name} REUSE_FROM dynobs_test_pch)
   set(properties)
   if(arg_DATA)
     add_dependencies(${name} dynobs_test_data)
@@ -92,6 +111,7 @@ dynobs_test(test_output_folder dynobs_io)
 dynobs_test(test_tf_buffer dynobs_io)
 dynobs_test(test_stereo_pairing dynobs_io)
 dynobs_test(test_stereo_recording dynobs_io opencv_imgcodecs)
+dynobs_test(test_number_text dynobs_io)
 dynobs_test(test_config_yaml dynobs_config dynobs_io)
 dynobs_test(test_real_pipeline dynobs_config dynobs_io opencv_calib3d)
 dynobs_test(test_visualization dynobs_viz)

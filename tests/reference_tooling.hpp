@@ -2,11 +2,11 @@
 /// The reference implementations of tools/ros2-reference (Node.js with the packages of its
 /// committed lock file) for the tests that check dynobs' ROS 2 files and its Foxglove server
 /// against them. Without node or the packages those tests skip, saying why.
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace dynobs::test {
 
@@ -29,6 +29,6 @@ inline std::string ReferenceToolingMissing() {
 }  // namespace dynobs::test
 
 /// Skips the test, saying why, where the reference tooling cannot run.
-#define SKIP_WITHOUT_REFERENCE_TOOLING()                                                  \
+#define SKIP_WITHOUT_REFERENCE_TOOLING()                                                 \
     if (const std::string why = ::dynobs::test::ReferenceToolingMissing(); !why.empty()) \
     GTEST_SKIP() << "SKIPPED: the reference check needs Node.js and its packages: " << why

@@ -34,7 +34,6 @@ using test::ReadFile;
 using test::RunCli;
 using test::TempDir;
 
-constexpr const char* kScenario = test::kCrossingScenario;
 constexpr int kFrames = test::kCrossingFrames;
 using test::PersonTrack;
 

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <vector>
 
+#include "dynobs/io/number_text.hpp"
 #include "dynobs_ros2/cdr.hpp"
 #include "dynobs_ros2/ros2_schemas.hpp"
 
@@ -56,23 +57,6 @@ std::vector<FieldSpec> ParseFields(const std::string& definition, const std::str
     return fields;
 }
 
-void AppendEscaped(const std::string& text, std::string& out) {
-    out += '"';
-    for (const char c : text) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char code[8];
-            std::snprintf(code, sizeof(code), "\\u%04x", c);
-            out += code;
-        } else {
-            out += c;
-        }
-    }
-    out += '"';
-}
-
 template <typename T>
 void AppendNumber(CdrReader& reader, const char* field, std::string& out) {
     T value{};
@@ -112,7 +96,7 @@ void AppendValue(CdrReader& reader, const FieldSpec& field, int depth, std::stri
     } else if (t == "string" || t.rfind("string<=", 0) == 0) {
         std::string value;
         reader.Get(name, value);
-        AppendEscaped(value, out);
+        out += JsonString(value);
     } else if (t == "int8") {
         AppendNumber<std::int8_t>(reader, name, out);
     } else if (t == "uint8" || t == "byte" || t == "char") {
@@ -139,7 +123,7 @@ void AppendValue(CdrReader& reader, const FieldSpec& field, int depth, std::stri
 }
 
 void AppendField(CdrReader& reader, const FieldSpec& field, int depth, std::string& out) {
-    AppendEscaped(field.name, out);
+    out += JsonString(field.name);
     out += ':';
     if (field.kind == FieldSpec::Kind::kSingle) {
         if (!IsPrimitive(field.type)) reader.Enter(field.name.c_str());

@@ -2,7 +2,6 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <cstdio>
 
 #include "dynobs/io/number_text.hpp"
 #include "dynobs/messages/result_content.hpp"
@@ -14,24 +13,6 @@ constexpr std::uint64_t kNsPerS = 1'000'000'000;
 constexpr int kInt8 = 2;  ///< foxglove.NumericType INT8
 
 std::string Num(double v) { return JsonNumber(v); }
-
-/// A JSON string of `s`: quotes, backslashes and control characters escaped.
-std::string Quoted(const std::string& s) {
-    std::string out = "\"";
-    for (const char c : s) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char escape[8];
-            std::snprintf(escape, sizeof escape, "\\u%04x", c);
-            out += escape;
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
-}
 
 std::string Time(std::uint64_t ns) {
     return "{\"sec\":" + std::to_string(ns / kNsPerS) +
@@ -64,7 +45,7 @@ std::string PrimitiveOf(const SceneMarker& m) {
         case SceneMarker::kTextViewFacing:
             return "\"texts\":[{\"pose\":" + Pose(m.position, identity) +
                    ",\"billboard\":true,\"font_size\":" + Num(m.scale.z()) +
-                   ",\"scale_invariant\":false" + colour + ",\"text\":" + Quoted(m.text) + "}]";
+                   ",\"scale_invariant\":false" + colour + ",\"text\":" + JsonString(m.text) + "}]";
         case SceneMarker::kArrow: {
             if (m.points.size() != 2) return "";
             const Eigen::Vector3d d = m.points[1] - m.points[0];
@@ -115,7 +96,7 @@ std::string FoxgloveGridJson(const GridLayer& layer, std::uint64_t time_ns,
                              const std::string& frame_id) {
     const std::vector<std::int8_t> values = OccupancyValues(layer);
     const Eigen::Vector3d origin(layer.origin_x_m, layer.origin_y_m, 0.0);
-    return "{\"timestamp\":" + Time(time_ns) + ",\"frame_id\":" + Quoted(frame_id) +
+    return "{\"timestamp\":" + Time(time_ns) + ",\"frame_id\":" + JsonString(frame_id) +
            ",\"pose\":" + Pose(origin, Eigen::Quaterniond::Identity()) +
            ",\"column_count\":" + std::to_string(layer.width) +
            ",\"cell_size\":{\"x\":" + Num(layer.resolution_m) +
@@ -137,8 +118,8 @@ std::string FoxgloveSceneJson(const std::vector<SceneMarker>& markers, std::uint
         const std::string primitive = PrimitiveOf(m);
         if (primitive.empty()) continue;
         entities += (entities.empty() ? "" : ",") + std::string("{\"timestamp\":") + Time(time_ns) +
-                    ",\"frame_id\":" + Quoted(frame_id) +
-                    ",\"id\":" + Quoted(m.ns + "/" + std::to_string(m.id)) +
+                    ",\"frame_id\":" + JsonString(frame_id) +
+                    ",\"id\":" + JsonString(m.ns + "/" + std::to_string(m.id)) +
                     ",\"lifetime\":{\"sec\":0,\"nsec\":0},\"frame_locked\":false,\"metadata\":[]," +
                     primitive + "}";
     }

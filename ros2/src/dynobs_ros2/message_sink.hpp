@@ -50,8 +50,7 @@ public:
     void Write(const std::string& topic, std::uint64_t time_ns, const M& msg,
                bool latched = false) {
         const std::vector<std::uint8_t> bytes = Encode(msg);
-        WriteBytes(topic, Ros2Type<M>(), time_ns, std::string(bytes.begin(), bytes.end()),
-                   latched);
+        WriteBytes(topic, Ros2Type<M>(), time_ns, std::string(bytes.begin(), bytes.end()), latched);
     }
     /// A JSON message on `topic` of the schema `schema_name` (`schema`: its JSON Schema text).
     void WriteJson(const std::string& topic, const std::string& schema_name,

@@ -17,7 +17,8 @@ std::vector<ResultChannel> ResultChannels(ResultSchemas schemas) {
     std::vector<ResultChannel> channels;
     if (schemas == ResultSchemas::kFoxglove) {
         const std::vector<std::string>& topic = FoxgloveResultTopics();
-        channels.push_back({topic[0], JsonType("foxglove.SceneUpdate", FoxgloveSceneUpdateSchema())});
+        channels.push_back(
+            {topic[0], JsonType("foxglove.SceneUpdate", FoxgloveSceneUpdateSchema())});
         for (size_t i = 1; i < topic.size(); ++i)
             channels.push_back({topic[i], JsonType("foxglove.Grid", FoxgloveGridSchema())});
         return channels;
@@ -47,9 +48,8 @@ void ResultMessages::Add(MessageSink& sink, const StereoFrame& frame, const Fram
         AddFoxglove(sink, result, grid, t);
 }
 
-void ResultMessages::AddRos2(MessageSink& sink, const StereoFrame& frame,
-                             const FrameResult& result, const CostGrid& grid, std::uint64_t t,
-                             const std::string& where) {
+void ResultMessages::AddRos2(MessageSink& sink, const StereoFrame& frame, const FrameResult& result,
+                             const CostGrid& grid, std::uint64_t t, const std::string& where) {
     const std::vector<std::string>& topic = ResultTopics();
     const Header header = MakeHeader(t, names_.world_frame);
     const auto wants = [&](const std::string& name) { return sink.Wants(name); };
@@ -59,8 +59,9 @@ void ResultMessages::AddRos2(MessageSink& sink, const StereoFrame& frame,
         result, grid, markers, header, wants,
         [&](const std::string& name, const auto& msg) { sink.Write(name, t, msg); });
     if (wants(topic[7]))
-        sink.Write(topic[7], t,
-                   ToImage(ResultOverlay(frame, result), MakeHeader(t, names_.camera_frame), where));
+        sink.Write(
+            topic[7], t,
+            ToImage(ResultOverlay(frame, result), MakeHeader(t, names_.camera_frame), where));
     if (HasCameraPose(result) && wants(topic[8])) {
         TFMessage tf;
         tf.transforms = {MakeTransform(header, names_.camera_frame, result.T_world_camera)};
@@ -68,12 +69,13 @@ void ResultMessages::AddRos2(MessageSink& sink, const StereoFrame& frame,
     }
 }
 
-void ResultMessages::AddFoxglove(MessageSink& sink, const FrameResult& result,
-                                 const CostGrid& grid, std::uint64_t t) {
+void ResultMessages::AddFoxglove(MessageSink& sink, const FrameResult& result, const CostGrid& grid,
+                                 std::uint64_t t) {
     const std::string& world = names_.world_frame;
     const std::vector<SceneMarker> markers = markers_.Build(result);
     const auto write = [&](const ResultChannel& channel, const auto& json) {
-        if (sink.Wants(channel.topic)) sink.WriteBytes(channel.topic, channel.type, t, json(), false);
+        if (sink.Wants(channel.topic))
+            sink.WriteBytes(channel.topic, channel.type, t, json(), false);
     };
     write(channels_[0], [&] { return FoxgloveSceneJson(markers, t, world); });
     write(channels_[1], [&] { return FoxgloveGridJson(grid.static_layer(), t, world); });

@@ -38,7 +38,9 @@ void EnsureRendered(const std::string& scenario_file, const std::string& dataset
     folder.Remove(SimulationEntries());  // a stale rendering of ours
     const Scenario s = ParseScenario(yaml, scenario_file);
     const sim::Simulator sim(s.scene, s.seed, s.render);
-    const double hz = WriteSimulation(sim, dataset.string(), s.writer, [](int, int) {});
+    SimWriterOptions writer = s.writer;
+    writer.write_gt_images = false;  // nothing of the bench reads them: a fifth of the rendering
+    const double hz = WriteSimulation(sim, dataset.string(), writer, [](int, int) {});
     WriteFile(stamp.string(), yaml);
     std::fprintf(stderr, "bench: rendered %s, %d frames at %.1f frames/s\n", s.name.c_str(),
                  sim.num_frames(), hz);

@@ -38,7 +38,9 @@ endfunction()
 # the same compile options). They cost 1.3 s of the 3-5 s of a test file (test_tracker.cpp 3.2 s
 # alone, 1.9 s with the header; g++ -O1). A test file includes them itself all the same.
 add_library(dynobs_test_pch OBJECT test_pch.cpp)
-target_link_libraries(dynobs_test_pch PRIVATE GTest::gtest Eigen3::Eigen opencv_core)
+# dynobs_core for its Eigen definitions (EIGEN_MAX_ALIGN_BYTES under the sanitizers): the
+# header is compiled with what every test gets from the libraries it links.
+target_link_libraries(dynobs_test_pch PRIVATE GTest::gtest dynobs_core opencv_core)
 target_precompile_headers(dynobs_test_pch PRIVATE
   <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry> <opencv2/core.hpp> <algorithm> <cmath>
   <cstdint> <filesystem> <functional> <map> <memory> <optional> <set> <sstream> <string>
@@ -54,7 +56,7 @@ function(dynobs_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "DATA;COST" "")
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main
-                                        Eigen3::Eigen opencv_core)
+                                        dynobs_core opencv_core)
   dynobs_test_file_options(${name})
   target_precompile_headers(${name} REUSE_FROM dynobs_test_pch)
   set(properties)

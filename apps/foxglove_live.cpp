@@ -52,9 +52,9 @@ public:
         return server_.HasSubscribers(ids_.at(topic));
     }
     void WriteBytes(const std::string& topic, const ros2::MessageType&, std::uint64_t time_ns,
-                    const std::string& bytes, bool) override {
-        server_.Publish(ids_.at(topic), time_ns, bytes);
+                    std::string bytes, bool) override {
         frame_bytes_ += bytes.size();
+        server_.Publish(ids_.at(topic), time_ns, std::move(bytes));
     }
     /// The bytes written since the last call.
     std::size_t TakeFrameBytes() { return std::exchange(frame_bytes_, 0); }
@@ -105,12 +105,10 @@ FoxgloveLiveOutput::FoxgloveLiveOutput(const Args& args, const FrameStream& stre
         throw UsageError(std::string("--foxglove: ") + e.what());
     }
     impl_->server.Start();
-    const std::string& address = args.Get("foxglove-address", "127.0.0.1");
-    const bool v6 = address.find(':') != std::string::npos;
     std::fprintf(stderr,
-                 "dynobs run: Foxglove live view on ws://%s:%d (in Foxglove: Open connection, "
-                 "Foxglove WebSocket; docs/ros2.md)\n",
-                 (v6 ? "[" + address + "]" : address).c_str(), impl_->server.Port());
+                 "dynobs run: Foxglove live view on %s (in Foxglove: Open connection, Foxglove "
+                 "WebSocket; docs/ros2.md)\n",
+                 impl_->server.Url().c_str());
 }
 
 ResultObserver FoxgloveLiveOutput::Observer() {

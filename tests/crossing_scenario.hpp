@@ -1,6 +1,6 @@
 #pragma once
-/// The crossing scenario of the CLI's recording tests (test_cli_bags, test_cli_mcap, test_cli_mcap_out) and its
-/// ground truth.
+/// The crossing scenario of the CLI's recording tests (test_cli_bags, test_cli_mcap,
+/// test_cli_mcap_out) and its ground truth.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -32,15 +32,16 @@ writer: {static_map_spacing_m: 0}
 inline constexpr int kCrossingFrames = 30;
 
 /// The scenario rendered into DIR/data (no ground-truth images) and, with `option` (--bag,
-/// --mcap), into DIR/NAME as a recording, with `flags`; DIR/NAME.
-inline std::filesystem::path RenderCrossing(const TempDir& dir, const std::string& option,
-                                            const std::string& name,
+/// --mcap), into DIR/NAME as a recording, with `flags`; DIR/NAME, or DIR/data without `option`.
+inline std::filesystem::path RenderCrossing(const TempDir& dir, const std::string& option = "",
+                                            const std::string& name = "",
                                             const std::string& flags = "") {
     const std::string scenario = dir.Write("scenario.yaml", kCrossingScenario);
-    const CliResult r = RunCli("sim " + scenario + " --out " + dir.dir() + "/data --no-gt-images " +
-                               option + " " + dir.dir() + "/" + name + " " + flags);
+    const std::string recording = option.empty() ? "" : " " + option + " " + dir.dir() + "/" + name;
+    const CliResult r = RunCli("sim " + scenario + " --out " + dir.dir() + "/data --no-gt-images" +
+                               recording + " " + flags);
     EXPECT_EQ(r.exit_code, 0) << r.output;
-    return dir.path / name;
+    return option.empty() ? dir.path / "data" : dir.path / name;
 }
 
 /// DIR/file.yaml: a config whose people detector is the file backend on DIR/data/detections.csv

@@ -57,14 +57,6 @@ std::map<long, std::vector<Track>> TracksCsv(const fs::path& file) {
     return tracks;
 }
 
-/// The dataset of the crossing scenario in DIR/data.
-std::string Dataset(const TempDir& dir) {
-    const std::string scenario = dir.Write("scenario.yaml", test::kCrossingScenario);
-    const CliResult r = RunCli("sim " + scenario + " --out " + dir.dir() + "/data --no-gt-images");
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    return dir.dir() + "/data";
-}
-
 /// The live view's URL from the run's log, waited for up to 60 s; empty when it never came.
 std::string WaitForUrl(const fs::path& log) {
     const std::regex url("Foxglove live view on (ws://127\\.0\\.0\\.1:[0-9]+)");
@@ -105,7 +97,7 @@ struct LiveRun {
 TEST(CliFoxglove, TheReferenceClientSubscribesAndDecodesTheTracksThatTheRunWrites) {
     SKIP_WITHOUT_REFERENCE_TOOLING();
     const TempDir dir("cli_foxglove");
-    LiveRun run(dir, Dataset(dir), "run");
+    LiveRun run(dir, test::RenderCrossing(dir).string(), "run");
     ASSERT_FALSE(run.url.empty()) << ReadFile(run.log);
 
     const CliResult client =
@@ -179,7 +171,7 @@ TEST(CliFoxglove, TheReferenceClientSubscribesAndDecodesTheTracksThatTheRunWrite
 
 TEST(CliFoxglove, ASecondServerOnThePortIsRefusedNamingTheAddressAndPort) {
     const TempDir dir("cli_foxglove");
-    const std::string dataset = Dataset(dir);
+    const std::string dataset = test::RenderCrossing(dir).string();
     LiveRun run(dir, dataset, "first");
     ASSERT_FALSE(run.url.empty()) << ReadFile(run.log);
     const std::string port = run.url.substr(run.url.rfind(':') + 1);
@@ -193,7 +185,7 @@ TEST(CliFoxglove, ASecondServerOnThePortIsRefusedNamingTheAddressAndPort) {
 
 TEST(CliFoxglove, BadAddressesAndPortsAreUsageErrorsNamingTheOption) {
     const TempDir dir("cli_foxglove");
-    const std::string dataset = Dataset(dir);
+    const std::string dataset = test::RenderCrossing(dir).string();
     const std::string run = "run " + dataset + " --out " + dir.dir() + "/bad --max-frames 1 ";
     for (const auto& [flags, expected] : std::vector<std::pair<std::string, std::string>>{
              {"--foxglove 70000", "port: must be in 0..65535"},

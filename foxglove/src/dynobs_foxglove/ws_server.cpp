@@ -4,6 +4,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <set>
@@ -57,7 +58,11 @@ public:
     void Start();
     int Port() const { return port_.load(); }
     int AddChannel(const Channel& channel);
-    void Publish(int channel_id, std::uint64_t timestamp_ns, const void* data, std::size_t size);
+    /// Queues `size` bytes for the channel's subscribers; `take` gives them, called only when
+    /// they are not dropped at once.
+    void Publish(int channel_id, std::uint64_t timestamp_ns, std::size_t size,
+                 const std::function<std::string()>& take);
+    std::string Url() const;
     bool HasSubscribers(int channel_id) const;
     void SetSendQueueLimit(std::size_t bytes);
     std::vector<FoxgloveClientStats> Clients() const;
@@ -142,8 +147,10 @@ FoxgloveServer::Impl::Impl(FoxgloveServerOptions options, FoxgloveLog log)
 std::string FoxgloveServer::Impl::Where() const {
     const bool v6 = options_.address.find(':') != std::string::npos;
     return (v6 ? "[" + options_.address + "]" : options_.address) + ":" +
-           std::to_string(options_.port);
+           std::to_string(port_.load() != 0 ? port_.load() : options_.port);
 }
+
+std::string FoxgloveServer::Impl::Url() const { return "ws://" + Where(); }
 
 void FoxgloveServer::Impl::Start() {
     if (started_.exchange(true)) throw std::logic_error("FoxgloveServer::Start called twice");
@@ -155,8 +162,8 @@ void FoxgloveServer::Impl::Start() {
     if (ec) throw InputError("foxglove server " + Where() + ": cannot listen: " + ec.message());
     port_ = server_.get_local_endpoint(ec).port();
     if (!address.is_loopback())
-        log_("warning: listening on " + Where() + " (port " + std::to_string(port_.load()) +
-             "): any machine that reaches it can watch, there is no authentication");
+        log_("warning: listening on " + Where() +
+             ": any machine that reaches it can watch, there is no authentication");
     running_ = true;
     thread_ = std::thread([this] {
         try {
@@ -181,17 +188,17 @@ int FoxgloveServer::Impl::AddChannel(const Channel& channel) {
     return static_cast<int>(id);
 }
 
-void FoxgloveServer::Impl::Publish(int channel_id, std::uint64_t timestamp_ns, const void* data,
-                                   std::size_t size) {
+void FoxgloveServer::Impl::Publish(int channel_id, std::uint64_t timestamp_ns, std::size_t size,
+                                   const std::function<std::string()>& take) {
     if (channel_id < 1 || static_cast<std::uint32_t>(channel_id) >= next_channel_id_.load())
         throw std::out_of_range("FoxgloveServer::Publish: no channel " +
                                 std::to_string(channel_id));
     if (!running_.load()) return;
     // A null payload tells the server thread to count a drop for each subscriber: the thread
-    // is this far behind, so the bytes are not even copied.
+    // is this far behind, so the bytes are not even taken.
     std::shared_ptr<const std::string> payload;
     if (pending_bytes_.load() <= send_queue_limit_bytes_.load()) {
-        payload = std::make_shared<const std::string>(static_cast<const char*>(data), size);
+        payload = std::make_shared<const std::string>(take());
         pending_bytes_ += size;
     }
     const auto channel = static_cast<std::uint32_t>(channel_id);
@@ -393,8 +400,14 @@ int FoxgloveServer::Port() const { return impl_->Port(); }
 int FoxgloveServer::AddChannel(const Channel& channel) { return impl_->AddChannel(channel); }
 void FoxgloveServer::Publish(int channel_id, std::uint64_t timestamp_ns, const void* data,
                              std::size_t size) {
-    impl_->Publish(channel_id, timestamp_ns, data, size);
+    impl_->Publish(channel_id, timestamp_ns, size,
+                   [&] { return std::string(static_cast<const char*>(data), size); });
 }
+void FoxgloveServer::Publish(int channel_id, std::uint64_t timestamp_ns, std::string&& bytes) {
+    const std::size_t size = bytes.size();
+    impl_->Publish(channel_id, timestamp_ns, size, [&] { return std::move(bytes); });
+}
+std::string FoxgloveServer::Url() const { return impl_->Url(); }
 bool FoxgloveServer::HasSubscribers(int channel_id) const {
     return impl_->HasSubscribers(channel_id);
 }

@@ -53,12 +53,16 @@ public:
     void Start();
     /// The port bound (the free port chosen for options.port 0); 0 before Start().
     int Port() const;
+    /// "ws://ADDRESS:PORT" (an IPv6 address in brackets) with the port bound, for clients.
+    std::string Url() const;
     /// Advertises a channel to the connected clients and to every later one; returns its id.
     /// Throws ConfigError when Validate(channel) fails. Any thread, before or after Start().
     int AddChannel(const Channel& channel);
     /// Queues one message for each client subscribed to the channel; never waits on a socket.
     /// Any thread. Ignored before Start() and after Stop(). timestamp_ns: receive time [ns].
     void Publish(int channel_id, std::uint64_t timestamp_ns, const void* data, std::size_t size);
+    /// The same, taking the bytes over instead of copying them.
+    void Publish(int channel_id, std::uint64_t timestamp_ns, std::string&& bytes);
     void Publish(int channel_id, std::uint64_t timestamp_ns, const std::string& bytes) {
         Publish(channel_id, timestamp_ns, bytes.data(), bytes.size());
     }

@@ -38,9 +38,9 @@ public:
     virtual ~MessageSink() = default;
 
     /// `bytes` (a message of `type`) on `topic` at `time_ns` [ns]; `latched`: for late joiners
-    /// (/tf_static).
+    /// (/tf_static). By value: a sink that keeps the bytes takes them over.
     virtual void WriteBytes(const std::string& topic, const MessageType& type,
-                            std::uint64_t time_ns, const std::string& bytes, bool latched) = 0;
+                            std::uint64_t time_ns, std::string bytes, bool latched) = 0;
     /// False when nothing would read `topic` now (a live view nobody subscribed to): its message
     /// need not be built. A recording wants every topic.
     virtual bool Wants(const std::string& /*topic*/) const { return true; }
@@ -51,11 +51,6 @@ public:
                bool latched = false) {
         const std::vector<std::uint8_t> bytes = Encode(msg);
         WriteBytes(topic, Ros2Type<M>(), time_ns, std::string(bytes.begin(), bytes.end()), latched);
-    }
-    /// A JSON message on `topic` of the schema `schema_name` (`schema`: its JSON Schema text).
-    void WriteJson(const std::string& topic, const std::string& schema_name,
-                   const std::string& schema, std::uint64_t time_ns, const std::string& json) {
-        WriteBytes(topic, JsonType(schema_name, schema), time_ns, json, false);
     }
 };
 

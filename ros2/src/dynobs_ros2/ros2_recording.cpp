@@ -65,7 +65,7 @@ Ros2Recording::Ros2Recording(const std::string& path, bool replace, const std::s
     : writer_(Claimed(path, replace), WithProfile(profile)) {}
 
 void Ros2Recording::WriteBytes(const std::string& topic, const MessageType& type,
-                               std::uint64_t time_ns, const std::string& bytes, bool latched) {
+                               std::uint64_t time_ns, std::string bytes, bool latched) {
     auto channel = channels_.find(topic);
     if (channel == channels_.end()) {
         auto schema = schemas_.find(type.schema_name);

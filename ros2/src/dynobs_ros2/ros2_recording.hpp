@@ -31,7 +31,7 @@ public:
     /// metadata for CDR channels: offered_qos_profiles reliable and volatile, or transient local
     /// when `latched` (/tf_static), and an empty topic_type_hash.
     void WriteBytes(const std::string& topic, const MessageType& type, std::uint64_t time_ns,
-                    const std::string& bytes, bool latched) override;
+                    std::string bytes, bool latched) override;
     /// Completes the recording under its name; InputError if a file that dynobs did not write
     /// appeared there meanwhile, or the file cannot be written.
     void Close();

@@ -36,10 +36,13 @@ struct TrackRow {
 };
 
 /// Which ground-truth positions count. They are checked in this order, and an excluded one is
-/// counted under the first rule it fails.
+/// counted under the first rule it fails (standing last, and only for the moving agents).
 struct GtSelectionConfig {
     double max_depth_m{5.0};           ///< l_d: depth along the true camera's z [m]
     double min_visible_fraction{0.5};  ///< unoccluded fraction needed, 0..1
+    /// Moving agents only: an agent moves while its speed |v| (gt/objects.csv) is above this
+    /// [m/s].
+    double min_speed_mps{0.2};
 };
 
 std::string Validate(const GtSelectionConfig& config);
@@ -52,12 +55,25 @@ struct GtSelection {
     int out_of_fov{0};  ///< in_fov == 0
     int too_far{0};     ///< depth > max_depth_m (or behind the camera)
     int occluded{0};    ///< visible_fraction < min_visible_fraction
+    int standing{0};    ///< moving agents only: not MovingRows
 };
 
 /// The counted positions of `rows`; T_world_camera maps frame -> true camera pose.
 GtSelection SelectGroundTruth(const std::vector<GtAgentRow>& rows,
                               const std::map<int, Eigen::Isometry3d>& T_world_camera,
                               const GtSelectionConfig& config);
+
+/// Per row of `rows`, whether its agent moves: its speed is above min_speed_mps, or was so at a
+/// row of the same id at most hold_s earlier (time_s), the classifier's tau: a class takes tau to
+/// follow the motion (Section III-D). hold_s >= 0.
+std::vector<bool> MovingRows(const std::vector<GtAgentRow>& rows, double min_speed_mps,
+                             double hold_s);
+
+/// SelectGroundTruth of the agents that move (MovingRows with config.min_speed_mps, hold_s): a
+/// position that passes the other rules but whose agent stands is excluded as `standing`.
+GtSelection SelectMovingGroundTruth(const std::vector<GtAgentRow>& rows,
+                                    const std::map<int, Eigen::Isometry3d>& T_world_camera,
+                                    const GtSelectionConfig& config, double hold_s);
 
 /// The tracks of class dynamic or person as hypotheses (ground plane x, y).
 std::vector<MotPoint> MovingTracks(const std::vector<TrackRow>& tracks);
@@ -83,5 +99,18 @@ struct VelocityError {
 /// (frame, id).
 VelocityError VelocityRmse(const std::vector<MotMatch>& matches, const std::vector<GtAgentRow>& gt,
                            const std::vector<TrackRow>& tracks);
+
+/// The tracking scores of one ground-truth selection.
+struct SelectionScore {
+    GtSelection selection;      ///< counts (points are the CLEAR MOT ground truth)
+    int ignored_hypotheses{0};  ///< near an excluded position only (DropDontCare)
+    ClearMotResult mot;
+    VelocityError velocity;
+};
+
+/// CLEAR MOT of the moving tracks against `selection` (DropDontCare first), and the velocity
+/// error over its matches; Validate(mot) must be empty.
+SelectionScore ScoreSelection(GtSelection selection, const std::vector<GtAgentRow>& gt,
+                              const std::vector<TrackRow>& tracks, const ClearMotConfig& mot);
 
 }  // namespace dynobs

@@ -166,6 +166,7 @@ add_library(dynobs_report STATIC
   src/dynobs/report/eval_report.cpp
   src/dynobs/report/run_evaluator.cpp
   src/dynobs/report/suite_report.cpp
+  src/dynobs/report/suite_markdown.cpp
   src/dynobs/report/suite_bench.cpp
   src/dynobs/report/suite_timing.cpp
   src/dynobs/report/process_memory.cpp)

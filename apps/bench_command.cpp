@@ -9,7 +9,7 @@
 #include "dynobs/config/config_yaml.hpp"
 #include "dynobs/io/output_folder.hpp"
 #include "dynobs/report/suite_bench.hpp"
-#include "dynobs/report/suite_report.hpp"
+#include "dynobs/report/suite_markdown.hpp"
 #include "dynobs/report/suite_timing.hpp"
 #include "dynobs/sim_io/scenario_suite.hpp"
 #include "front_end.hpp"

@@ -8,6 +8,7 @@
 #include "dynobs/eval/run_metrics.hpp"
 #include "dynobs/eval/trajectory_metrics.hpp"
 #include "dynobs/faults/dataset_faults.hpp"
+#include "dynobs/io/number_text.hpp"
 #include "dynobs/report/run_recorder.hpp"
 #include "dynobs/sim/renderer.hpp"
 
@@ -170,13 +171,21 @@ const CommandSpec& EvalRunSpec() {
     static const CommandSpec spec{
         "eval",
         "DATASET RUN_DIR",
-        "Score a run against a simulated dataset's ground truth: CLEAR MOT of the moving tracks,\n"
-        "velocity RMSE, static precision and cloud accuracy/completeness (docs/evaluation.md).",
+        "Score a run against a simulated dataset's ground truth: CLEAR MOT of the moving tracks\n"
+        "against all agents and against the moving agents, velocity RMSE, static precision and\n"
+        "cloud accuracy/completeness (docs/evaluation.md).",
         {{"max-depth", "M",
           "count ground truth up to this depth [m] " + Default(GtSelectionConfig{}.max_depth_m)},
          {"min-visible", "F",
           "count ground truth at least this visible, 0..1 " +
               Default(GtSelectionConfig{}.min_visible_fraction)},
+         {"min-speed", "V",
+          "moving agents: count an agent while faster than this [m/s] " +
+              Default(GtSelectionConfig{}.min_speed_mps)},
+         {"config", "FILE",
+          "the run's YAML config, whose classification.tau_s [s] holds a moving agent after it "
+          "stops (default: none, tau_s " +
+              ShortestText(PipelineConfig{}.classification.tau_s) + ")"},
          kJson}};
     return spec;
 }

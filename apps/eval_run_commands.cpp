@@ -24,7 +24,12 @@ int EvalRunCommand(int argc, char** argv) {
     GtSelectionConfig selection;
     OverrideFromFlag(args, "max-depth", selection, selection.max_depth_m);
     OverrideFromFlag(args, "min-visible", selection, selection.min_visible_fraction);
-    const RunEvaluation e = EvaluateRunFolder(args.positional[0], args.positional[1], selection);
+    OverrideFromFlag(args, "min-speed", selection, selection.min_speed_mps);
+    // The moving agents are held for the classification's tau of the config the run used.
+    const PipelineConfig config =
+        args.options.count("config") ? LoadConfig(args.options.at("config")) : PipelineConfig{};
+    const RunEvaluation e = EvaluateRunFolder(args.positional[0], args.positional[1], selection,
+                                              config.classification.tau_s);
     std::fputs((args.Has("json") ? RunEvaluationJson(e) : RunEvaluationTable(e)).c_str(), stdout);
     return 0;
 }

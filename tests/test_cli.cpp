@@ -195,6 +195,8 @@ TEST_F(Cli, UsageErrorsNameTheFlagOrArgumentTheUserTyped) {
                      {"expects one DATASET folder", "got 2 arguments", "'extra_arg'"});
     ExpectUsageError("eval " + data + " " + (root_ / "out").string() + " --min-visible 2",
                      {"--min-visible: ", "[0, 1]"});
+    ExpectUsageError("eval " + data + " " + (root_ / "out").string() + " --min-speed -0.5",
+                     {"--min-speed: ", "min_speed_mps", "[m/s]"});
     const fs::path scenario = root_ / "usage.yaml";
     std::ofstream(scenario) << "name: usage\nduration_s: 0.5\nrig: {width: 96, height: 64}\n";
     ExpectUsageError("sim " + scenario.string() + " --out " + (root_ / "s").string() +

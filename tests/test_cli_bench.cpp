@@ -1,5 +1,6 @@
 /// `dynobs bench` as a user runs it on a tiny suite: what it writes, that it renders only what
 /// is missing, and its errors.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -9,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_runner.hpp"
+#include "dynobs/core/motion_classifier.hpp"
 
 namespace dynobs {
 namespace {
@@ -64,6 +66,38 @@ TEST_F(CliBench, WritesTheReportJsonAndPlotsAndRendersOnlyWhatIsMissing) {
     EXPECT_NE(second.output.find("\"label\": \"detector off\""), std::string::npos);
     std::ofstream(root_ / "suite" / "tiny.yaml", std::ios::app) << "seed: 2\n";
     EXPECT_NE(RunCli(Bench("--detector on")).output.find("bench: rendered"), std::string::npos);
+}
+
+/// The number after `"key": ` at the first occurrence of `key` after `from` in `json`.
+double JsonValue(const std::string& json, const std::string& key, size_t from = 0) {
+    const size_t at = json.find("\"" + key + "\": ", from);
+    return at == std::string::npos ? std::nan("") : std::stod(json.substr(at + key.size() + 4));
+}
+
+TEST_F(CliBench, EvalScoresTheMovingAgentsHeldForTheTauOfTheRunsConfig) {
+    std::ofstream(root_ / "suite" / "tiny.yaml", std::ios::app) << "  - path: {waypoints: [[4, 2], "
+                                                                   "[4, -2]], speed_mps: 1.0, "
+                                                                   "start_delay_s: 0.5}\n";
+    ASSERT_EQ(RunCli(Bench("--detector off")).exit_code, 0);
+    const std::string md = ReadFile(root_ / "report" / "RESULTS.md");
+    EXPECT_NE(md.find("### Moving agents"), std::string::npos) << md;
+    EXPECT_NE(md.find("## The worst scenario"), std::string::npos) << md;
+    const std::string data = (root_ / "data" / "tiny").string();
+    const std::string eval = "eval " + data + " " + data + "/run_detector_off --json";
+    const CliResult plain = RunCli(eval);
+    ASSERT_EQ(plain.exit_code, 0) << plain.output;
+    const size_t moving = plain.output.find("\"moving\": {");
+    ASSERT_NE(moving, std::string::npos) << plain.output;
+    EXPECT_DOUBLE_EQ(JsonValue(plain.output, "hold_s", moving), ClassifierConfig{}.tau_s);
+    EXPECT_GT(JsonValue(plain.output, "standing", moving), 0.0) << plain.output;  // the delay
+    std::ofstream(root_ / "tau.yaml") << "classification:\n  tau_s: 1.5\n";
+    const CliResult held = RunCli(eval + " --config " + (root_ / "tau.yaml").string());
+    ASSERT_EQ(held.exit_code, 0) << held.output;
+    EXPECT_DOUBLE_EQ(JsonValue(held.output, "hold_s", held.output.find("\"moving\": {")), 1.5);
+    std::ofstream(root_ / "bad.yaml") << "classification:\n  tau_s: -1\n";
+    const CliResult bad = RunCli(eval + " --config " + (root_ / "bad.yaml").string());
+    EXPECT_EQ(bad.exit_code, 1) << bad.output;
+    EXPECT_NE(bad.output.find("tau_s"), std::string::npos) << bad.output;
 }
 
 TEST_F(CliBench, AStaleDataFolderItDidNotWriteIsRefusedAndKept) {

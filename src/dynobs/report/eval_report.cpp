@@ -49,28 +49,54 @@ std::string SummaryRows(const std::string& name, const std::optional<DistanceSum
            Row(name + ": mean / median d", Metres(s->mean_m) + " / " + Metres(s->median_m));
 }
 
-}  // namespace
-
-std::string RunEvaluationTable(const RunEvaluation& e) {
-    const GtSelection& s = e.selection;
-    char rule[160];
-    std::snprintf(rule, sizeof(rule), "in FOV, depth <= %g m, visible >= %g",
-                  e.selection_config.max_depth_m, e.selection_config.min_visible_fraction);
-    std::string t = "CLEAR MOT of dynamic/person tracks vs all agents, match <= 0.4 m\n";
-    t += Row("ground-truth rule", rule);
-    t += Row("ground-truth rows",
-             std::to_string(s.num_rows) + " (" + std::to_string(s.points.size()) + " counted)");
+/// The counts and scores of one selection; `moving` adds its standing exclusions.
+std::string SelectionTable(const SelectionScore& score, bool moving) {
+    const GtSelection& s = score.selection;
+    std::string t = Row("ground-truth rows", std::to_string(s.num_rows) + " (" +
+                                                 std::to_string(s.points.size()) + " counted)");
     t += Row("excluded: out of FOV", std::to_string(s.out_of_fov));
     t += Row("excluded: too far", std::to_string(s.too_far));
     t += Row("excluded: occluded", std::to_string(s.occluded));
+    if (moving) t += Row("excluded: standing", std::to_string(s.standing));
     t += Row("excluded: no true pose", std::to_string(s.no_pose));
-    t += Row("hypotheses ignored (near excluded only)", std::to_string(e.ignored_hypotheses));
+    t += Row("hypotheses ignored (near excluded only)", std::to_string(score.ignored_hypotheses));
+    t += MotResultTable(score.mot, "m");
+    return t + Row("velocity RMSE (" + std::to_string(score.velocity.num_matches) + " matches)",
+                   Metres(score.velocity.rmse_mps, "m/s"));
+}
+
+/// "mot", "gt_rows", "excluded" and "ignored_hypotheses" of one selection (no braces);
+/// `moving` adds "standing" to "excluded".
+std::string SelectionJson(const SelectionScore& score, bool moving) {
+    std::string mot = MotResultJson(score.mot);
+    mot.erase(mot.find_last_not_of("\n") + 1);
+    const GtSelection& s = score.selection;
+    return "\"mot\": " + mot + ",\n\"gt_rows\": " + std::to_string(s.num_rows) +
+           ",\n\"excluded\": {\"out_of_fov\": " + std::to_string(s.out_of_fov) +
+           ", \"too_far\": " + std::to_string(s.too_far) +
+           ", \"occluded\": " + std::to_string(s.occluded) +
+           ", \"no_pose\": " + std::to_string(s.no_pose) +
+           (moving ? ", \"standing\": " + std::to_string(s.standing) : "") +
+           "},\n\"ignored_hypotheses\": " + std::to_string(score.ignored_hypotheses);
+}
+
+}  // namespace
+
+std::string RunEvaluationTable(const RunEvaluation& e) {
+    char rule[160];
+    std::snprintf(rule, sizeof(rule), "in FOV, depth <= %g m, visible >= %g",
+                  e.selection_config.max_depth_m, e.selection_config.min_visible_fraction);
+    std::string t = "CLEAR MOT of dynamic/person tracks, match <= 0.4 m\n";
+    t += Row("ground-truth rule", rule);
     t += Row("run's world frame", e.aligned_to_truth
                                       ? "its stereo odometry's, first pose put on the true one"
                                       : "the dataset's");
-    t += MotResultTable(e.mot, "m");
-    t += Row("velocity RMSE (" + std::to_string(e.velocity.num_matches) + " matches)",
-             Metres(e.velocity.rmse_mps, "m/s"));
+    t += "\nall agents (every agent of gt/objects.csv)\n" + SelectionTable(e.all_agents, false);
+    char moving[160];
+    std::snprintf(moving, sizeof(moving),
+                  "\nmoving agents (speed > %g m/s, or within tau = %g s after)\n",
+                  e.selection_config.min_speed_mps, e.standing_hold_s);
+    t += moving + SelectionTable(e.moving_agents, true) + "\n";
     if (!e.cloud_note.empty()) return t + "point clouds: " + e.cloud_note + "\n";
     t += Row("clouds", std::to_string(e.num_cloud_files) + " files, " +
                            std::to_string(e.num_static_points) + " static points");
@@ -85,21 +111,13 @@ std::string RunEvaluationTable(const RunEvaluation& e) {
 }
 
 std::string RunEvaluationJson(const RunEvaluation& e) {
-    std::string mot = MotResultJson(e.mot);
-    mot.erase(mot.find_last_not_of("\n") + 1);
-    const GtSelection& s = e.selection;
-    std::string j = "{\n\"mot\": " + mot + ",\n";
-    j += "\"gt_rows\": " + std::to_string(s.num_rows) +
-         ",\n\"excluded\": {\"out_of_fov\": " + std::to_string(s.out_of_fov) +
-         ", \"too_far\": " + std::to_string(s.too_far) +
-         ", \"occluded\": " + std::to_string(s.occluded) +
-         ", \"no_pose\": " + std::to_string(s.no_pose) + "},\n";
-    j += "\"ignored_hypotheses\": " + std::to_string(e.ignored_hypotheses) + ",\n";
+    const SelectionScore& all = e.all_agents;
+    std::string j = "{\n" + SelectionJson(all, false) + ",\n";
     j += std::string("\"aligned_to_truth\": ") + (e.aligned_to_truth ? "true" : "false") + ",\n";
     j += "\"max_depth_m\": " + JsonNumber(e.selection_config.max_depth_m) +
          ",\n\"min_visible_fraction\": " + JsonNumber(e.selection_config.min_visible_fraction) + ",\n";
-    j += "\"velocity_rmse_mps\": " + JsonNumber(e.velocity.rmse_mps) +
-         ",\n\"velocity_matches\": " + std::to_string(e.velocity.num_matches) + ",\n";
+    j += "\"velocity_rmse_mps\": " + JsonNumber(all.velocity.rmse_mps) +
+         ",\n\"velocity_matches\": " + std::to_string(all.velocity.num_matches) + ",\n";
     j += "\"inlier_distance_m\": " + JsonNumber(e.inlier_distance_m) +
          ",\n\"cloud_files\": " + std::to_string(e.num_cloud_files) + ",\n";
     j += "\"static_precision\": " +
@@ -107,7 +125,13 @@ std::string RunEvaluationJson(const RunEvaluation& e) {
     j += "\"static\": " + SummaryJson(e.static_precision) + ",\n";
     const auto acc = e.camera_vs_map ? std::optional(e.camera_vs_map->accuracy) : std::nullopt;
     const auto com = e.camera_vs_map ? std::optional(e.camera_vs_map->completeness) : std::nullopt;
-    j += "\"accuracy\": " + SummaryJson(acc) + ",\n\"completeness\": " + SummaryJson(com) + "\n}\n";
+    j += "\"accuracy\": " + SummaryJson(acc) + ",\n\"completeness\": " + SummaryJson(com) + ",\n";
+    const SelectionScore& m = e.moving_agents;
+    j += "\"moving\": {\n" + SelectionJson(m, true) + ",\n\"velocity_rmse_mps\": " +
+         JsonNumber(m.velocity.rmse_mps) +
+         ",\n\"velocity_matches\": " + std::to_string(m.velocity.num_matches) +
+         ",\n\"min_speed_mps\": " + JsonNumber(e.selection_config.min_speed_mps) +
+         ",\n\"hold_s\": " + JsonNumber(e.standing_hold_s) + "}\n}\n";
     return j;
 }
 

@@ -16,10 +16,10 @@ namespace dynobs {
 /// Everything `dynobs eval DATASET RUN_DIR` measures.
 struct RunEvaluation {
     GtSelectionConfig selection_config;
-    GtSelection selection;  ///< counts (points are the CLEAR MOT ground truth)
-    int ignored_hypotheses{0};  ///< near an excluded position only (DropDontCare)
-    ClearMotResult mot;
-    VelocityError velocity;
+    /// How long an agent counts as moving after it last was [s]: the run's classification.tau_s.
+    double standing_hold_s{0.0};
+    SelectionScore all_agents;     ///< every agent (SelectGroundTruth)
+    SelectionScore moving_agents;  ///< the agents that move (SelectMovingGroundTruth)
     double inlier_distance_m{0.4};  ///< l_e
     int num_cloud_files{0};
     int num_static_points{0};
@@ -31,9 +31,12 @@ struct RunEvaluation {
     bool aligned_to_truth{false};
 };
 
+/// Both selections' tracking scores, then the clouds'.
 std::string RunEvaluationTable(const RunEvaluation& e);
 /// One JSON object: {"mot": {MotResultJson keys}, "excluded": {...}, "velocity_rmse_mps",
-/// "static_precision", "accuracy", "completeness", ...}; undefined values are null.
+/// "static_precision", "accuracy", "completeness", ...} with all agents, and "moving": {"mot",
+/// "gt_rows", "excluded" (+ "standing"), "ignored_hypotheses", "velocity_rmse_mps",
+/// "velocity_matches", "min_speed_mps", "hold_s"}; undefined values are null.
 std::string RunEvaluationJson(const RunEvaluation& e);
 
 /// CSV `bin_min_m,bin_max_m,count,fraction`: one row per bin, then the overflow row

@@ -1,5 +1,6 @@
 #include "dynobs/report/run_evaluator.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 
@@ -110,25 +111,29 @@ void EvaluateClouds(const fs::path& dataset, const fs::path& run,
 }  // namespace
 
 RunEvaluation EvaluateRunFolder(const std::string& dataset_dir, const std::string& run_dir,
-                                const GtSelectionConfig& selection) {
+                                const GtSelectionConfig& selection, double standing_hold_s) {
     if (const std::string error = Validate(selection); !error.empty())
         throw InputError("evaluation: " + error);
+    if (!(std::isfinite(standing_hold_s) && standing_hold_s >= 0.0))
+        throw InputError("evaluation: classification.tau_s (the moving agents' hold) must be a "
+                         "non-negative number of seconds");
     const fs::path dataset = dataset_dir, run = run_dir;
     RunEvaluation e;
     e.selection_config = selection;
+    e.standing_hold_s = standing_hold_s;
     const std::vector<GtAgentRow> agents = LoadGtAgents((dataset / "gt" / "objects.csv").string());
     const PoseTrack poses = LoadPoses((dataset / "gt" / "poses_gt.txt").string());
     std::vector<TrackRow> tracks = LoadTrackRows((run / "tracks.csv").string());
     const std::optional<Eigen::Isometry3d> run_to_truth = RunToTruth(run, poses);
     if (run_to_truth) Transform(*run_to_truth, tracks);
     e.aligned_to_truth = run_to_truth.has_value();
-    e.selection = SelectGroundTruth(agents, TruePoses(agents, poses), selection);
+    const std::map<int, Eigen::Isometry3d> true_poses = TruePoses(agents, poses);
     const ClearMotConfig mot;  // 0.4 m, the paper's matching distance
-    const ScoredHypotheses hyp =
-        DropDontCare(MovingTracks(tracks), e.selection, mot.max_distance_m);
-    e.ignored_hypotheses = hyp.num_ignored;
-    e.mot = EvaluateGroundPlane(e.selection.points, hyp.scored, mot);
-    e.velocity = VelocityRmse(e.mot.matches, agents, tracks);
+    e.all_agents =
+        ScoreSelection(SelectGroundTruth(agents, true_poses, selection), agents, tracks, mot);
+    e.moving_agents = ScoreSelection(
+        SelectMovingGroundTruth(agents, true_poses, selection, standing_hold_s), agents, tracks,
+        mot);
     EvaluateClouds(dataset, run, run_to_truth, e);
     return e;
 }

@@ -14,6 +14,7 @@
 #include "dynobs/report/eval_io.hpp"
 #include "dynobs/report/run_dataset.hpp"
 #include "dynobs/report/run_evaluator.hpp"
+#include "dynobs/report/suite_markdown.hpp"
 #include "dynobs/viz/track_plot.hpp"
 
 namespace dynobs {
@@ -26,7 +27,7 @@ cv::Mat PlotRun(const std::string& name, const fs::path& dataset, const fs::path
                 const RunEvaluation& e) {
     TrackPlotInput in;
     in.title = name;
-    in.ground_truth = e.selection.points;
+    in.ground_truth = e.all_agents.selection.points;
     in.tracks = MovingTracks(LoadTrackRows((run / "tracks.csv").string()));
     for (const StampedPose& p : LoadPoses((dataset / "gt" / "poses_gt.txt").string()).poses)
         in.camera.push_back(p.pose.translation().head<2>());
@@ -74,7 +75,8 @@ ScenarioResult RunScenario(const fs::path& dataset, const BenchVariant& variant,
     r.name = name;
     r.run = RunDataset(dataset.string(), config, out, recorder, DatasetOptions{},
                        RunLimits{o.max_frames, nullptr});
-    r.eval = EvaluateRunFolder(dataset.string(), run.string(), GtSelectionConfig{});
+    r.eval = EvaluateRunFolder(dataset.string(), run.string(), GtSelectionConfig{},
+                               config.classification.tau_s);
     if (r.run.odometry.estimated)
         r.odometry = EvaluateTrajectory(LoadPoses((dataset / "gt" / "poses_gt.txt").string()),
                                         LoadPoses((run / "poses_estimated.txt").string()),

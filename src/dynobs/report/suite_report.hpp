@@ -1,6 +1,7 @@
 #pragma once
-/// The report of `dynobs bench SUITE_DIR --out DIR` (docs/evaluation.md): one row per
-/// scenario and a total over the whole suite, as Markdown (RESULTS.md) and JSON (results.json).
+/// The report of `dynobs bench SUITE_DIR --out DIR` (docs/evaluation.md): per scenario and
+/// selection of ground truth the scores and a total over the whole suite, as JSON
+/// (results.json; RESULTS.md is suite_markdown.hpp's).
 /// The total is computed from the suite's summed counts (all ground-truth positions, all static
 /// points, all velocity matches), never as a mean of per-scenario rates.
 #include <optional>
@@ -23,17 +24,29 @@ struct ScenarioResult {
     std::optional<TrajectoryEvaluation> odometry;
 };
 
+/// The tracking counts and scores of one ground-truth selection, of a scenario or summed over
+/// the suite.
+struct TrackingTotal {
+    int num_gt{0}, num_matches{0}, num_misses{0}, num_false_positives{0}, num_switches{0};
+    int num_standing{0};        ///< positions excluded as standing (moving agents only)
+    int ignored_hypotheses{0};  ///< near an excluded position only (DropDontCare)
+    double total_distance_m{0.0};
+    std::optional<double> mota, motp, fn_rate, fp_rate, mismatch_rate;
+    int num_velocity_matches{0};
+    std::optional<double> velocity_rmse_mps;
+};
+
+/// One scenario's scores of one selection, as CLEAR MOT computed them.
+TrackingTotal TrackingOf(const SelectionScore& score);
+
 /// The suite's totals.
 struct SuiteTotal {
     int num_scenarios{0};
     int num_frames{0};
-    int num_gt{0}, num_matches{0}, num_misses{0}, num_false_positives{0}, num_switches{0};
-    double total_distance_m{0.0};
-    std::optional<double> mota, motp, fn_rate, fp_rate, mismatch_rate;
+    TrackingTotal all_agents;     ///< RunEvaluation::all_agents summed
+    TrackingTotal moving_agents;  ///< RunEvaluation::moving_agents summed
     long long num_static_points{0}, num_static_inliers{0};
     std::optional<double> static_precision;
-    int num_velocity_matches{0};
-    std::optional<double> velocity_rmse_mps;
     double mean_hz{0.0};              ///< mean of the scenarios' throughput
     double median_latency_ms{0.0};    ///< over every frame of the suite
     PaperTiming timing;               ///< medians over every frame of the suite
@@ -41,36 +54,22 @@ struct SuiteTotal {
 
 SuiteTotal SuiteTotalOf(const std::vector<ScenarioResult>& scenarios);
 
+/// The fraction of static points within l_e, nullopt where the run has no static points.
+std::optional<double> StaticPrecisionOf(const RunEvaluation& e);
+
 /// One configuration of the suite (e.g. "detector on"), its scenarios in order.
 struct SuiteVariant {
     std::string label;
     std::vector<ScenarioResult> scenarios;
 };
 
-/// What the report says about how it was made (command, machine, date).
-struct SuiteReportHeader {
-    std::string command;
-    std::string machine;
-    std::string date;
-};
-
-/// RESULTS.md: per variant the table of scenarios with its total row; the Table I timing of the
-/// first variant; with two variants a side-by-side table; the plots of the first variant.
-std::string SuiteResultsMarkdown(const std::vector<SuiteVariant>& variants,
-                                 const SuiteReportHeader& header);
-
 /// results.json: {"scenarios": [...], "total": {...}} of the first variant, and each further
-/// variant as {"label", "scenarios", "total"} under "variants" (the first included).
+/// variant as {"label", "scenarios", "total"} under "variants" (the first included). Each
+/// scenario and total has its moving agents' scores under "moving", after the all-agents keys.
 std::string SuiteResultsJson(const std::vector<SuiteVariant>& variants);
 
 /// {"point_cloud_generation", "people_detector", "filtering", "classification", "remaining",
 /// "core", "total"} [ms], the `timing_ms` of results.json and of `dynobs bench --timing`.
 std::string PaperTimingJson(const PaperTiming& timing);
-
-/// The timing as a Markdown table in the rows of the paper's Table I, beside the paper's values.
-std::string PaperTimingTable(const PaperTiming& timing);
-
-/// The README's one-line summary of a total ("MOTA 93.1 %, MOTP 0.052 m, ...").
-std::string SuiteTotalLine(const SuiteTotal& total);
 
 }  // namespace dynobs

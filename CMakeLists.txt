@@ -87,6 +87,7 @@ dynobs_target_options(dynobs_eval)
 # Simulator: renders stereo sequences with ground truth (no file I/O).
 add_library(dynobs_sim STATIC
   src/dynobs/sim/scene.cpp
+  src/dynobs/sim/motion.cpp
   src/dynobs/sim/renderer.cpp
   src/dynobs/sim/simulator.cpp
   src/dynobs/sim/body.cpp

@@ -616,6 +616,160 @@ TEST(Sim, SegmentSpeedsSetTheSpeedOfEachSegment) {
     EXPECT_NE(Validate(path).find("segment_speeds_mps"), std::string::npos);
 }
 
+TEST(Sim, WaitsStandStillAtTheirWaypointFacingTheSegmentJustWalked) {
+    Path path{{{0.0, 0.0}, {2.0, 0.0}, {2.0, 2.0}}, 1.0, 0.5};
+    path.waits_s = {0.5, 1.0, 3.0};  // walks from t = 1; at (2, 0) from t = 3 to t = 4
+    EXPECT_EQ(Validate(path), "");
+    PathSample s = SamplePath(path, 0.8);  // start delay, then the wait at the first waypoint
+    EXPECT_TRUE(s.position.isApprox(Eigen::Vector2d(0.0, 0.0)));
+    EXPECT_EQ(s.velocity, Eigen::Vector2d::Zero());
+    EXPECT_NEAR(s.yaw_rad, 0.0, 1e-12);
+    s = SamplePath(path, 2.0);
+    EXPECT_TRUE(s.position.isApprox(Eigen::Vector2d(1.0, 0.0)));
+    EXPECT_TRUE(s.velocity.isApprox(Eigen::Vector2d(1.0, 0.0)));
+    for (const double t : {3.0, 3.5, 3.99}) {
+        s = SamplePath(path, t);
+        EXPECT_TRUE(s.position.isApprox(Eigen::Vector2d(2.0, 0.0))) << t;
+        EXPECT_EQ(s.velocity, Eigen::Vector2d::Zero()) << t;
+        EXPECT_NEAR(s.yaw_rad, 0.0, 1e-12) << t;  // the segment just walked, not the next one
+        EXPECT_NEAR(s.distance_m, 2.0, 1e-12) << t;
+    }
+    s = SamplePath(path, 5.0);
+    EXPECT_TRUE(s.position.isApprox(Eigen::Vector2d(2.0, 1.0)));
+    EXPECT_TRUE(s.velocity.isApprox(Eigen::Vector2d(0.0, 1.0)));
+    EXPECT_NEAR(s.yaw_rad, kPi / 2, 1e-12);
+    EXPECT_TRUE(SamplePath(path, 20.0).position.isApprox(Eigen::Vector2d(2.0, 2.0)));
+    // No waits and zero waits are the same path, to the bit.
+    Path plain = path, zeros = path;
+    plain.waits_s.clear();
+    zeros.waits_s = {0.0, 0.0, 0.0};
+    for (double t = 0.0; t < 6.0; t += 0.05) {
+        EXPECT_EQ(SamplePath(plain, t).position, SamplePath(zeros, t).position) << t;
+        EXPECT_EQ(SamplePath(plain, t).velocity, SamplePath(zeros, t).velocity) << t;
+    }
+    path.waits_s = {1.0, 1.0};
+    EXPECT_EQ(Validate(path), "waits_s must be empty or hold one wait per waypoint");
+    path.waits_s = {0.0, -1.0, 0.0};
+    EXPECT_EQ(Validate(path), "waits_s must be >= 0 seconds");
+    path.waits_s = {0.0, NAN, 0.0};
+    EXPECT_EQ(Validate(path), "waits_s must be >= 0 seconds");
+}
+
+TEST(Sim, HeadingDegTurnsAnAgentOnlyWhileItStands) {
+    std::vector<Agent> agents(1);
+    agents[0].path = Path{{{0.0, 0.0}, {0.0, 2.0}, {2.0, 2.0}}, 1.0, 1.0};
+    agents[0].path.waits_s = {0.0, 1.0, 0.0};  // stands at (0, 2) from t = 3 to t = 4
+    EXPECT_NEAR(SampleAgent(agents, 0, 0.5).yaw_rad, kPi / 2, 1e-12);  // unset: the path's
+    agents[0].heading_deg = 180.0;
+    EXPECT_EQ(Validate(agents[0]), "");
+    for (const double t : {0.5, 3.5, 9.0})  // before the start, waiting, arrived
+        EXPECT_NEAR(SampleAgent(agents, 0, t).yaw_rad, kPi, 1e-12) << t;
+    EXPECT_NEAR(SampleAgent(agents, 0, 2.0).yaw_rad, kPi / 2, 1e-12);  // walking: the path's
+    EXPECT_NEAR(SampleAgent(agents, 0, 4.5).yaw_rad, 0.0, 1e-12);
+    EXPECT_TRUE(SampleAgent(agents, 0, 3.5).position.isApprox(Eigen::Vector2d(0.0, 2.0)));
+    agents[0].heading_deg = INFINITY;
+    EXPECT_EQ(Validate(agents[0]), "heading_deg must be finite");
+}
+
+/// A person pushing a trolley along +x (turning left at (4, 0)) who lets it go at t = 3 s.
+std::vector<Agent> PushedTrolley(double coast_tau_s) {
+    std::vector<Agent> agents(2);
+    agents[0].path = Path{{{0.0, 0.0}, {4.0, 0.0}, {4.0, 4.0}}, 1.0, 0.0};
+    agents[1].kind = AgentKind::kObject;
+    agents[1].pushed_by = PushSpec{0, {0.8, 0.1}, 3.0, coast_tau_s};
+    return agents;
+}
+
+TEST(Sim, PushedObjectMovesWithItsPersonThenCoastsOrStaysWhereLetGo) {
+    std::vector<Agent> agents = PushedTrolley(1.0);
+    EXPECT_EQ(ValidatePusher(agents, 1), "");
+    PathSample s = SampleAgent(agents, 1, 2.0);  // held: 0.8 m ahead of her, 0.1 m to her left
+    EXPECT_TRUE(s.position.isApprox(Eigen::Vector2d(2.8, 0.1)));
+    EXPECT_TRUE(s.velocity.isApprox(Eigen::Vector2d(1.0, 0.0)));
+    EXPECT_NEAR(s.yaw_rad, 0.0, 1e-12);
+    s = SampleAgent(agents, 1, 3.0);  // let go at (3.8, 0.1), 1 m/s
+    EXPECT_TRUE(s.position.isApprox(Eigen::Vector2d(3.8, 0.1)));
+    EXPECT_TRUE(s.velocity.isApprox(Eigen::Vector2d(1.0, 0.0)));
+    s = SampleAgent(agents, 1, 4.0);  // coasting on while she turns: v = e^-1, x = 1 - e^-1 on
+    EXPECT_NEAR((s.position - Eigen::Vector2d(3.8 + 1.0 - std::exp(-1.0), 0.1)).norm(), 0, 1e-12);
+    EXPECT_NEAR((s.velocity - Eigen::Vector2d(std::exp(-1.0), 0.0)).norm(), 0.0, 1e-12);
+    EXPECT_NEAR(s.yaw_rad, 0.0, 1e-12);
+    EXPECT_TRUE(SampleAgent(agents, 0, 5.0).position.isApprox(Eigen::Vector2d(4.0, 1.0)));
+    s = SampleAgent(agents, 1, 60.0);
+    EXPECT_NEAR((s.position - Eigen::Vector2d(4.8, 0.1)).norm(), 0.0, 1e-9);
+    EXPECT_LT(s.velocity.norm(), 1e-12);
+    agents = PushedTrolley(0.0);  // stops where it was let go
+    s = SampleAgent(agents, 1, 5.0);
+    EXPECT_TRUE(s.position.isApprox(Eigen::Vector2d(3.8, 0.1)));
+    EXPECT_EQ(s.velocity, Eigen::Vector2d::Zero());
+    agents[1].pushed_by.release_s = INFINITY;  // held on round the corner: it turns with her
+    s = SampleAgent(agents, 1, 5.0);
+    EXPECT_TRUE(s.position.isApprox(Eigen::Vector2d(4.0 - 0.1, 1.8)));
+    EXPECT_TRUE(s.velocity.isApprox(Eigen::Vector2d(0.0, 1.0)));
+    EXPECT_NEAR(s.yaw_rad, kPi / 2, 1e-12);
+}
+
+TEST(Sim, PushedObjectsAndTheirPeopleAreChecked) {
+    const std::vector<Agent> base = PushedTrolley(1.0);
+    const std::vector<std::pair<std::string, std::function<void(std::vector<Agent>&)>>> cases = {
+        {"pushed_by.agent 1 is the object itself", [](auto& a) { a[1].pushed_by.agent = 1; }},
+        {"pushed_by.agent 5 is not an agent index (0 to 1)",
+         [](auto& a) { a[1].pushed_by.agent = 5; }},
+        {"pushed_by.agent 0 is not a person", [](auto& a) { a[0].kind = AgentKind::kObject; }},
+    };
+    for (const auto& [message, mutate] : cases) {
+        std::vector<Agent> agents = base;
+        mutate(agents);
+        EXPECT_EQ(ValidatePusher(agents, 1), message);
+    }
+    const std::vector<std::pair<std::string, std::function<void(Agent&)>>> fields = {
+        {"pushed_by: only an object can be pushed", [](Agent& a) { a.kind = AgentKind::kPerson; }},
+        {"pushed_by.agent must be an agent index >= 0", [](Agent& a) { a.pushed_by.agent = -2; }},
+        {"path must be empty",
+         [](Agent& a) {
+             a.path.waypoints = {{0.0, 0.0}};
+         }},
+        {"heading_deg must be unset", [](Agent& a) { a.heading_deg = 0.0; }},
+        {"pushed_by.offset_m", [](Agent& a) { a.pushed_by.offset_m.x() = NAN; }},
+        {"pushed_by.release_s", [](Agent& a) { a.pushed_by.release_s = -1.0; }},
+        {"pushed_by.release_s", [](Agent& a) { a.pushed_by.release_s = NAN; }},
+        {"pushed_by.coast_tau_s", [](Agent& a) { a.pushed_by.coast_tau_s = INFINITY; }},
+    };
+    for (const auto& [message, mutate] : fields) {
+        Agent a = base[1];
+        mutate(a);
+        EXPECT_EQ(Validate(a).rfind(message, 0), 0u) << message << " -> " << Validate(a);
+    }
+    Scene scene = SmallScene();
+    scene.agents = base;
+    EXPECT_EQ(Validate(scene), "");
+    scene.agents[1].pushed_by.agent = 1;
+    EXPECT_EQ(Validate(scene), "agents[1].pushed_by.agent 1 is the object itself");
+}
+
+TEST(Sim, PushedObjectIsRenderedAtItsGroundTruthAndMovesAsItsVelocitySays) {
+    Scene scene = SmallScene();
+    scene.duration_s = 4.0;
+    scene.agents = PushedTrolley(1.5);
+    scene.agents[0].path = Path{{{4.0, -2.5}, {4.0, 2.5}}, 1.0, 0.0};  // crossing 4 m ahead
+    scene.agents[1].height_m = 0.9;
+    const Simulator sim(scene, 3);
+    const RenderedFrame f = sim.Render(30);  // t = 1.5: held, 0.8 m ahead of her
+    EXPECT_TRUE(f.agents[1].position.isApprox(Eigen::Vector3d(3.9, -0.2, 0.45)));
+    const auto uv =
+        sim.camera().Project((f.T_world_camera.inverse() * f.agents[1].position).cast<float>());
+    ASSERT_TRUE(uv && f.agents[1].in_fov);
+    EXPECT_EQ(f.instance.at<std::uint16_t>(int(std::lround(uv->y())), int(std::lround(uv->x()))),
+              2);
+    const double dt = 1e-4;
+    for (const double t : {0.5, 2.5, 3.5}) {  // held, and coasting after the release at 3 s
+        const SceneState a = EvaluateScene(scene, t - dt), b = EvaluateScene(scene, t + dt);
+        const Eigen::Vector2d fd =
+            (b.agents[1].position - a.agents[1].position).head<2>() / (2 * dt);
+        EXPECT_NEAR((fd - EvaluateScene(scene, t).agents[1].velocity).norm(), 0.0, 1e-6) << t;
+    }
+}
+
 TEST(Sim, YawRateTurnsTheRobotInPlace) {
     CameraTrajectory c;
     c.path.start_delay_s = 1.0;

@@ -56,11 +56,36 @@ std::string Validate(const Path& path) {
         return "segment_speeds_mps must be empty or hold one speed per segment";
     for (const double v : path.segment_speeds_mps)
         if (!(std::isfinite(v) && v > 0.0)) return "segment_speeds_mps must be positive";
+    if (!path.waits_s.empty() && path.waits_s.size() != path.waypoints.size())
+        return "waits_s must be empty or hold one wait per waypoint";
+    for (const double w : path.waits_s)
+        if (!(std::isfinite(w) && w >= 0.0)) return "waits_s must be >= 0 seconds";
     return {};
 }
 
+namespace {
+
+/// The agent's own motion: a path, or a push by a person.
+std::string ValidateMotion(const Agent& a) {
+    if (a.heading_deg && !std::isfinite(*a.heading_deg)) return "heading_deg must be finite";
+    const PushSpec& p = a.pushed_by;
+    if (p.agent == -1) return Nested("path", Validate(a.path));
+    if (p.agent < 0) return "pushed_by.agent must be an agent index >= 0 (or -1: not pushed)";
+    if (a.kind != AgentKind::kObject) return "pushed_by: only an object can be pushed";
+    if (!a.path.waypoints.empty())
+        return "path must be empty for a pushed object: it moves with its person";
+    if (a.heading_deg) return "heading_deg must be unset for a pushed object: it takes hers";
+    if (!p.offset_m.allFinite()) return "pushed_by.offset_m must be finite";
+    if (!(p.release_s >= 0.0)) return "pushed_by.release_s must be >= 0 seconds (or inf)";
+    if (!(std::isfinite(p.coast_tau_s) && p.coast_tau_s >= 0.0))
+        return "pushed_by.coast_tau_s must be >= 0 seconds";
+    return {};
+}
+
+}  // namespace
+
 std::string Validate(const Agent& a) {
-    if (auto m = Validate(a.path); !m.empty()) return Nested("path", m);
+    if (auto m = ValidateMotion(a); !m.empty()) return m;
     if (!(a.height_m > 0.0 && a.height_m <= 3.0)) return "height_m must be in (0, 3] metres";
     if (!(std::isfinite(a.stride_m) && a.stride_m > 0.0)) return "stride_m must be positive";
     if (!(a.footprint_m.allFinite() && a.footprint_m.minCoeff() > 0.0))
@@ -68,6 +93,17 @@ std::string Validate(const Agent& a) {
     if (auto m = Validate(a.texture); !m.empty()) return Nested("texture", m);
     if (auto m = Validate(a.legs_texture); !m.empty()) return Nested("legs_texture", m);
     return Nested("skin_texture", Validate(a.skin_texture));
+}
+
+std::string ValidatePusher(const std::vector<Agent>& agents, size_t i) {
+    const int by = agents[i].pushed_by.agent;
+    if (by < 0) return {};
+    const std::string at = "pushed_by.agent " + std::to_string(by);
+    if (static_cast<size_t>(by) >= agents.size())
+        return at + " is not an agent index (0 to " + std::to_string(agents.size() - 1) + ")";
+    if (static_cast<size_t>(by) == i) return at + " is the object itself";
+    if (agents[by].kind != AgentKind::kPerson) return at + " is not a person";
+    return {};
 }
 
 std::string Validate(const StaticBox& b) {
@@ -110,9 +146,11 @@ std::string Validate(const Scene& s) {
         if (auto m = Validate(s.boxes[i]); !m.empty())
             return Nested("boxes[" + std::to_string(i) + "]", m);
     if (s.agents.size() > 65534) return "agents: at most 65534 (16-bit instance ids)";
-    for (size_t i = 0; i < s.agents.size(); ++i)
-        if (auto m = Validate(s.agents[i]); !m.empty())
-            return Nested("agents[" + std::to_string(i) + "]", m);
+    for (size_t i = 0; i < s.agents.size(); ++i) {
+        std::string m = Validate(s.agents[i]);
+        if (m.empty()) m = ValidatePusher(s.agents, i);
+        if (!m.empty()) return Nested("agents[" + std::to_string(i) + "]", m);
+    }
     for (const auto& light : s.lights)
         if (!light.allFinite()) return "lights must be finite points";
     for (size_t i = 0; i < s.exposure.size(); ++i) {
@@ -130,34 +168,6 @@ double ExposureAt(const Scene& scene, double time_s) {
     for (const ExposureStep& e : scene.exposure)
         if (e.time_s <= time_s) factor = e.factor;
     return factor;
-}
-
-PathSample SamplePath(const Path& path, double time_s) {
-    const auto& w = path.waypoints;
-    PathSample s;
-    s.position = w.front();
-    const bool started = time_s >= path.start_delay_s;
-    double remaining_s = std::max(0.0, time_s - path.start_delay_s);
-    for (size_t i = 0; i + 1 < w.size(); ++i) {
-        const Eigen::Vector2d segment = w[i + 1] - w[i];
-        const double length = segment.norm();
-        if (length <= 0.0) continue;
-        const Eigen::Vector2d dir = segment / length;
-        const double speed =
-            path.segment_speeds_mps.empty() ? path.speed_mps : path.segment_speeds_mps[i];
-        s.yaw_rad = std::atan2(dir.y(), dir.x());
-        const double travelled = speed * remaining_s;
-        if (travelled < length) {
-            s.position = w[i] + travelled * dir;
-            s.distance_m += travelled;
-            if (started) s.velocity = speed * dir;
-            return s;
-        }
-        remaining_s -= length / speed;
-        s.distance_m += length;
-    }
-    s.position = w.back();
-    return s;
 }
 
 const char* ToString(AgentKind kind) { return kind == AgentKind::kPerson ? "person" : "object"; }
@@ -196,7 +206,7 @@ SceneState EvaluateScene(const Scene& scene, double time_s) {
             Centred(Shape::kBox, 0.5 * (b.min + b.max), 0.5 * (b.max - b.min), b.texture));
     for (size_t i = 0; i < scene.agents.size(); ++i) {
         const Agent& a = scene.agents[i];
-        const PathSample s = SamplePath(a.path, time_s);
+        const PathSample s = SampleAgent(scene.agents, i, time_s);
         const Eigen::Isometry3d T_world_body =
             Eigen::Translation3d(s.position.x(), s.position.y(), 0.0) *
             Eigen::AngleAxisd(s.yaw_rad, Eigen::Vector3d::UnitZ());

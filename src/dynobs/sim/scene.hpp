@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,8 +33,9 @@ struct Texture {
 /// Empty string if valid, else a message naming the bad field (same for every Validate below).
 std::string Validate(const Texture& texture);
 
-/// Piecewise-linear ground path walked at constant speed after a start delay; the walker stands
-/// still at the last waypoint. One waypoint means standing still.
+/// Piecewise-linear ground path walked at constant speed after a start delay, standing for
+/// waits_s[i] on arrival at waypoint i; the walker stands still at the last waypoint. One
+/// waypoint means standing still.
 struct Path {
     std::vector<Eigen::Vector2d> waypoints;  ///< world x-y [m]
     double speed_mps{1.2};      ///< speed along the path [m/s] (walking; the paper robot's nominal)
@@ -40,6 +43,9 @@ struct Path {
     /// Optional speed per segment (waypoint i to i + 1) [m/s]: empty = speed_mps on all of them,
     /// else one per segment (e.g. a robot slowing down for a turn).
     std::vector<double> segment_speeds_mps{};
+    /// Optional standing time on arrival at each waypoint [s]: empty = no waits, else one per
+    /// waypoint, each >= 0 (waits_s[0] follows start_delay_s; the last one changes nothing).
+    std::vector<double> waits_s{};
 };
 std::string Validate(const Path& path);
 
@@ -47,10 +53,13 @@ std::string Validate(const Path& path);
 struct PathSample {
     Eigen::Vector2d position{Eigen::Vector2d::Zero()};  ///< world x-y [m]
     Eigen::Vector2d velocity{Eigen::Vector2d::Zero()};  ///< world x-y [m/s], zero when standing
-    double yaw_rad{0.0};     ///< heading of the current segment, from world +x towards +y
+    /// Heading from world +x towards +y: of the current segment; while standing, of the segment
+    /// just walked (before the first one: of the first segment).
+    double yaw_rad{0.0};
     double distance_m{0.0};  ///< distance travelled so far [m] (drives the gait phase)
 };
-/// Samples `path` at time_s (a valid path); the exact derivative gives the velocity.
+/// Samples `path` at time_s (a valid path); the exact derivative gives the velocity (zero
+/// before the start, while waiting and after the last waypoint).
 PathSample SamplePath(const Path& path, double time_s);
 
 enum class AgentKind : std::uint8_t { kPerson, kObject };
@@ -59,9 +68,22 @@ enum class ObjectShape : std::uint8_t { kBox, kSphere };
 /// "person" or "object".
 const char* ToString(AgentKind kind);
 
+/// An object moved by a person (a pushed trolley, bed or cart): until release_s it moves rigidly
+/// with her, its centre at offset_m in her body frame and its heading hers (her velocity is its
+/// velocity: her heading changes only in steps, at waypoints and when she stops with a
+/// heading_deg, where it swings round her). From
+/// release_s on it coasts straight on, keeping its heading, its velocity at release decaying
+/// as exp(-(t - release_s) / coast_tau_s); coast_tau_s 0 = it stops where it was let go.
+struct PushSpec {
+    int agent{-1};                       ///< index of the person in Scene::agents; -1 = none
+    Eigen::Vector2d offset_m{0.8, 0.0};  ///< its centre ahead of (x) and left of (y) her [m]
+    double release_s{std::numeric_limits<double>::infinity()};  ///< let go [s]; inf = never
+    double coast_tau_s{0.0};  ///< time constant of the coasting after release [s]
+};
+
 /// A moving agent. A person is 11 primitives (ellipsoid torso and head, cylinder neck, capsule
 /// limbs) whose legs and arms swing with a gait phase 2 pi distance / stride_m; an object is a
-/// textured box. Both face their walking direction.
+/// textured box. Both face their walking direction, and heading_deg (if set) while standing.
 struct Agent {
     AgentKind kind{AgentKind::kPerson};
     Path path;
@@ -72,8 +94,19 @@ struct Agent {
     Texture texture{0.45, 0.5, 0.02, 3, 101};        ///< object surface or the person's shirt
     Texture legs_texture{0.3, 0.45, 0.02, 3, 102};   ///< person: trousers
     Texture skin_texture{0.65, 0.3, 0.015, 3, 103};  ///< person: head, neck, forearms
+    /// Heading whenever the path stands (velocity zero: before the start, while waiting, after
+    /// the last waypoint) [deg from world +x towards +y]; unset = the path's (PathSample).
+    std::optional<double> heading_deg{};
+    /// Object only: moved by a person instead of a path of its own (then `path` stays empty).
+    PushSpec pushed_by;
 };
 std::string Validate(const Agent& agent);
+/// Empty if agents[i] is not pushed or its pushed_by.agent is another agent and a person; else
+/// a message starting "pushed_by.agent".
+std::string ValidatePusher(const std::vector<Agent>& agents, size_t i);
+/// The motion of agents[i] at time_s (valid agents): its path's sample with heading_deg while
+/// standing, or for a pushed object its person's carried as PushSpec says.
+PathSample SampleAgent(const std::vector<Agent>& agents, size_t i, double time_s);
 
 /// A static axis-aligned box: wall, pillar, furniture.
 struct StaticBox {

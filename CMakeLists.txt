@@ -176,6 +176,7 @@ dynobs_target_options(dynobs_report)
 # Simulator files: the dataset writer with ground truth and the scenario loader (YAML).
 add_library(dynobs_sim_io STATIC
   src/dynobs/sim_io/sim_writer.cpp
+  src/dynobs/sim_io/pose_noise.cpp
   src/dynobs/sim_io/scenario_yaml.cpp
   src/dynobs/sim_io/scenario_suite.cpp)
 target_link_libraries(dynobs_sim_io PUBLIC dynobs_sim PRIVATE dynobs_io yaml-cpp opencv_imgcodecs)

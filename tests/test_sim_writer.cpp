@@ -11,6 +11,7 @@
 #include "dynobs/io/detections_csv.hpp"
 #include "dynobs/io/ground_truth.hpp"
 #include "dynobs/io/poses.hpp"
+#include "dynobs/sim_io/pose_noise.hpp"
 #include "dynobs/sim_io/sim_writer.hpp"
 #include "temp_dir.hpp"
 
@@ -60,6 +61,78 @@ TEST(SimWriter, OptionDefaultsAreValid) {
     SimWriterOptions bad;
     bad.pose_noise_m = -1.0;
     EXPECT_NE(Validate(bad).find("pose_noise_m"), std::string::npos);
+    EXPECT_DOUBLE_EQ(o.pose_drift_m_per_sqrt_s, 0.0);
+    EXPECT_DOUBLE_EQ(o.pose_drift_deg_per_sqrt_s, 0.0);
+    SimWriterOptions drift;
+    drift.pose_drift_m_per_sqrt_s = NAN;
+    EXPECT_EQ(Validate(drift), "pose_drift_m_per_sqrt_s must be in [0, 10)");
+    drift.pose_drift_m_per_sqrt_s = 0.0, drift.pose_drift_deg_per_sqrt_s = -1.0;
+    EXPECT_EQ(Validate(drift), "pose_drift_deg_per_sqrt_s must be in [0, 90)");
+}
+
+/// A true pose per 0.05 s frame: driving along +x at 1 m/s, turning at 10 deg/s.
+Eigen::Isometry3d TruePose(int frame) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::AngleAxisd(0.1 * 0.05 * frame, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    T.translation() = Eigen::Vector3d(0.05 * frame, 0.0, 0.6);
+    return T;
+}
+
+/// The written poses of frames 0 .. n - 1 (at 20 Hz) under `options`.
+std::vector<Eigen::Isometry3d> Written(const SimWriterOptions& options, int n) {
+    PoseNoise noise(options);
+    std::vector<Eigen::Isometry3d> poses;
+    for (int i = 0; i < n; ++i) poses.push_back(noise.Apply(TruePose(i), 0.05 * i));
+    return poses;
+}
+
+TEST(SimWriter, PoseDriftIsARandomWalkSpreadingWithTheSquareRootOfTime) {
+    SimWriterOptions o;
+    o.pose_drift_m_per_sqrt_s = 0.03;
+    o.pose_drift_deg_per_sqrt_s = 0.5;
+    // Over 300 seeds x 3 axes, the spread per axis at 1 s and at 4 s: sigma sqrt(t).
+    double sq_1s = 0.0, sq_4s = 0.0, sq_rot_4s = 0.0;
+    const int seeds = 300;
+    for (int seed = 1; seed <= seeds; ++seed) {
+        o.noise_seed = static_cast<std::uint64_t>(seed);
+        const std::vector<Eigen::Isometry3d> w = Written(o, 81);
+        EXPECT_TRUE(w[0].isApprox(TruePose(0), 1e-15));  // no drift at the first frame
+        sq_1s += (w[20].translation() - TruePose(20).translation()).squaredNorm();
+        sq_4s += (w[80].translation() - TruePose(80).translation()).squaredNorm();
+        const Eigen::AngleAxisd error(w[80].linear() * TruePose(80).linear().transpose());
+        sq_rot_4s += std::pow(error.angle(), 2);
+    }
+    EXPECT_NEAR(std::sqrt(sq_1s / (3 * seeds)), 0.03 * 1.0, 0.003);
+    EXPECT_NEAR(std::sqrt(sq_4s / (3 * seeds)), 0.03 * 2.0, 0.006);
+    EXPECT_NEAR(std::sqrt(sq_rot_4s / (3 * seeds)) * 180.0 / 3.14159265358979, 0.5 * 2.0, 0.1);
+    // A walk, not white noise: consecutive frames differ by sigma sqrt(0.05 s) per axis only.
+    o.noise_seed = 7;
+    const std::vector<Eigen::Isometry3d> w = Written(o, 81);
+    double sq_step = 0.0;
+    for (int i = 1; i < 81; ++i)
+        sq_step += ((w[i].translation() - TruePose(i).translation()) -
+                    (w[i - 1].translation() - TruePose(i - 1).translation()))
+                       .squaredNorm();
+    EXPECT_NEAR(std::sqrt(sq_step / (3 * 80)), 0.03 * std::sqrt(0.05), 0.0015);
+}
+
+TEST(SimWriter, WhiteNoiseAndDriftDrawFromStreamsOfTheirOwn) {
+    SimWriterOptions white, drift, both;
+    white.pose_noise_m = both.pose_noise_m = 0.01;
+    white.pose_noise_deg = both.pose_noise_deg = 0.3;
+    drift.pose_drift_m_per_sqrt_s = both.pose_drift_m_per_sqrt_s = 0.05;
+    const std::vector<Eigen::Isometry3d> w = Written(white, 40), d = Written(drift, 40),
+                                         b = Written(both, 40);
+    for (int i = 0; i < 40; ++i) {
+        const Eigen::Vector3d t = TruePose(i).translation();
+        const Eigen::Vector3d sum = (w[i].translation() - t) + (d[i].translation() - t);
+        EXPECT_NEAR((b[i].translation() - t - sum).norm(), 0.0, 1e-12) << i;
+        EXPECT_TRUE(b[i].linear().isApprox(w[i].linear(), 1e-12)) << i;  // no rotation drift
+    }
+    EXPECT_GT((d[39].translation() - TruePose(39).translation()).norm(), 1e-3);
+    SimWriterOptions other_seed = drift;
+    other_seed.noise_seed = 2;
+    EXPECT_FALSE(Written(other_seed, 40)[39].isApprox(d[39], 1e-9));
 }
 
 TEST(SimWriter, WritesTheDatasetAndEveryGroundTruthFile) {
@@ -165,6 +238,30 @@ TEST(SimWriter, OutputIsDeterministicForASeedAndPoseNoiseStaysOutOfTheTruth) {
     EXPECT_GT(rms_per_axis, 0.02);
     EXPECT_LT(rms_per_axis, 0.1);
     EXPECT_TRUE(truth.poses[0].pose.translation().isApprox(Eigen::Vector3d(0.0, 0.0, 0.6)));
+}
+
+TEST(SimWriter, PoseDriftReachesPosesTxtAndLeavesTheTruthExact) {
+    const test::TempDir tmp("sim_writer_drift");
+    SimWriterOptions o;
+    o.pose_drift_m_per_sqrt_s = 0.05;
+    o.static_map_spacing_m = 0.0;
+    o.write_gt_images = false;
+    WriteSimulation(sim::Simulator(TinyScene(), 9), tmp.dir(), o);
+    const PoseTrack truth = LoadPoses((tmp.path / "gt" / "poses_gt.txt").string());
+    const PoseTrack written = LoadPoses((tmp.path / "poses.txt").string());
+    ASSERT_EQ(written.poses.size(), 10u);
+    EXPECT_TRUE(written.poses[0].pose.isApprox(truth.poses[0].pose, 1e-9));
+    EXPECT_TRUE(truth.poses[9].pose.translation().isApprox(Eigen::Vector3d(0.0, 0.0, 0.6)));
+    EXPECT_GT((written.poses[9].pose.translation() - truth.poses[9].pose.translation()).norm(),
+              1e-4);
+    PoseNoise model(o);  // poses.txt is the model applied to the true poses at the frame times
+    for (size_t i = 0; i < truth.poses.size(); ++i) {
+        const Eigen::Isometry3d expected = model.Apply(truth.poses[i].pose, truth.poses[i].time_s);
+        EXPECT_NEAR((written.poses[i].pose.translation() - expected.translation()).norm(), 0.0,
+                    1e-9)
+            << i;
+        EXPECT_TRUE(written.poses[i].pose.linear().isApprox(expected.linear(), 1e-9)) << i;
+    }
 }
 
 }  // namespace

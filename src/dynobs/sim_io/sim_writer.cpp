@@ -7,7 +7,6 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <random>
 
 #include "dynobs/io/dataset.hpp"
 #include "dynobs/io/detections_csv.hpp"
@@ -15,28 +14,12 @@
 #include "dynobs/io/ground_truth.hpp"
 #include "dynobs/io/poses.hpp"
 #include "dynobs/sim/world.hpp"
+#include "dynobs/sim_io/pose_noise.hpp"
 
 namespace dynobs {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-
-/// T_world_camera with white translation and rotation noise (options' sigmas).
-Eigen::Isometry3d NoisyPose(const Eigen::Isometry3d& T, const SimWriterOptions& o,
-                            std::mt19937_64* rng) {
-    if (o.pose_noise_m <= 0.0 && o.pose_noise_deg <= 0.0) return T;
-    std::normal_distribution<double> n(0.0, 1.0);
-    Eigen::Vector3d dt, dr;
-    for (int k = 0; k < 3; ++k) dt[k] = o.pose_noise_m * n(*rng);
-    for (int k = 0; k < 3; ++k) dr[k] = o.pose_noise_deg * kDegToRad * n(*rng);
-    Eigen::Isometry3d noisy = T;
-    noisy.translation() += dt;
-    if (dr.norm() > 0.0)
-        noisy.linear() = Eigen::AngleAxisd(dr.norm(), dr.normalized()) * T.linear();
-    return noisy;
-}
-
 void WriteAgentRows(int frame, const sim::RenderedFrame& f, std::ofstream* out) {
     for (const sim::AgentState& a : f.agents) {
         char row[256];
@@ -139,6 +122,10 @@ std::string Validate(const SimWriterOptions& o) {
     if (!(o.pose_noise_m >= 0.0 && o.pose_noise_m < 10.0)) return "pose_noise_m must be in [0, 10)";
     if (!(o.pose_noise_deg >= 0.0 && o.pose_noise_deg < 90.0))
         return "pose_noise_deg must be in [0, 90)";
+    if (!(o.pose_drift_m_per_sqrt_s >= 0.0 && o.pose_drift_m_per_sqrt_s < 10.0))
+        return "pose_drift_m_per_sqrt_s must be in [0, 10)";
+    if (!(o.pose_drift_deg_per_sqrt_s >= 0.0 && o.pose_drift_deg_per_sqrt_s < 90.0))
+        return "pose_drift_deg_per_sqrt_s must be in [0, 90)";
     if (!(o.static_map_spacing_m == 0.0 || o.static_map_spacing_m >= 0.005))
         return "static_map_spacing_m must be 0 (no map) or >= 0.005 m";
     const std::string detector = sim::Validate(o.detector);
@@ -156,9 +143,8 @@ void WritePointsPly(const std::string& path, const std::vector<Eigen::Vector3f>&
 }
 
 const std::vector<std::string>& SimulationEntries() {
-    static const std::vector<std::string> entries{"left",       "right",     "times.txt",
-                                                  "poses.txt",  "calib.yaml", "gt",
-                                                  "detections.csv"};
+    static const std::vector<std::string> entries{
+        "left", "right", "times.txt", "poses.txt", "calib.yaml", "gt", "detections.csv"};
     return entries;
 }
 
@@ -182,14 +168,14 @@ double WriteSimulation(const sim::Simulator& sim, const std::string& dir,
     if (!objects) throw InputError(objects_path + ": cannot create the ground-truth file");
     objects << kObjectsCsvHeader << '\n';
     PoseTrack gt_poses;
-    std::mt19937_64 rng(options.noise_seed);
+    PoseNoise pose_noise(options);
     double render_s = 0.0;
     std::vector<ImageBox> detections;
     for (int i = 0; i < sim.num_frames(); ++i) {
         const auto start = std::chrono::steady_clock::now();
         const sim::RenderedFrame f = sim.Render(i);
         render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        WrittenFrame written{i, &f, NoisyPose(f.T_world_camera, options, &rng), {}};
+        WrittenFrame written{i, &f, pose_noise.Apply(f.T_world_camera, f.time_s), {}};
         writer.Add(f.time_s, f.left, f.right, written.T_world_camera);
         gt_poses.poses.push_back({f.time_s, f.T_world_camera});
         WriteAgentRows(i, f, &objects);

@@ -8,8 +8,8 @@
 /// detections-file format (io/detections_csv.hpp).
 #include <cstdint>
 #include <functional>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "dynobs/sim/renderer.hpp"
 #include "dynobs/sim/simulated_detector.hpp"
@@ -23,7 +23,7 @@ using ProgressCallback = std::function<void(int, int)>;
 struct WrittenFrame {
     int index{0};
     const sim::RenderedFrame* rendered{nullptr};  ///< images, time, ground truth
-    /// The pose written to poses.txt (with the options' pose noise, if any).
+    /// The pose written to poses.txt (with the options' pose noise and drift, if any).
     Eigen::Isometry3d T_world_camera{Eigen::Isometry3d::Identity()};
     /// The boxes written to detections.csv for this frame (none when they are not written).
     std::vector<Box2D> detections;
@@ -37,6 +37,11 @@ struct SimWriterOptions {
     /// deviation of each translation axis [m] and of each rotation-vector axis [deg].
     double pose_noise_m{0.0};
     double pose_noise_deg{0.0};
+    /// A drift beside it, a random walk (PoseNoise in pose_noise.hpp): after t seconds each
+    /// translation axis [m] and rotation-vector axis [deg] has a standard deviation of this
+    /// times sqrt(t / 1 s) [m / sqrt(s)], [deg / sqrt(s)]; 0 = none.
+    double pose_drift_m_per_sqrt_s{0.0};
+    double pose_drift_deg_per_sqrt_s{0.0};
     std::uint64_t noise_seed{1};            ///< seed of the pose noise and of the detector
     double static_map_spacing_m{0.02};      ///< sample spacing of gt/static_map.ply; 0 = no map
     bool write_gt_images{true};             ///< gt/depth and gt/instance PNGs

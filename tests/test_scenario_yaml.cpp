@@ -52,6 +52,84 @@ TEST(ScenarioYaml, DefaultsOfTheNewFieldsAreNeutral) {
     EXPECT_EQ(sim::Agent{}.object_shape, sim::ObjectShape::kBox);
     EXPECT_DOUBLE_EQ(sim::RenderConfig{}.shutter_s, 0.02);
     EXPECT_DOUBLE_EQ(sim::ExposureAt(sim::Scene{}, 5.0), 1.0);
+    EXPECT_TRUE(sim::Path{}.waits_s.empty());
+    EXPECT_FALSE(sim::Agent{}.heading_deg.has_value());
+    const sim::PushSpec push;
+    EXPECT_EQ(push.agent, -1);  // not pushed
+    EXPECT_TRUE(push.offset_m.isApprox(Eigen::Vector2d(0.8, 0.0)));
+    EXPECT_EQ(push.release_s, INFINITY);
+    EXPECT_DOUBLE_EQ(push.coast_tau_s, 0.0);
+    EXPECT_DOUBLE_EQ(SimWriterOptions{}.pose_drift_m_per_sqrt_s, 0.0);
+    EXPECT_DOUBLE_EQ(SimWriterOptions{}.pose_drift_deg_per_sqrt_s, 0.0);
+}
+
+TEST(ScenarioYaml, ReadsWaitsHeadingsPushesAndPoseDrift) {
+    const Scenario s = ParseScenario(R"(
+camera: {path: {waypoints: [[0, 0], [2, 0]], waits_s: [0, 3]}}
+writer: {pose_drift_m_per_sqrt_s: 0.03, pose_drift_deg_per_sqrt_s: 0.2}
+agents:
+  - {path: {waypoints: [[1, 1]]}, group: {count: 2}, heading_deg: 90}
+  - path: {waypoints: [[1, 1], [5, 1], [5, 3]], waits_s: [1, 2.5, 0]}
+  - type: object
+    pushed_by: {agent: 2, offset_m: [0.9, -0.1], release_s: 4, coast_tau_s: 1.5}
+  - {type: object, pushed_by: {agent: 2}}
+)",
+                                     "x.yaml");
+    EXPECT_EQ(s.scene.camera.path.waits_s, (std::vector<double>{0.0, 3.0}));
+    EXPECT_DOUBLE_EQ(s.writer.pose_drift_m_per_sqrt_s, 0.03);
+    EXPECT_DOUBLE_EQ(s.writer.pose_drift_deg_per_sqrt_s, 0.2);
+    ASSERT_EQ(s.scene.agents.size(), 5u);  // the group is agents 0 and 1
+    EXPECT_EQ(s.scene.agents[1].heading_deg, 90.0);
+    EXPECT_EQ(s.scene.agents[2].path.waits_s, (std::vector<double>{1.0, 2.5, 0.0}));
+    const sim::PushSpec& push = s.scene.agents[3].pushed_by;
+    EXPECT_EQ(push.agent, 2);
+    EXPECT_TRUE(push.offset_m.isApprox(Eigen::Vector2d(0.9, -0.1)));
+    EXPECT_DOUBLE_EQ(push.release_s, 4.0);
+    EXPECT_DOUBLE_EQ(push.coast_tau_s, 1.5);
+    EXPECT_TRUE(s.scene.agents[3].path.waypoints.empty());
+    EXPECT_EQ(s.scene.agents[4].pushed_by.release_s, INFINITY);  // the struct's defaults
+    EXPECT_EQ(sim::Validate(s.scene), "");
+}
+
+TEST(ScenarioYaml, BadWaitsPushesAndDriftAreErrorsNamingFileLineAndKey) {
+    const std::string person = "agents:\n  - {path: {waypoints: [[0, 0]]}, group: {count: 2}}\n";
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {person + "  - {type: object, pushed_by: {agent: 2}}\n",
+         "s.yaml:3: key 'agents[1]': pushed_by.agent 2 is the object itself"},
+        {person + "  - {type: object, pushed_by: {agent: 7}}\n",
+         "s.yaml:3: key 'agents[1]': pushed_by.agent 7 is not an agent index (0 to 2)"},
+        {person + "  - {type: object, pushed_by: {agent: 0}}\n"
+                  "  - {type: object, pushed_by: {agent: 2}}\n",
+         "s.yaml:4: key 'agents[2]': pushed_by.agent 2 is not a person"},
+        {person + "  - {pushed_by: {agent: 0}}\n",
+         "s.yaml:3: key 'agents[1]': pushed_by: only an object can be pushed"},
+        {person + "  - {type: object, pushed_by: {agent: 0}, path: {waypoints: [[1, 1]]}}\n",
+         "s.yaml:3: key 'agents[1]': path must be empty for a pushed object"},
+        {person + "  - {type: object, pushed_by: {agent: 0}, heading_deg: 3}\n",
+         "s.yaml:3: key 'agents[1]': heading_deg must be unset for a pushed object"},
+        {person + "  - {type: object, pushed_by: {agent: 0}, group: {count: 2}}\n",
+         "s.yaml:3: key 'agents[1].group': a pushed object cannot be a group"},
+        {person + "  - {type: object, pushed_by: {offset_m: [1, 0]}}\n",
+         "s.yaml:3: key 'agents[1].pushed_by.agent': missing"},
+        {person + "  - {type: object, pushed_by: {agent: -1}}\n",
+         "s.yaml:3: key 'agents[1].pushed_by.agent': must be an agent index >= 0"},
+        {person + "  - {type: object, pushed_by: {agent: 0, release: 3}}\n",
+         "s.yaml:3: key 'agents[1].pushed_by.release': unknown key"},
+        {person + "  - {type: object, pushed_by: {agent: 0, coast_tau_s: -1}}\n",
+         "s.yaml:3: key 'agents[1]': pushed_by.coast_tau_s must be >= 0 seconds"},
+        {"agents:\n  - {path: {waypoints: [[0, 0], [1, 0]], waits_s: [1]}}\n",
+         "s.yaml:2: key 'agents[0].path': waits_s must be empty or hold one wait per waypoint"},
+        {"agents:\n  - path: {waypoints: [[0, 0]], waits_s: [-2]}\n",
+         "s.yaml:2: key 'agents[0].path': waits_s must be >= 0 seconds"},
+        {"agents:\n  - {path: {waypoints: [[0, 0]]}, heading_deg: north}\n",
+         "s.yaml:2: key 'agents[0].heading_deg': must be a number"},
+        {"writer:\n  pose_drift_m_per_sqrt_s: -0.1\n",
+         "s.yaml:2: key 'writer': pose_drift_m_per_sqrt_s must be in [0, 10)"},
+        {"writer: {pose_drift_deg_per_sqrt_s: 100}\n",
+         "s.yaml:1: key 'writer': pose_drift_deg_per_sqrt_s must be in [0, 90)"},
+    };
+    for (const auto& [text, message] : cases)
+        EXPECT_EQ(ErrorOf(text).rfind(message, 0), 0u) << text << " -> " << ErrorOf(text);
 }
 
 TEST(ScenarioYaml, ReadsEveryElementType) {
@@ -160,8 +238,7 @@ TEST(ScenarioYaml, DetectorSectionOverridesTheSimulatedDetector) {
     const std::string unknown = ErrorOf("duration_s: 4\ndetector: {mis_rate: 0.2}\n");
     EXPECT_EQ(unknown.rfind("s.yaml:2: key 'detector.mis_rate': unknown key", 0), 0u) << unknown;
     const std::string bad = ErrorOf("detector:\n  miss_rate: 1.5\n");
-    EXPECT_NE(bad.find("s.yaml:2: key 'detector': miss_rate must be in [0, 1]"),
-              std::string::npos)
+    EXPECT_NE(bad.find("s.yaml:2: key 'detector': miss_rate must be in [0, 1]"), std::string::npos)
         << bad;
     EXPECT_NE(ErrorOf("detector: {min_height_px: tall}\n").find("must be an integer"),
               std::string::npos);

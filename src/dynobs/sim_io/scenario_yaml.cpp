@@ -156,6 +156,7 @@ void ReadPath(MapReader& parent, const std::string& key, sim::Path* p) {
     MapReader r(n, parent.Key(key), parent.file());
     r.Get("waypoints", &p->waypoints), r.Get("speed_mps", &p->speed_mps);
     r.Get("start_delay_s", &p->start_delay_s), r.Get("segment_speeds_mps", &p->segment_speeds_mps);
+    r.Get("waits_s", &p->waits_s);
     r.Finish();
     r.Check(sim::Validate(*p));
 }
@@ -211,6 +212,8 @@ void ReadWriter(MapReader& parent, SimWriterOptions* o) {
     if (!n) return;
     MapReader r(n, "writer", parent.file());
     r.Get("pose_noise_m", &o->pose_noise_m), r.Get("pose_noise_deg", &o->pose_noise_deg);
+    r.Get("pose_drift_m_per_sqrt_s", &o->pose_drift_m_per_sqrt_s);
+    r.Get("pose_drift_deg_per_sqrt_s", &o->pose_drift_deg_per_sqrt_s);
     r.Get("noise_seed", &o->noise_seed), r.Get("static_map_spacing_m", &o->static_map_spacing_m);
     r.Get("write_gt_images", &o->write_gt_images), r.Get("write_detections", &o->write_detections);
     r.Finish();
@@ -267,6 +270,19 @@ void ReadWorldItem(const YAML::Node& n, const std::string& path, const std::stri
     }
 }
 
+/// `pushed_by` of an agent: the person (required) and the push's fields.
+void ReadPush(MapReader& parent, sim::PushSpec* push) {
+    const YAML::Node n = parent.Take("pushed_by");
+    if (!n) return;
+    MapReader r(n, parent.Key("pushed_by"), parent.file());
+    if (!r.Get("agent", &push->agent))
+        r.Fail(n, r.Key("agent"), "missing: the index of the pushing person in agents");
+    if (push->agent < 0) r.Fail(n, r.Key("agent"), "must be an agent index >= 0");
+    r.Get("offset_m", &push->offset_m), r.Get("release_s", &push->release_s);
+    r.Get("coast_tau_s", &push->coast_tau_s);
+    r.Finish();
+}
+
 /// One `agents` element; a `group` expands into several agents.
 void ReadAgent(const YAML::Node& n, const std::string& path, const std::string& file,
                std::uint32_t salt, std::vector<sim::Agent>* agents) {
@@ -279,6 +295,9 @@ void ReadAgent(const YAML::Node& n, const std::string& path, const std::string& 
     else if (type != "person")
         r.Fail(n, r.Key("type"), "'" + type + "' is not person or object");
     ReadPath(r, "path", &a.path);
+    double heading_deg = 0.0;
+    if (r.Get("heading_deg", &heading_deg)) a.heading_deg = heading_deg;
+    ReadPush(r, &a.pushed_by);
     r.Get("height_m", &a.height_m), r.Get("stride_m", &a.stride_m);
     r.Get("footprint_m", &a.footprint_m);
     if (r.Get("shape", &shape) && shape != "box" && shape != "sphere")
@@ -292,10 +311,27 @@ void ReadAgent(const YAML::Node& n, const std::string& path, const std::string& 
         MapReader gr(g, r.Key("group"), file);
         gr.Get("count", &group.count), gr.Get("spacing_m", &group.spacing_m);
         gr.Finish(), gr.Check(sim::Validate(group));
+        if (group.count != 1 && a.pushed_by.agent >= 0)
+            gr.Fail(g, r.Key("group"), "a pushed object cannot be a group");
     }
     r.Finish();
     r.Check(sim::Validate(a));
     for (const sim::Agent& m : sim::GroupMembers(a, group)) agents->push_back(m);
+}
+
+/// `agents`; then each pushed object's person, an index after groups are expanded, is checked.
+void ReadAgents(MapReader& r, std::vector<sim::Agent>* agents) {
+    std::vector<std::pair<YAML::Node, std::string>> sources;  // per agent: its element, key
+    std::uint32_t salt = 0;
+    ForEach(r, "agents", [&](const YAML::Node& n, const std::string& path) {
+        ReadAgent(n, path, r.file(), salt += 10, agents);
+        sources.resize(agents->size(), {n, path});
+    });
+    for (size_t i = 0; i < agents->size(); ++i) {
+        const auto& [node, key] = sources[i];
+        const std::string message = sim::ValidatePusher(*agents, i);
+        if (!message.empty()) r.Fail(node["pushed_by"], key, message);
+    }
 }
 
 void ReadTop(MapReader& r, Scenario* s) {
@@ -320,10 +356,7 @@ void ReadTop(MapReader& r, Scenario* s) {
     ForEach(r, "world", [&](const YAML::Node& n, const std::string& path) {
         ReadWorldItem(n, path, r.file(), salt += 16, &s->scene.boxes);
     });
-    salt = 0;
-    ForEach(r, "agents", [&](const YAML::Node& n, const std::string& path) {
-        ReadAgent(n, path, r.file(), salt += 10, &s->scene.agents);
-    });
+    ReadAgents(r, &s->scene.agents);
 }
 
 /// The scenario of a parsed YAML file, checked.

@@ -255,7 +255,7 @@ TEST(ScenarioYaml, EverySuiteScenarioLoadsAndLastsTenToFortySeconds) {
         EXPECT_EQ(sim::Validate(s.scene), "") << s.name;
         ++count;
     }
-    EXPECT_GE(count, 12);
+    EXPECT_GE(count, 20);  // issue 16: at least 20 scenarios
 }
 
 TEST(ScenarioYaml, SuiteGroundTruthPositionsProjectIntoTheirInstanceMasks) {

@@ -7,12 +7,14 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "test_utils.hpp"
 
 namespace dynobs {
 namespace {
 
-using Pixels = std::vector<std::optional<Eigen::Vector2f>>;
+using Pixels = ImagePoints;
 
 /// 640 x 480, f = 500 px, principal point at the image centre.
 PinholeCamera Camera() { return PinholeCamera{500.0, 500.0, 320.0, 240.0, 640, 480, 0.0}; }
@@ -56,8 +58,8 @@ std::vector<int> Range(int begin, int end) {
 Box2D BoxAround(const Pixels& pixels, const std::vector<int>& indices, float pad_px) {
     Eigen::Vector2f lo = Eigen::Vector2f::Constant(1e9f), hi = -lo;
     for (const int i : indices) {
-        lo = lo.cwiseMin(*pixels[static_cast<size_t>(i)]);
-        hi = hi.cwiseMax(*pixels[static_cast<size_t>(i)]);
+        lo = lo.cwiseMin(pixels[static_cast<size_t>(i)]->uv);
+        hi = hi.cwiseMax(pixels[static_cast<size_t>(i)]->uv);
     }
     Box2D b;
     b.x = lo.x() - pad_px;
@@ -102,13 +104,13 @@ TEST(BoxAssociation, ProjectToImageUsesInversePoseAndKeepsPixelsOutsideImage) {
     const Cloud points{{4.f, 0.f, 1.f}, {4.f, 0.4f, 0.2f}, {-1.f, 0.f, 1.f}, {1.f, -5.f, 1.f}};
     const Pixels px = ProjectToImage(points, cam, CameraPose());
     ASSERT_EQ(px.size(), 4u);
-    EXPECT_TRUE(px[0]->isApprox(Eigen::Vector2f(320.f, 240.f)));
+    EXPECT_TRUE(px[0]->uv.isApprox(Eigen::Vector2f(320.f, 240.f)));
     // Left of and below the optical axis: u = 320 - 500 * 0.4 / 4, v = 240 + 500 * 0.8 / 4.
-    EXPECT_TRUE(px[1]->isApprox(Eigen::Vector2f(270.f, 340.f)));
+    EXPECT_TRUE(px[1]->uv.isApprox(Eigen::Vector2f(270.f, 340.f)));
     EXPECT_FALSE(px[2].has_value());  // behind the camera
     ASSERT_TRUE(px[3].has_value());
-    EXPECT_NEAR(px[3]->x(), 2820.f, 1e-2f);
-    EXPECT_FALSE(cam.Contains(*px[3]));
+    EXPECT_NEAR(px[3]->uv.x(), 2820.f, 1e-2f);
+    EXPECT_FALSE(cam.Contains(px[3]->uv));
 }
 
 TEST(BoxAssociation, BoxGoesToClusterWithMostPointsInside) {
@@ -118,7 +120,7 @@ TEST(BoxAssociation, BoxGoesToClusterWithMostPointsInside) {
     const auto add = [&](size_t c, int n, float u) {
         for (int k = 0; k < n; ++k) {
             clusters[c].indices.push_back(static_cast<int>(px.size()));
-            px.emplace_back(Eigen::Vector2f(u, 10.f + 0.1f * static_cast<float>(k)));
+            px.emplace_back(ImagePoint{Eigen::Vector2f(u, 10.f + 0.1f * static_cast<float>(k)), 1.f});
         }
     };
     add(0, 12, 5.f);
@@ -137,12 +139,12 @@ TEST(BoxAssociation, BoxGoesToClusterWithMostPointsInside) {
     };
     const Box2D b0 = box(0.f), b1 = box(45.f), b2 = box(85.f), b3 = b0;  // b3: same cluster
     const BoxRefinementConfig config;
-    EXPECT_EQ(AssociateBoxes({b0, b1, b2, b3}, clusters, px, config),
+    EXPECT_EQ(AssociateBoxes({b0, b1, b2, b3}, clusters, px, Camera(), config),
               (std::vector<int>{1, 2, -1, 1}));
     BoxRefinementConfig low;
     low.min_points_in_box = 9;
-    EXPECT_EQ(AssociateBoxes({b2}, clusters, px, low), (std::vector<int>{3}));
-    EXPECT_EQ(AssociateBoxes({b0}, {}, px, config), (std::vector<int>{-1}));
+    EXPECT_EQ(AssociateBoxes({b2}, clusters, px, Camera(), low), (std::vector<int>{3}));
+    EXPECT_EQ(AssociateBoxes({b0}, {}, px, Camera(), config), (std::vector<int>{-1}));
 }
 
 TEST(BoxAssociation, TwoPeopleInOneClusterWithTwoBoxesAreSplit) {
@@ -156,7 +158,7 @@ TEST(BoxAssociation, TwoPeopleInOneClusterWithTwoBoxesAreSplit) {
     const std::vector<Box2D> boxes{BoxAround(px, Range(0, 400), 1.f),
                                    BoxAround(px, Range(400, 800), 1.f)};
     const std::vector<Cluster> refined = RefineClustersWithBoxes(
-        points, {MakeCluster(points, Range(0, 820))}, boxes, px, BoxRefinementConfig{});
+        points, {MakeCluster(points, Range(0, 820))}, boxes, px, Camera(), BoxRefinementConfig{});
     ASSERT_EQ(refined.size(), 2u);
     EXPECT_EQ(CountIn(refined[0], 0, 400), 400);
     EXPECT_EQ(CountIn(refined[0], 800, 820), 20);
@@ -177,9 +179,9 @@ TEST(BoxAssociation, PointsInNoBoxGoToTheNearestPartInTheGroundPlane) {
     const std::vector<Box2D> boxes{BoxAround(px, Range(0, 400), 1.f),
                                    BoxAround(px, Range(400, 700), 1.f)};
     for (size_t i = 700; i < 715; ++i)
-        ASSERT_FALSE(boxes[0].Contains(*px[i]) || boxes[1].Contains(*px[i])) << "in no box";
+        ASSERT_FALSE(boxes[0].Contains(px[i]->uv) || boxes[1].Contains(px[i]->uv)) << "in no box";
     const std::vector<Cluster> refined = RefineClustersWithBoxes(
-        points, {MakeCluster(points, Range(0, 715))}, boxes, px, BoxRefinementConfig{});
+        points, {MakeCluster(points, Range(0, 715))}, boxes, px, Camera(), BoxRefinementConfig{});
     ASSERT_EQ(refined.size(), 2u);
     EXPECT_EQ(refined[0].indices.size(), 400u);
     EXPECT_EQ(CountIn(refined[1], 400, 715), 315);
@@ -195,7 +197,7 @@ TEST(BoxAssociation, OverlappingBoxesShareTheMiddleByNearestPart) {
                                    BoxAround(px, Range(400, 800), 0.f)};
     ASSERT_GT(boxes[0].x + boxes[0].w, boxes[1].x);  // they overlap
     const std::vector<Cluster> refined = RefineClustersWithBoxes(
-        points, {MakeCluster(points, Range(0, 800))}, boxes, px, BoxRefinementConfig{});
+        points, {MakeCluster(points, Range(0, 800))}, boxes, px, Camera(), BoxRefinementConfig{});
     ASSERT_EQ(refined.size(), 2u);
     EXPECT_EQ(refined[0].indices.size() + refined[1].indices.size(), 800u);
     EXPECT_GE(CountIn(refined[0], 0, 400), 360);
@@ -212,7 +214,7 @@ TEST(BoxAssociation, PersonNextToWallIsSeparated) {
     const Pixels px = ProjectToImage(points, Camera(), CameraPose());
     const Box2D box = BoxAround(px, Range(0, 300), 3.f);
     const std::vector<Cluster> refined = RefineClustersWithBoxes(
-        points, {MakeCluster(points, Range(0, n))}, {box}, px, BoxRefinementConfig{});
+        points, {MakeCluster(points, Range(0, n))}, {box}, px, Camera(), BoxRefinementConfig{});
     ASSERT_EQ(refined.size(), 2u);
     EXPECT_EQ(CountIn(refined[0], 0, 300), 300);
     EXPECT_LE(refined[0].indices.size(), 315u);  // at most a sliver of wall inside the box
@@ -230,13 +232,13 @@ TEST(BoxAssociation, ClusterMostlyInsideItsBoxOrWithoutBoxIsUnchanged) {
     const std::vector<Cluster> clusters{MakeCluster(points, Range(300, 400)),
                                         MakeCluster(points, Range(0, 300))};
     const std::vector<Cluster> refined =
-        RefineClustersWithBoxes(points, clusters, {box}, px, BoxRefinementConfig{});
+        RefineClustersWithBoxes(points, clusters, {box}, px, Camera(), BoxRefinementConfig{});
     ASSERT_EQ(refined.size(), 2u);
     for (size_t c = 0; c < 2; ++c) {
         EXPECT_EQ(refined[c].indices, clusters[c].indices);
         EXPECT_EQ(refined[c].centroid, clusters[c].centroid);
     }
-    EXPECT_EQ(RefineClustersWithBoxes(points, clusters, {}, px, BoxRefinementConfig{}).size(), 2u);
+    EXPECT_EQ(RefineClustersWithBoxes(points, clusters, {}, px, Camera(), BoxRefinementConfig{}).size(), 2u);
 }
 
 TEST(BoxAssociation, SeparatedPartsBelowMinPartPointsAreDropped) {
@@ -249,7 +251,7 @@ TEST(BoxAssociation, SeparatedPartsBelowMinPartPointsAreDropped) {
     config.min_part_points = 400;  // the 300 person points become noise, the wall stays
     const std::vector<Cluster> refined =
         RefineClustersWithBoxes(points, {MakeCluster(points, Range(0, n))},
-                                {BoxAround(px, Range(0, 300), 0.f)}, px, config);
+                                {BoxAround(px, Range(0, 300), 0.f)}, px, Camera(), config);
     ASSERT_EQ(refined.size(), 1u);
     EXPECT_EQ(refined[0].indices, Range(300, n));
 }
@@ -260,7 +262,7 @@ TEST(BoxAssociation, SmallPartsAfterASplitAreDropped) {
     const Pixels px = ProjectToImage(person, Camera(), CameraPose());
     std::vector<int> order = Range(0, 300);
     std::sort(order.begin(), order.end(), [&](int i, int j) {
-        return px[static_cast<size_t>(i)]->x() < px[static_cast<size_t>(j)]->x();
+        return px[static_cast<size_t>(i)]->uv.x() < px[static_cast<size_t>(j)]->uv.x();
     });
     const std::vector<int> edge(order.begin(), order.begin() + 12);
     const std::vector<int> body(order.begin() + 12, order.end());
@@ -268,7 +270,7 @@ TEST(BoxAssociation, SmallPartsAfterASplitAreDropped) {
     config.min_part_points = 20;
     const std::vector<Cluster> refined =
         RefineClustersWithBoxes(person, {MakeCluster(person, Range(0, 300))},
-                                {BoxAround(px, body, 0.f), BoxAround(px, edge, 0.f)}, px, config);
+                                {BoxAround(px, body, 0.f), BoxAround(px, edge, 0.f)}, px, Camera(), config);
     ASSERT_EQ(refined.size(), 1u);
     EXPECT_EQ(refined[0].indices.size(), 288u);
     const std::set<int> kept(refined[0].indices.begin(), refined[0].indices.end());
@@ -285,7 +287,7 @@ TEST(BoxAssociation, TwoPeopleAgainstAWallBecomeTwoPeopleAndWall) {
     const std::vector<Box2D> boxes{BoxAround(px, Range(0, 300), 1.f),
                                    BoxAround(px, Range(300, 600), 1.f)};
     const std::vector<Cluster> refined = RefineClustersWithBoxes(
-        points, {MakeCluster(points, Range(0, n))}, boxes, px, BoxRefinementConfig{});
+        points, {MakeCluster(points, Range(0, n))}, boxes, px, Camera(), BoxRefinementConfig{});
     // Wall points seen through a box join that person; the rest of the wall is split off.
     ASSERT_EQ(refined.size(), 4u);
     EXPECT_EQ(CountIn(refined[0], 0, 300), 300);
@@ -294,6 +296,60 @@ TEST(BoxAssociation, TwoPeopleAgainstAWallBecomeTwoPeopleAndWall) {
     size_t total = 0;
     for (const Cluster& c : refined) total += c.indices.size();
     EXPECT_EQ(total, static_cast<size_t>(n));
+}
+
+TEST(BoxAssociation, AWallFarBehindAPersonsBoxIsNotHerCluster) {
+    // A person at 4 m (box about 220 px high) and, seen through her box, a wall at 12 m with
+    // more points in the box than she has: at 12 m the box would be a 5 m tall person.
+    const Cloud person = MakePerson(4.f, 0.f, 0.05f, 1.8f, 150, 21);
+    const Cloud wall = MakeWall(12.f, -2.f, 2.f);
+    const Cloud points = test::Concat(person, wall);
+    const int n = static_cast<int>(points.size());
+    const Pixels px = ProjectToImage(points, Camera(), CameraPose());
+    const Box2D box = BoxAround(px, Range(0, 150), 2.f);
+    const std::vector<Cluster> clusters{MakeCluster(points, Range(0, 150)),
+                                        MakeCluster(points, Range(150, n))};
+    ASSERT_GT(CountIn(clusters[1], 150, n), 0);
+    int wall_in_box = 0;
+    for (int i = 150; i < n; ++i) wall_in_box += box.Contains(px[static_cast<size_t>(i)]->uv);
+    ASSERT_GT(wall_in_box, 150) << "the wall must outnumber her inside the box";
+    const BoxRefinementConfig config;
+    EXPECT_EQ(AssociateBoxes({box}, clusters, px, Camera(), config), (std::vector<int>{0}));
+    BoxRefinementConfig any_stature;
+    any_stature.max_person_height_m = 1e6;
+    EXPECT_EQ(AssociateBoxes({box}, clusters, px, Camera(), any_stature), (std::vector<int>{1}));
+}
+
+TEST(BoxAssociation, AnUncutBoxIsNoPersonMuchNearerThanHerStatureAllows) {
+    // The same 220 px box, uncut, over a cluster at 1 m: 0.44 m tall there, below 0.8 m. Moved
+    // to the image's top edge, the box may be cut, and sets no lower bound.
+    const Cloud person = MakePerson(4.f, 0.f, 0.05f, 1.8f, 150, 22);
+    const Pixels far = ProjectToImage(person, Camera(), CameraPose());
+    const Box2D box = BoxAround(far, Range(0, 150), 2.f);
+    ASSERT_GT(box.y, 1.f);
+    Pixels near = far;
+    for (auto& p : near) p->depth_m = 1.f;
+    const std::vector<Cluster> clusters{MakeCluster(person, Range(0, 150))};
+    const BoxRefinementConfig config;
+    EXPECT_EQ(AssociateBoxes({box}, clusters, far, Camera(), config), (std::vector<int>{0}));
+    EXPECT_EQ(AssociateBoxes({box}, clusters, near, Camera(), config), (std::vector<int>{-1}));
+    Box2D cut = box;
+    const float shift = cut.y;
+    cut.y = 0.f;
+    for (auto& p : near) p->uv.y() -= shift;
+    EXPECT_EQ(AssociateBoxes({cut}, clusters, near, Camera(), config), (std::vector<int>{0}));
+}
+
+TEST(BoxAssociation, ValidateRejectsBadStatures) {
+    BoxRefinementConfig c;
+    EXPECT_EQ(Validate(c), "");
+    c.min_person_height_m = -0.1;
+    EXPECT_NE(Validate(c).find("min_person_height_m"), std::string::npos);
+    c = {};
+    c.max_person_height_m = c.min_person_height_m;
+    EXPECT_NE(Validate(c).find("max_person_height_m"), std::string::npos);
+    c.max_person_height_m = std::numeric_limits<double>::infinity();
+    EXPECT_NE(Validate(c).find("max_person_height_m"), std::string::npos);
 }
 
 }  // namespace

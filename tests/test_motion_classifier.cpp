@@ -118,6 +118,11 @@ TEST(MotionClassifier, ValidateRejectsEachBadFieldByName) {
         {"occlusion_depth_margin_m", [](auto& c) { c.occlusion_depth_margin_m = -0.01; }},
         {"disparity_noise_px", [](auto& c) { c.disparity_noise_px = -0.1; }},
         {"disparity_noise_px", [&](auto& c) { c.disparity_noise_px = nan; }},
+        {"depth_limit_margin_px", [](auto& c) { c.depth_limit_margin_px = -0.1; }},
+        {"depth_limit_margin_px", [&](auto& c) { c.depth_limit_margin_px = nan; }},
+        {"max_unseen_fraction", [](auto& c) { c.max_unseen_fraction = 1.5; }},
+        {"max_unseen_fraction", [&](auto& c) { c.max_unseen_fraction = nan; }},
+        {"max_displaced_extent_m", [](auto& c) { c.max_displaced_extent_m = 0.0; }},
     };
     for (const auto& [field, mutate] : cases) {
         ClassifierConfig c;
@@ -168,6 +173,7 @@ TEST(MotionClassifier, DepthNoiseRadiusKeepsAFarNoisyWallStaticButNotAMovingBox)
     const auto previous = with_baseline(Frame(0.0, farther, farther, {}));
     const auto current = with_baseline(Frame(0.4, wall, wall, {}));
     ClassifierConfig paper, noise_aware;
+    paper.depth_limit_margin_px = noise_aware.depth_limit_margin_px = 0.0;  // the radius alone
     noise_aware.disparity_noise_px = 0.5;  // radius at 4.5 m: 4.5^2 / 30 * 0.5 = 0.34 m
     const auto votes = [&](const ClassifierFrame& c, const ClassifierFrame& p,
                            const ClassifierConfig& config) {
@@ -219,6 +225,52 @@ TEST(MotionClassifier, SmallBoxIsDynamicOnlyWithALowerAbsoluteThreshold) {
     config.min_dynamic_votes = 80;
     EXPECT_EQ(Votes(current, {Range(after)}, {0}, previous, config)[0].frame_class,
               ObjectClass::kDynamic);
+}
+
+TEST(MotionClassifier, AFaceSlidingWithinItsPlaneIsDynamicByItsTracksDisplacement) {
+    // The 0.4 m face of the test above, moved 0.25 m along itself: 84 of 441 points find no
+    // earlier neighbour, too few for l_dyn, but the track's centroid moved 0.25 m >= l_NN dt.
+    const Cloud before = Wall(3.f, -0.2f, 0.2f, 0.8f, 1.2f, 0.02f);
+    Cloud after = before;
+    for (auto& p : after) p.y() += 0.25f;
+    const auto previous = Frame(0.0, before, before, std::vector<int>(before.size(), 4));
+    const auto current = Frame(0.4, after, after, {});
+    ClassifierConfig config;
+    auto votes = Votes(current, {Range(after)}, {4}, previous, config);
+    EXPECT_EQ(votes[0].num_dynamic, 4 * 21);
+    EXPECT_TRUE(votes[0].displaced);
+    EXPECT_EQ(votes[0].frame_class, ObjectClass::kDynamic);
+    // Another track's points, or the rule off: the votes alone decide.
+    EXPECT_FALSE(Votes(current, {Range(after)}, {5}, previous, config)[0].displaced);
+    config.max_unseen_fraction = 0.0;
+    votes = Votes(current, {Range(after)}, {4}, previous, config);
+    EXPECT_FALSE(votes[0].displaced);
+    EXPECT_EQ(votes[0].frame_class, ObjectClass::kStatic);
+}
+
+TEST(MotionClassifier, ACentroidMovedByAChangeOfViewIsNoDisplacement) {
+    // The face did not move, but a third of it was hidden a frame earlier: its centroid moved
+    // 0.13 m (>= l_NN dt), its point count by a third (> max_unseen_fraction). No displacement.
+    const Cloud face = Wall(3.f, -0.4f, 0.4f, 0.8f, 1.2f, 0.02f);
+    Cloud part;
+    for (const auto& p : face)
+        if (p.y() > -0.14f) part.push_back(p);
+    const auto previous = Frame(0.0, face, part, std::vector<int>(part.size(), 2));
+    const auto current = Frame(0.4, face, face, {});
+    const auto votes = Votes(current, {Range(face)}, {2}, previous, {});
+    EXPECT_FALSE(votes[0].displaced);
+    EXPECT_EQ(votes[0].frame_class, ObjectClass::kStatic);
+    // A 3 m wall of which 2.6 m were seen earlier (centroid 0.2 m away): a large surface, whose
+    // centroid moves with the part in view: no displacement either.
+    const Cloud wall = Wall(3.f, -1.5f, 1.5f, 0.8f, 1.2f, 0.05f);
+    Cloud left;
+    for (const auto& p : wall)
+        if (p.y() > -1.1f) left.push_back(p);
+    ClassifierConfig loose;
+    loose.max_unseen_fraction = 0.5;  // lets the point count pass
+    const auto wide = Votes(Frame(0.4, wall, wall, {}), {Range(wall)}, {3},
+                            Frame(0.0, wall, left, std::vector<int>(left.size(), 3)), loose);
+    EXPECT_FALSE(wide[0].displaced);
 }
 
 TEST(MotionClassifier, RadiusUsesTheActualTimeBetweenTheFrames) {
@@ -277,6 +329,41 @@ TEST(MotionClassifier, PointsWithinTheVotingRadiusOfThePreviousMaxDepthDoNotVote
     const auto votes = Votes(current, {Range(wall)}, {0}, previous, {});
     EXPECT_EQ(votes[0].num_outside_fov, 0);
     EXPECT_EQ(votes[0].num_dynamic, static_cast<int>(wall.size()));
+}
+
+TEST(MotionClassifier, VotingDepthBringsLdNearerByTheDisparityMargin) {
+    // f b = 300 px * 0.1 m = 30 px m: l_d = 5 m is 6 px; 0.3 px more is 6.3 px = 4.762 m.
+    PinholeCamera camera = TestCamera();
+    camera.baseline_m = 0.1;
+    ClassifierConfig config;
+    config.depth_limit_margin_px = 0.3;
+    EXPECT_NEAR(VotingDepth(5.0, camera, config), 30.0 / 6.3, 1e-9);
+    EXPECT_NEAR(VotingDepth(2.0, camera, config), 30.0 / 15.3, 1e-9);  // 0.04 m at 2 m
+    config.depth_limit_margin_px = 0.0;
+    EXPECT_EQ(VotingDepth(5.0, camera, config), 5.0);
+    config.depth_limit_margin_px = 0.3;
+    EXPECT_EQ(VotingDepth(5.0, TestCamera(), config), 5.0);  // no baseline: the paper's l_d
+}
+
+TEST(MotionClassifier, AWallNearLdDoesNotVoteWhereTheEarlierCloudMayMissItByStereoNoise) {
+    // The wall at 4.7 m was cropped from the previous h^d (measured beyond l_d = 5 m, say): by
+    // the paper's rule (0.18 m ball within l_d) all of it votes dynamic; within the voting depth
+    // of 0.3 px (4.76 m) its ball is not, and nothing votes. At 3 m the same margin lets it vote.
+    const Cloud wall = Wall(4.7f, -0.2f, 0.2f, 0.8f, 1.2f, 0.05f);
+    auto previous = Frame(0.0, {}, {}, {});
+    previous.camera.baseline_m = 0.1;
+    previous.dense = {Eigen::Vector3f(1.f, 0.5f, 1.f)};  // off to the side
+    const auto current = Frame(0.4, wall, wall, {});
+    const int n = static_cast<int>(wall.size());
+    EXPECT_EQ(Votes(current, {Range(wall)}, {0}, previous, {})[0].num_dynamic, n);
+    ClassifierConfig config;
+    config.depth_limit_margin_px = 0.3;
+    previous.max_depth_m = VotingDepth(5.0, previous.camera, config);
+    EXPECT_EQ(Votes(current, {Range(wall)}, {0}, previous, config)[0].num_outside_fov, n);
+    const Cloud near_wall = Wall(3.f, -0.2f, 0.2f, 0.8f, 1.2f, 0.05f);
+    const auto near = Frame(0.4, near_wall, near_wall, {});
+    EXPECT_EQ(Votes(near, {Range(near_wall)}, {0}, previous, config)[0].num_dynamic,
+              static_cast<int>(near_wall.size()));
 }
 
 /// Previous frame: a pillar (track 7) at x = 2 hides the area behind it, and the background at

@@ -143,13 +143,6 @@ std::vector<int> DbscanLabelsFlann(const PclCloud::ConstPtr& cloud, const Dbscan
 
 /// True when p (camera frame of `previous`) was not observed by `previous`: outside its image,
 /// or its search ball of `radius` reaching beyond its l_d (Voter::Vote).
-bool OutsidePreviousView(const ClassifierFrame& previous, const Eigen::Vector3f& p_camera,
-                         float radius) {
-    const auto uv = previous.camera.Project(p_camera);
-    return !uv || !previous.camera.Contains(*uv) ||
-           static_cast<double>(p_camera.z() + radius) > previous.max_depth_m;
-}
-
 /// Filter -> DBSCAN -> clusters of min_cluster_points -> vote, with the given step functions.
 template <typename Filter, typename Clusterer, typename Vote>
 CoreResult RunCore(const CoreFrame& frame, const CoreConfig& config, Filter filter,

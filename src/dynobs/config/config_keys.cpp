@@ -85,6 +85,8 @@ std::vector<ConfigKey> BuildKeys() {
         DYNOBS_KEY(boxes, min_inside_fraction),
         DYNOBS_KEY(boxes, min_points_in_box),
         DYNOBS_KEY(boxes, min_part_points),
+        DYNOBS_KEY(boxes, max_person_height_m),
+        DYNOBS_KEY(boxes, min_person_height_m),
         // Section III-C2: tracking.
         DYNOBS_KEY(tracking, max_association_distance_m),
         // Section III-D: classification.
@@ -99,6 +101,9 @@ std::vector<ConfigKey> BuildKeys() {
         DYNOBS_KEY(classification, occlusion_radius_px),
         DYNOBS_KEY(classification, occlusion_depth_margin_m),
         DYNOBS_KEY(classification, disparity_noise_px),
+        DYNOBS_KEY(classification, depth_limit_margin_px),
+        DYNOBS_KEY(classification, max_unseen_fraction),
+        DYNOBS_KEY(classification, max_displaced_extent_m),
         // Section III-G: motion estimation.
         DYNOBS_KEY(motion, max_lost_time_s),
         DYNOBS_KEY(motion, min_reassociation_likelihood),

@@ -6,14 +6,32 @@
 namespace dynobs {
 namespace {
 
-using Pixels = std::vector<std::optional<Eigen::Vector2f>>;
+using Pixels = ImagePoints;
 
-bool InBox(const Pixels& pixels, int i, const Box2D& box) {
-    const auto& uv = pixels[static_cast<size_t>(i)];
-    return uv.has_value() && box.Contains(*uv);
+/// A people box with the depths at which its height is a person's stature.
+struct PersonBox {
+    Box2D box;
+    float min_depth_m{0.f}, max_depth_m{0.f};
+};
+
+PersonBox MakePersonBox(const Box2D& box, const PinholeCamera& camera,
+                        const BoxRefinementConfig& config) {
+    PersonBox b{box, 0.f, 0.f};
+    const double h = std::max(1e-3, static_cast<double>(box.h));
+    b.max_depth_m = static_cast<float>(config.max_person_height_m * camera.fy / h);
+    // A box cut by the top or bottom edge is shorter than its person: no lower bound.
+    const bool cut = box.y <= 1.f || box.y + box.h >= static_cast<float>(camera.height) - 1.f;
+    if (!cut) b.min_depth_m = static_cast<float>(config.min_person_height_m * camera.fy / h);
+    return b;
 }
 
-int CountInBox(const Pixels& pixels, const std::vector<int>& indices, const Box2D& box) {
+bool InBox(const Pixels& pixels, int i, const PersonBox& box) {
+    const auto& p = pixels[static_cast<size_t>(i)];
+    return p.has_value() && box.box.Contains(p->uv) && p->depth_m >= box.min_depth_m &&
+           p->depth_m <= box.max_depth_m;
+}
+
+int CountInBox(const Pixels& pixels, const std::vector<int>& indices, const PersonBox& box) {
     int n = 0;
     for (const int i : indices) n += InBox(pixels, i, box);
     return n;
@@ -28,7 +46,7 @@ void AppendPart(const Cloud& points, std::vector<int> indices, int min_points,
 
 /// Section III-C1: a cluster mostly outside its single box is a person touching something
 /// static (a wall, a table); it is separated into its in-box part and the rest.
-void SeparateFromBox(const Cloud& points, Cluster cluster, const Box2D& box, const Pixels& pixels,
+void SeparateFromBox(const Cloud& points, Cluster cluster, const PersonBox& box, const Pixels& pixels,
                      const BoxRefinementConfig& config, std::vector<Cluster>& out) {
     const int inside = CountInBox(pixels, cluster.indices, box);
     const double fraction =
@@ -51,7 +69,7 @@ void SeparateFromBox(const Cloud& points, Cluster cluster, const Box2D& box, con
 /// point is closer to its own body in x-y than in 3-D. Returns one index list per box (some
 /// may be empty); all empty when no point lies inside exactly one box.
 std::vector<std::vector<int>> SplitAmongBoxes(const Cloud& points, const Cluster& cluster,
-                                              const std::vector<const Box2D*>& boxes,
+                                              const std::vector<const PersonBox*>& boxes,
                                               const Pixels& pixels) {
     std::vector<std::vector<int>> parts(boxes.size());
     std::vector<int> unassigned;
@@ -95,25 +113,41 @@ std::string Validate(const BoxRefinementConfig& config) {
         return "min_inside_fraction must be a fraction in [0, 1]";
     if (config.min_points_in_box < 1) return "min_points_in_box must be at least 1";
     if (config.min_part_points < 1) return "min_part_points must be at least 1";
+    if (!(std::isfinite(config.min_person_height_m) && config.min_person_height_m >= 0.0))
+        return "min_person_height_m must be a non-negative height [m]";
+    if (!(std::isfinite(config.max_person_height_m) &&
+          config.max_person_height_m > config.min_person_height_m))
+        return "max_person_height_m must be a finite height above min_person_height_m [m]";
     return {};
 }
 
-std::vector<std::optional<Eigen::Vector2f>> ProjectToImage(
-    const Cloud& points_world, const PinholeCamera& camera,
-    const Eigen::Isometry3f& T_world_camera) {
+ImagePoints ProjectToImage(const Cloud& points_world, const PinholeCamera& camera,
+                           const Eigen::Isometry3f& T_world_camera) {
     const Eigen::Isometry3f T_camera_world = T_world_camera.inverse();
-    std::vector<std::optional<Eigen::Vector2f>> pixels;
+    ImagePoints pixels;
     pixels.reserve(points_world.size());
     // Pixels outside the image are kept: the boxes decide what is inside.
-    for (const Eigen::Vector3f& p : points_world)
-        pixels.push_back(camera.Project(T_camera_world * p));
+    for (const Eigen::Vector3f& p : points_world) {
+        const Eigen::Vector3f p_camera = T_camera_world * p;
+        const auto uv = camera.Project(p_camera);
+        pixels.push_back(uv ? std::optional(ImagePoint{*uv, p_camera.z()}) : std::nullopt);
+    }
     return pixels;
 }
 
-std::vector<int> AssociateBoxes(const std::vector<Box2D>& boxes,
-                                const std::vector<Cluster>& clusters,
-                                const std::vector<std::optional<Eigen::Vector2f>>& pixels,
-                                const BoxRefinementConfig& config) {
+namespace {
+
+std::vector<PersonBox> PersonBoxes(const std::vector<Box2D>& boxes, const PinholeCamera& camera,
+                                   const BoxRefinementConfig& config) {
+    std::vector<PersonBox> out;
+    out.reserve(boxes.size());
+    for (const Box2D& b : boxes) out.push_back(MakePersonBox(b, camera, config));
+    return out;
+}
+
+std::vector<int> Associate(const std::vector<PersonBox>& boxes,
+                           const std::vector<Cluster>& clusters, const Pixels& pixels,
+                           const BoxRefinementConfig& config) {
     // Section III-E: a box belongs to the cluster with the most points inside it.
     std::vector<int> association(boxes.size(), -1);
     for (size_t b = 0; b < boxes.size(); ++b) {
@@ -129,18 +163,29 @@ std::vector<int> AssociateBoxes(const std::vector<Box2D>& boxes,
     return association;
 }
 
-std::vector<Cluster> RefineClustersWithBoxes(
-    const Cloud& points, const std::vector<Cluster>& clusters, const std::vector<Box2D>& boxes,
-    const std::vector<std::optional<Eigen::Vector2f>>& pixels, const BoxRefinementConfig& config) {
-    const std::vector<int> association = AssociateBoxes(boxes, clusters, pixels, config);
-    std::vector<std::vector<const Box2D*>> boxes_of(clusters.size());
+}  // namespace
+
+std::vector<int> AssociateBoxes(const std::vector<Box2D>& boxes,
+                                const std::vector<Cluster>& clusters, const ImagePoints& pixels,
+                                const PinholeCamera& camera, const BoxRefinementConfig& config) {
+    return Associate(PersonBoxes(boxes, camera, config), clusters, pixels, config);
+}
+
+std::vector<Cluster> RefineClustersWithBoxes(const Cloud& points,
+                                             const std::vector<Cluster>& clusters,
+                                             const std::vector<Box2D>& raw_boxes,
+                                             const ImagePoints& pixels, const PinholeCamera& camera,
+                                             const BoxRefinementConfig& config) {
+    const std::vector<PersonBox> boxes = PersonBoxes(raw_boxes, camera, config);
+    const std::vector<int> association = Associate(boxes, clusters, pixels, config);
+    std::vector<std::vector<const PersonBox*>> boxes_of(clusters.size());
     for (size_t b = 0; b < boxes.size(); ++b)
         if (association[b] >= 0) boxes_of[static_cast<size_t>(association[b])].push_back(&boxes[b]);
 
     std::vector<Cluster> out;
     out.reserve(clusters.size() + boxes.size());
     for (size_t c = 0; c < clusters.size(); ++c) {
-        const std::vector<const Box2D*>& own = boxes_of[c];
+        const std::vector<const PersonBox*>& own = boxes_of[c];
         if (own.empty()) {
             out.push_back(clusters[c]);
         } else if (own.size() == 1) {

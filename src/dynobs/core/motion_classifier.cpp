@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <map>
 #include <optional>
 
 #include "dynobs/core/occlusion.hpp"
@@ -36,12 +37,8 @@ public:
         const Eigen::Vector3f p_camera = T_camera_world_ * p;
         const float radius =
             std::max(radius_m_, noise_m_per_m2_ * p_camera.z() * p_camera.z());
-        // The search ball must lie within the depth the previous frame kept (l_d): a static
-        // point just inside l_d had its earlier measurement, as likely just beyond it, cropped.
+        if (OutsidePreviousView(previous_, p_camera, radius)) return PointVote::kOutsideFov;
         const auto uv = previous_.camera.Project(p_camera);
-        if (!uv || !previous_.camera.Contains(*uv) ||
-            static_cast<double>(p_camera.z() + radius) > previous_.max_depth_m)
-            return PointVote::kOutsideFov;
         if (occlusion_ && occlusion_->Occluded(*uv, p_camera.z(), track_id))
             return PointVote::kOccluded;
         // Static iff some point of h^d_{t-delta} is strictly closer than the radius: d/dt < l_NN.
@@ -66,7 +63,69 @@ std::optional<float> VotingRadius(double time_s, const ClassifierFrame& previous
     return static_cast<float>(config.velocity_threshold_mps * dt);
 }
 
+/// Point count and centroid of each track's points in a frame's h^s.
+struct TrackPoints {
+    int count{0};
+    Eigen::Vector3f sum{Eigen::Vector3f::Zero()};
+};
+
+std::map<int, TrackPoints> PointsByTrack(const ClassifierFrame& frame) {
+    std::map<int, TrackPoints> tracks;
+    for (size_t i = 0; i < frame.filtered.size(); ++i) {
+        const int id = frame.point_track_ids[i];
+        if (id < 0) continue;
+        TrackPoints& t = tracks[id];
+        ++t.count;
+        t.sum += frame.filtered[i];
+    }
+    return tracks;
+}
+
+/// Whether each cluster moved as a whole since `previous` (ClusterVotes::displaced).
+void MarkDisplaced(const Cloud& points, const std::vector<Cluster>& clusters,
+                   const std::vector<int>& track_ids, const ClassifierFrame& previous,
+                   float radius_m, const ClassifierConfig& config,
+                   std::vector<ClusterVotes>& votes) {
+    if (!(config.max_unseen_fraction > 0.0)) return;
+    const std::map<int, TrackPoints> before = PointsByTrack(previous);
+    const auto limit = static_cast<float>(config.max_unseen_fraction);
+    for (size_t c = 0; c < clusters.size(); ++c) {
+        const auto it = before.find(track_ids[c]);
+        const auto n = static_cast<float>(clusters[c].indices.size());
+        if (it == before.end() || n <= 0.f) continue;
+        const ClusterVotes& v = votes[c];
+        const auto unseen = static_cast<float>(v.num_outside_fov + v.num_occluded);
+        const auto n_before = static_cast<float>(it->second.count);
+        if (unseen > limit * n || std::abs(n - n_before) > limit * std::max(n, n_before)) continue;
+        Eigen::Vector2f lo = Eigen::Vector2f::Constant(1e9f), hi = -lo;
+        for (const int i : clusters[c].indices) {
+            lo = lo.cwiseMin(points[static_cast<size_t>(i)].head<2>());
+            hi = hi.cwiseMax(points[static_cast<size_t>(i)].head<2>());
+        }
+        if ((hi - lo).maxCoeff() > static_cast<float>(config.max_displaced_extent_m)) continue;
+        const Eigen::Vector2f shift =
+            clusters[c].centroid.head<2>() - (it->second.sum / n_before).head<2>();
+        votes[c].displaced = shift.norm() >= radius_m;
+    }
+}
+
 }  // namespace
+
+double VotingDepth(double max_depth_m, const PinholeCamera& camera_d,
+                   const ClassifierConfig& config) {
+    const double fb = camera_d.fx * camera_d.baseline_m;
+    if (!(fb > 0.0) || !(config.depth_limit_margin_px > 0.0)) return max_depth_m;
+    return fb / (fb / max_depth_m + config.depth_limit_margin_px);
+}
+
+bool OutsidePreviousView(const ClassifierFrame& previous, const Eigen::Vector3f& p_camera,
+                         float radius_m) {
+    const auto uv = previous.camera.Project(p_camera);
+    // The search ball must lie within the depth to which the previous h^d is complete: a static
+    // point just inside l_d had its earlier measurement, as likely just beyond it, cropped.
+    return !uv || !previous.camera.Contains(*uv) ||
+           static_cast<double>(p_camera.z() + radius_m) > previous.max_depth_m;
+}
 
 std::string Validate(const ClassifierConfig& c) {
     if (!PositiveFinite(c.delta_s)) return "delta_s must be a positive number of seconds";
@@ -86,10 +145,17 @@ std::string Validate(const ClassifierConfig& c) {
         return "occlusion_depth_margin_m must be a non-negative number of metres";
     if (!(std::isfinite(c.disparity_noise_px) && c.disparity_noise_px >= 0.0))
         return "disparity_noise_px must be a non-negative number of pixels";
+    if (!(std::isfinite(c.depth_limit_margin_px) && c.depth_limit_margin_px >= 0.0))
+        return "depth_limit_margin_px must be a non-negative number of pixels";
+    if (!(c.max_unseen_fraction >= 0.0 && c.max_unseen_fraction <= 1.0))
+        return "max_unseen_fraction must be in [0, 1]";
+    if (!PositiveFinite(c.max_displaced_extent_m))
+        return "max_displaced_extent_m must be a positive length [m]";
     return {};
 }
 
 ObjectClass DecideClass(const ClusterVotes& votes, const ClassifierConfig& config) {
+    if (votes.displaced) return ObjectClass::kDynamic;
     const int num_votes = votes.num_static + votes.num_dynamic;
     if (num_votes < config.min_votes || num_votes <= 0) return ObjectClass::kUncertain;
     const double fraction = static_cast<double>(votes.num_dynamic) / num_votes;
@@ -114,15 +180,17 @@ std::vector<ClusterVotes> VoteClusters(const Cloud& points, double time_s,
     for (size_t c = 0; c < clusters.size(); ++c) {
         ClusterVotes& v = out[c];
         for (const int i : clusters[c].indices) {
-            switch (voter.Vote(points[static_cast<size_t>(i)], cluster_track_ids[c])) {
+            const PointVote pv = voter.Vote(points[static_cast<size_t>(i)], cluster_track_ids[c]);
+            switch (pv) {
                 case PointVote::kStatic: ++v.num_static; break;
                 case PointVote::kDynamic: ++v.num_dynamic; break;
                 case PointVote::kOutsideFov: ++v.num_outside_fov; break;
                 case PointVote::kOccluded: ++v.num_occluded; break;
             }
         }
-        v.frame_class = DecideClass(v, config);
     }
+    MarkDisplaced(points, clusters, cluster_track_ids, previous, *radius, config, out);
+    for (ClusterVotes& v : out) v.frame_class = DecideClass(v, config);
     return out;
 }
 

@@ -37,6 +37,22 @@ struct ClassifierConfig {
     /// 5 m is otherwise seen to move by its depth noise alone. 0 = the paper's l_NN * dt only
     /// (and for cameras without a baseline); in pixels of disparity [px].
     double disparity_noise_px{0.0};
+    /// Beyond the paper: a later frame trusts h^d only up to the depth whose disparity is this
+    /// much above l_d's (VotingDepth): a static point near l_d was as likely measured beyond
+    /// l_d a frame earlier, by its stereo noise, and cropped, so it would find no earlier
+    /// neighbour. In disparity, so the margin grows with the square of the depth as stereo
+    /// noise does; 0 = up to l_d, as in the paper; in pixels of the disparity camera [px].
+    double depth_limit_margin_px{0.3};
+    /// Beyond the paper: a cluster whose centroid moved by at least l_NN * dt since the frame it
+    /// votes against is dynamic, whatever its points vote, when it was seen whole in both: a
+    /// face sliding within its own plane (a cart's side) finds an earlier neighbour at every
+    /// point. Seen whole: at most this fraction of its points did not vote (outside the previous
+    /// view, previously occluded) and its point count changed by at most that fraction too.
+    /// 0 = votes only, as in the paper [0..1].
+    double max_unseen_fraction{0.1};
+    /// That rule only for clusters of at most this extent along the ground (x or y): a large
+    /// surface's centroid moves with the part of it in view [m].
+    double max_displaced_extent_m{1.5};
 };
 
 /// Empty string if valid, else a message naming the bad field.
@@ -50,7 +66,9 @@ struct ClassifierFrame {
     std::vector<int> point_track_ids;  ///< track id per point of `filtered`, -1 for none
     PinholeCamera camera;            ///< image plane for the field-of-view and occlusion tests
     Eigen::Isometry3f T_world_camera{Eigen::Isometry3f::Identity()};
-    double max_depth_m{5.0};         ///< l_d of that frame: farther points were not observed
+    /// How far that frame's h^d is complete (l_d, or VotingDepth within it): farther points
+    /// may not have been observed [m].
+    double max_depth_m{5.0};
 };
 
 struct ClusterVotes {
@@ -59,11 +77,28 @@ struct ClusterVotes {
     int num_outside_fov{0};  ///< excluded: outside the previous field of view, or within the
                              ///< voting radius of its l_d (or beyond it)
     int num_occluded{0};     ///< excluded: previously occluded by another track
-    /// kStatic or kDynamic by l_dyn^abs / l_dyn^rel, kUncertain with fewer than min_votes.
+    /// The cluster's centroid moved by at least l_NN * dt since the previous frame, seen whole
+    /// in both (ClassifierConfig::max_unseen_fraction).
+    bool displaced{false};
+    /// kStatic or kDynamic by l_dyn^abs / l_dyn^rel, kUncertain with fewer than min_votes;
+    /// kDynamic when displaced.
     ObjectClass frame_class{ObjectClass::kUncertain};
 };
 
-/// Class of one cluster from its static and dynamic votes (l_dyn^abs or l_dyn^rel, min_votes).
+/// The depth to which a later frame's vote trusts a frame's h^d: l_d = max_depth_m brought
+/// nearer by depth_limit_margin_px of disparity with the disparity camera's f * b (l_d for a
+/// camera without a baseline) [m].
+double VotingDepth(double max_depth_m, const PinholeCamera& camera_d,
+                   const ClassifierConfig& config);
+
+/// True when a point at p_camera (in the previous camera's frame) with the search radius
+/// radius_m cannot vote: outside the previous image, or its ball reaching beyond the depth to
+/// which the previous h^d is complete (ClassifierFrame::max_depth_m).
+bool OutsidePreviousView(const ClassifierFrame& previous, const Eigen::Vector3f& p_camera,
+                         float radius_m);
+
+/// Class of one cluster from its static and dynamic votes (l_dyn^abs or l_dyn^rel, min_votes),
+/// or kDynamic when displaced.
 ObjectClass DecideClass(const ClusterVotes& votes, const ClassifierConfig& config);
 
 /// Votes of each cluster of the current frame (indices into `points`, its h^s at time_s, one

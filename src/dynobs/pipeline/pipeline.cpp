@@ -22,7 +22,7 @@ std::string Prefixed(const char* section, const std::string& message) {
 struct FrameClusters {
     std::vector<Cluster> clusters;  ///< indices into FrameResult::filtered
     /// Pixel of each point of h^s in the left image; computed only when there are boxes.
-    std::vector<std::optional<Eigen::Vector2f>> pixels;
+    ImagePoints pixels;
     TrackAssignment tracks;  ///< one track id per cluster
 };
 
@@ -42,7 +42,8 @@ FrameClusters ClusterFrame(const Cloud& filtered, const std::vector<Box2D>& peop
     c.clusters = LargeClusters(filtered, Dbscan(filtered, config.clustering), config.clustering);
     if (!people.empty()) {
         c.pixels = ProjectToImage(filtered, camera, T_world_camera);
-        c.clusters = RefineClustersWithBoxes(filtered, c.clusters, people, c.pixels, config.boxes);
+        c.clusters =
+            RefineClustersWithBoxes(filtered, c.clusters, people, c.pixels, camera, config.boxes);
     }
     return c;
 }
@@ -51,10 +52,11 @@ FrameClusters ClusterFrame(const Cloud& filtered, const std::vector<Box2D>& peop
 /// (box track id, cluster track id).
 std::vector<std::pair<int, int>> BoxAssociations(const std::vector<Box2D>& people,
                                                  const FrameClusters& c,
+                                                 const PinholeCamera& camera,
                                                  const BoxRefinementConfig& config) {
     std::vector<std::pair<int, int>> associations;
     if (people.empty()) return associations;
-    const std::vector<int> cluster_of_box = AssociateBoxes(people, c.clusters, c.pixels, config);
+    const std::vector<int> cluster_of_box = AssociateBoxes(people, c.clusters, c.pixels, camera, config);
     for (size_t b = 0; b < people.size(); ++b)
         if (cluster_of_box[b] >= 0 && people[b].track_id >= 0)
             associations.emplace_back(people[b].track_id,
@@ -162,8 +164,9 @@ struct Pipeline::State {
 
     /// The frame's objects, labels and lost moving tracks; remembers the frame for the vote.
     void Output(FrameClusters& c, const std::vector<ClusterVotes>& votes,
-                const std::vector<ObjectClass>& classes, Cloud dense, const PinholeCamera& camera_d,
-                const Eigen::Isometry3f& T_world_camera, FrameResult& r);
+                const std::vector<ObjectClass>& classes, Cloud dense, double dense_depth_m,
+                const PinholeCamera& camera_d, const Eigen::Isometry3f& T_world_camera,
+                FrameResult& r);
 
     void UpdateCostGrid(const FrameResult& r, const Eigen::Vector3f& sensor,
                         const Cloud& clearing) {
@@ -177,15 +180,15 @@ struct Pipeline::State {
 
 void Pipeline::State::Output(FrameClusters& c, const std::vector<ClusterVotes>& votes,
                              const std::vector<ObjectClass>& classes, Cloud dense,
-                             const PinholeCamera& camera_d, const Eigen::Isometry3f& T_world_camera,
-                             FrameResult& r) {
+                             double dense_depth_m, const PinholeCamera& camera_d,
+                             const Eigen::Isometry3f& T_world_camera, FrameResult& r) {
     ClassifierFrame frame{r.time_s,
                           std::move(dense),
                           r.filtered,
                           std::vector<int>(r.filtered.size(), -1),
                           camera_d,
                           T_world_camera,
-                          config.filter.max_depth_m};
+                          dense_depth_m};
     r.point_labels.assign(r.filtered.size(), -1);
     for (size_t k = 0; k < c.clusters.size(); ++k) {
         TrackedObject o;
@@ -340,6 +343,9 @@ FrameResult Pipeline::ProcessCloud(const StereoFrame& frame, CameraCloud cloud) 
     // Section III-B: h^d (kept for the vote) and h^s; the static layer's clearing rays.
     FilteredClouds clouds = Timed(r.times, Module::kFiltering,
                                   [&] { return FilterCloud(cloud.points, T_wc, cfg.filter); });
+    // How far a later frame's vote may trust this frame's h^d: l_d less the stereo noise.
+    const double voting_depth =
+        VotingDepth(cfg.filter.max_depth_m, cloud.camera, cfg.classification);
     const Cloud clearing = Timed(r.times, Module::kFiltering, [&] {
         return ClearingPoints(cloud.points, T_wc, cfg.filter.max_depth_m, cfg.clearing_stride);
     });
@@ -360,13 +366,14 @@ FrameResult Pipeline::ProcessCloud(const StereoFrame& frame, CameraCloud cloud) 
           [&] { s.tracks.UpdateMotion(time_s, c.clusters, c.tracks.is_new, c.tracks.track_ids); });
     // Section III-F: people boxes to cluster tracks, and their association frequency.
     Timed(r.times, Module::kFusion,
-          [&] { s.tracks.UpdateFusion(time_s, BoxAssociations(r.people, c, cfg.boxes)); });
+          [&] { s.tracks.UpdateFusion(time_s, BoxAssociations(r.people, c, frame.camera, cfg.boxes)); });
     // Section III-D over tau, and III-F's rule that a person is dynamic.
     const std::vector<ObjectClass> classes = Timed(r.times, Module::kClassification, [&] {
         return s.tracks.Classify(time_s, c.tracks.track_ids, FrameClasses(votes));
     });
-    Timed(r.times, Module::kOutput,
-          [&] { s.Output(c, votes, classes, std::move(clouds.dense), cloud.camera, T_wc, r); });
+    Timed(r.times, Module::kOutput, [&] {
+        s.Output(c, votes, classes, std::move(clouds.dense), voting_depth, cloud.camera, T_wc, r);
+    });
     // Section III-H: the three cost layers.
     Timed(r.times, Module::kCostGrid, [&] { s.UpdateCostGrid(r, T_wc.translation(), clearing); });
     Timed(r.times, Module::kOdometry, [&] { s.RememberLeftOut(cloud, frame.camera, r); });

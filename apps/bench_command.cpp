@@ -103,6 +103,7 @@ int BenchCommand(int argc, char** argv) {
     // --timing times one variant: the odometry the flag names.
     if (args.Has("timing") && args.options.count("odometry")) o.base.odometry.source = odometry;
     o.max_frames = args.GetInt("max-frames", 1 << 30, 1);
+    o.share_stereo = args.Has("share-stereo");
     o.out_dir = out.string();
     o.command = CommandLine(argc, argv);
     UseProcessThreads(o.base);

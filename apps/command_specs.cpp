@@ -284,6 +284,9 @@ const CommandSpec& BenchSpec() {
           "side by side, with its trajectory errors; with --timing, time that source (default "
           "external)"},
          kMaxFrames,
+         {"share-stereo", "",
+          "compute each scenario's disparity maps once and give them to every variant (the same "
+          "results; the later variants' Hz and timings then leave the stereo out)"},
          {"timing", "", "time the pipeline per module instead, PCL side by side"},
          kJson,
          kForce}};

@@ -5,7 +5,10 @@
 /// spreads the suite over the cores and a failure names the scenario that moved. The suite's
 /// totals are sums of these (the aggregation is SuiteReport's, tested in test_suite_report). A
 /// change that means to change the results updates the golden file with
-/// scripts/update-golden.sh, in its own commit, and says why.
+/// scripts/update-golden.sh, in its own commit, and says why. The test's bench shares each
+/// scenario's disparity maps between its two variants (--share-stereo, a fifth less CPU) while
+/// update-golden.sh computes them for each: the comparison also shows that sharing moves no
+/// result.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -86,7 +89,7 @@ TEST_P(SuiteGoldenScenario, ResultsMatchTheCommittedGoldenApartFromTimings) {
     fs::copy_file(kSuite / (name + ".yaml"), root / "suite" / (name + ".yaml"));
     const test::CliResult r =
         RunCli("bench " + (root / "suite").string() + " --out " + (root / "report").string() +
-               " --data " + (root / "data").string() + " --detector both");
+               " --data " + (root / "data").string() + " --detector both --share-stereo");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::vector<std::string> golden = ScenarioObjects(WithoutTimings(ReadFile(kGolden)), name);
     const std::vector<std::string> now =

@@ -1,10 +1,13 @@
-/// The suite report's totals are computed from summed counts, not as means of rates.
-#include "dynobs/report/suite_markdown.hpp"
+/// The suite report's totals are computed from summed counts, not as means of rates; the
+/// bench's disparity shared by the variants of a scenario.
+#include <gtest/gtest.h>
 
 #include <cmath>
+#include <opencv2/core.hpp>
 #include <sstream>
 
-#include <gtest/gtest.h>
+#include "dynobs/report/suite_bench.hpp"
+#include "dynobs/report/suite_markdown.hpp"
 
 namespace dynobs {
 namespace {
@@ -213,6 +216,52 @@ TEST(SuiteReport, JsonPutsTheMovingAgentsBesideTheUnchangedKeysOnTheScenarioLine
     const std::string total_line = json.substr(total, json.find('\n', total) - total);
     EXPECT_NE(total_line.find("\"moving\": {\"mota\": 0.8833"), std::string::npos) << total_line;
     EXPECT_NE(total_line.find("\"num_standing\": 40"), std::string::npos) << total_line;
+}
+
+}  // namespace
+}  // namespace dynobs
+
+namespace dynobs {
+namespace {
+
+/// A disparity source that counts its computations; the disparity is the left image's mean.
+class CountingDisparity final : public DisparitySource {
+public:
+    explicit CountingDisparity(int* calls) : calls_(calls) {}
+    DisparityImage Compute(const cv::Mat& left, const cv::Mat&) override {
+        ++*calls_;
+        return {1, 1, {static_cast<float>(cv::mean(left)[0])}};
+    }
+    PinholeCamera CameraAt(const PinholeCamera& camera) const override { return camera; }
+
+private:
+    int* calls_;
+};
+
+TEST(SharedDisparity, ComputesEachStereoPairOnceForEveryVariantThatSharesIt) {
+    const auto memo = std::make_shared<std::unordered_map<std::uint64_t, DisparityImage>>();
+    int calls = 0;
+    SharedDisparity first(memo, std::make_unique<CountingDisparity>(&calls));
+    cv::Mat left(48, 64, CV_8UC1), right(48, 64, CV_8UC1);
+    cv::randu(left, 0, 255);
+    cv::randu(right, 0, 255);
+    const DisparityImage a = first.Compute(left, right);
+    // The same bytes in other buffers (and as a non-continuous view): no new computation.
+    cv::Mat big(48, 80, CV_8UC1, cv::Scalar(7));
+    left.copyTo(big(cv::Rect(8, 0, 64, 48)));
+    EXPECT_EQ(first.Compute(big(cv::Rect(8, 0, 64, 48)), right.clone()).values, a.values);
+    EXPECT_EQ(calls, 1);
+    // Another variant of the same scenario shares the memo.
+    SharedDisparity second(memo, std::make_unique<CountingDisparity>(&calls));
+    EXPECT_EQ(second.Compute(left, right).values, a.values);
+    EXPECT_EQ(calls, 1);
+    EXPECT_EQ(second.num_computed(), 0);
+    // One pixel of the right image differs: another pair.
+    cv::Mat changed = right.clone();
+    changed.at<unsigned char>(47, 63) ^= 1;
+    second.Compute(left, changed);
+    EXPECT_EQ(calls, 2);
+    EXPECT_EQ(second.num_computed(), 1);
 }
 
 }  // namespace

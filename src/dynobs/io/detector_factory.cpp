@@ -69,9 +69,10 @@ std::unique_ptr<PeopleDetector> MakePeopleDetector(const DetectorConfig& c) {
         c);
 }
 
-std::unique_ptr<Pipeline> MakePipeline(const PipelineConfig& config) {
+std::unique_ptr<Pipeline> MakePipeline(const PipelineConfig& config,
+                                       std::unique_ptr<DisparitySource> disparity) {
     return std::make_unique<Pipeline>(
-        config, nullptr,
+        config, std::move(disparity),
         config.detect_people ? MakePeopleDetector(config.people_detector) : nullptr);
 }
 

@@ -29,14 +29,15 @@ void ProgressBar::Update(int done, double hz) {
 
 RunSummary RunStream(FrameStream& stream, const PipelineConfig& config, const OutputFolder& out,
                      const RecorderOptions& options, const RunLimits& limits,
-                     const ResultObserver& observer) {
+                     const ResultObserver& observer,
+                     std::unique_ptr<DisparitySource> disparity) {
     for (const std::string& m : stream.messages()) std::fprintf(stderr, "dynobs: %s\n", m.c_str());
     RequireStereoFitsImages(config.stereo, stream.camera().width, stream.camera().height,
                             stream.name());
     if (config.odometry.source == "external" && !stream.has_poses())
         throw InputError(stream.name() + ": no poses (poses.txt, tf), and odometry.source is "
                          "external (use stereo or auto to estimate the poses)");
-    const std::unique_ptr<Pipeline> pipeline = MakePipeline(config);
+    const std::unique_ptr<Pipeline> pipeline = MakePipeline(config, std::move(disparity));
     RecorderOptions fitted = options;  // the bird's-eye view shows the whole of l_d
     fitted.birds_eye.fov_range_m = config.filter.max_depth_m;
     fitted.birds_eye.extent_m =
@@ -90,9 +91,10 @@ RunSummary RunStream(FrameStream& stream, const PipelineConfig& config, const Ou
 
 RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& config,
                       const OutputFolder& out, const RecorderOptions& options,
-                      const DatasetOptions& dataset_options, const RunLimits& limits) {
+                      const DatasetOptions& dataset_options, const RunLimits& limits,
+                      std::unique_ptr<DisparitySource> disparity) {
     DatasetStream stream(dataset_dir, dataset_options);
-    return RunStream(stream, config, out, options, limits);
+    return RunStream(stream, config, out, options, limits, {}, std::move(disparity));
 }
 
 }  // namespace dynobs

@@ -3,6 +3,7 @@
 /// `dynobs run`, `demo` and `bench`.
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "dynobs/io/frame_stream.hpp"
@@ -44,13 +45,16 @@ using ResultObserver =
 /// Runs the pipeline (pipelined, detector per config) over `stream` within `limits`, writing
 /// into `out` what `options` asks for and telling `observer` (if set) each result; returns the
 /// run's summary.
+/// `disparity`: the pipeline's disparity source (null: SGBM + WLS of config.stereo).
 RunSummary RunStream(FrameStream& stream, const PipelineConfig& config, const OutputFolder& out,
                      const RecorderOptions& options, const RunLimits& limits,
-                     const ResultObserver& observer = {});
+                     const ResultObserver& observer = {},
+                     std::unique_ptr<DisparitySource> disparity = nullptr);
 
 /// RunStream over the dataset folder dataset_dir.
 RunSummary RunDataset(const std::string& dataset_dir, const PipelineConfig& config,
                       const OutputFolder& out, const RecorderOptions& options,
-                      const DatasetOptions& dataset_options, const RunLimits& limits);
+                      const DatasetOptions& dataset_options, const RunLimits& limits,
+                      std::unique_ptr<DisparitySource> disparity = nullptr);
 
 }  // namespace dynobs

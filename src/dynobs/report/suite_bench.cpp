@@ -1,6 +1,7 @@
 #include "dynobs/report/suite_bench.hpp"
 
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +22,26 @@ namespace dynobs {
 namespace {
 
 namespace fs = std::filesystem;
+using DisparityMemo = std::unordered_map<std::uint64_t, DisparityImage>;
+
+/// A 64-bit FNV-1a style hash of an image's size, type and pixels (row by row, so any Mat),
+/// eight bytes at a time.
+std::uint64_t HashImage(const cv::Mat& image, std::uint64_t h) {
+    const auto mix = [&h](std::uint64_t word) { h = (h ^ word) * 0x100000001b3ull; };
+    mix(static_cast<std::uint64_t>(image.rows) << 32 | static_cast<std::uint32_t>(image.cols));
+    mix(static_cast<std::uint64_t>(image.type()));
+    const size_t row_bytes = static_cast<size_t>(image.cols) * image.elemSize();
+    for (int r = 0; r < image.rows; ++r) {
+        const unsigned char* row = image.ptr<unsigned char>(r);
+        size_t i = 0;
+        for (std::uint64_t word; i + 8 <= row_bytes; i += 8) {
+            std::memcpy(&word, row + i, 8);
+            mix(word);
+        }
+        for (; i < row_bytes; ++i) mix(row[i]);
+    }
+    return h;
+}
 
 /// The Fig. 7 plot of a scored run: counted ground truth, moving tracks, camera path, map.
 cv::Mat PlotRun(const std::string& name, const fs::path& dataset, const fs::path& run,
@@ -56,7 +77,7 @@ std::string Machine() {
 
 /// One scenario in one variant: run, scored and, when `plot`, plotted into OUT_DIR/plots/.
 ScenarioResult RunScenario(const fs::path& dataset, const BenchVariant& variant, bool plot,
-                           const SuiteBenchOptions& o) {
+                           const SuiteBenchOptions& o, const std::shared_ptr<DisparityMemo>& memo) {
     const std::string name = dataset.filename().string();
     const fs::path run = dataset / (std::string(!variant.detector  ? "run_as_configured"
                                                 : *variant.detector ? "run_detector_on"
@@ -74,7 +95,10 @@ ScenarioResult RunScenario(const fs::path& dataset, const BenchVariant& variant,
     ScenarioResult r;
     r.name = name;
     r.run = RunDataset(dataset.string(), config, out, recorder, DatasetOptions{},
-                       RunLimits{o.max_frames, nullptr});
+                       RunLimits{o.max_frames, nullptr},
+                       memo ? std::make_unique<SharedDisparity>(
+                                  memo, std::make_unique<SgbmDisparity>(config.stereo))
+                            : nullptr);
     r.eval = EvaluateRunFolder(dataset.string(), run.string(), GtSelectionConfig{},
                                config.classification.tau_s);
     if (r.run.odometry.estimated)
@@ -109,15 +133,31 @@ PipelineConfig VariantConfig(PipelineConfig config, std::optional<bool> detector
     return config;
 }
 
+SharedDisparity::SharedDisparity(std::shared_ptr<DisparityMemo> memo,
+                                 std::unique_ptr<DisparitySource> source)
+    : memo_(std::move(memo)), source_(std::move(source)) {}
+
+DisparityImage SharedDisparity::Compute(const cv::Mat& left, const cv::Mat& right) {
+    const std::uint64_t key = HashImage(right, HashImage(left, 0xcbf29ce484222325ull));
+    if (const auto it = memo_->find(key); it != memo_->end()) return it->second;
+    ++num_computed_;
+    return memo_->emplace(key, source_->Compute(left, right)).first->second;
+}
+
+PinholeCamera SharedDisparity::CameraAt(const PinholeCamera& camera) const {
+    return source_->CameraAt(camera);
+}
+
 std::vector<SuiteVariant> RunSuiteBench(const SuiteBenchOptions& o) {
     const fs::path out = o.out_dir;
     fs::create_directories(out / "plots");
-    std::vector<SuiteVariant> report;
-    for (const BenchVariant& variant : o.variants) {
-        SuiteVariant& v = report.emplace_back();
-        v.label = variant.label;
-        for (const std::string& dataset : o.datasets)
-            v.scenarios.push_back(RunScenario(dataset, variant, report.size() == 1, o));
+    std::vector<SuiteVariant> report(o.variants.size());
+    for (size_t k = 0; k < o.variants.size(); ++k) report[k].label = o.variants[k].label;
+    // Scenario by scenario, so that a shared scenario's disparity maps are held for one only.
+    for (const std::string& dataset : o.datasets) {
+        const auto memo = o.share_stereo ? std::make_shared<DisparityMemo>() : nullptr;
+        for (size_t k = 0; k < o.variants.size(); ++k)
+            report[k].scenarios.push_back(RunScenario(dataset, o.variants[k], k == 0, o, memo));
     }
     const SuiteReportHeader header{o.command, Machine(), Today()};
     WriteFile((out / "RESULTS.md").string(), SuiteResultsMarkdown(report, header));

@@ -1,9 +1,8 @@
 /// `dynobs eval`'s table and JSON: both ground-truth selections, the all-agents keys as before.
-#include "dynobs/report/eval_report.hpp"
-
+#include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include <gtest/gtest.h>
+#include "dynobs/report/eval_report.hpp"
 
 namespace dynobs {
 namespace {
@@ -63,8 +62,9 @@ TEST(EvalReport, JsonKeepsTheAllAgentsKeysAndAddsTheMovingAgents) {
 
 TEST(EvalReport, TableShowsBothSelectionsAndTheMovingRule) {
     const std::string t = RunEvaluationTable(Evaluation());
-    const size_t all = t.find("all agents"), moving = t.find("moving agents (speed > 0.3 m/s, "
-                                                             "or within tau = 0.5 s after)");
+    const size_t all = t.find("all agents"), moving = t.find(
+                                                 "moving agents (speed > 0.3 m/s, "
+                                                 "or within tau = 0.5 s after)");
     ASSERT_NE(all, std::string::npos) << t;
     ASSERT_NE(moving, std::string::npos) << t;
     EXPECT_LT(all, moving);

@@ -264,7 +264,8 @@ ClassifierFrame VotingFrame(const CoreFrame& frame, const CoreResult& result,
                             const CoreConfig& config) {
     return {frame.time_s,        result.clouds.dense,  result.clouds.filtered,
             std::vector<int>(result.clouds.filtered.size(), -1),
-            frame.camera,        frame.T_world_camera, config.filter.max_depth_m};
+            frame.camera,        frame.T_world_camera,
+            VotingDepth(config.filter.max_depth_m, frame.camera, config.classifier)};
 }
 
 }  // namespace dynobs::baseline

@@ -46,8 +46,9 @@ void AppendPart(const Cloud& points, std::vector<int> indices, int min_points,
 
 /// Section III-C1: a cluster mostly outside its single box is a person touching something
 /// static (a wall, a table); it is separated into its in-box part and the rest.
-void SeparateFromBox(const Cloud& points, Cluster cluster, const PersonBox& box, const Pixels& pixels,
-                     const BoxRefinementConfig& config, std::vector<Cluster>& out) {
+void SeparateFromBox(const Cloud& points, Cluster cluster, const PersonBox& box,
+                     const Pixels& pixels, const BoxRefinementConfig& config,
+                     std::vector<Cluster>& out) {
     const int inside = CountInBox(pixels, cluster.indices, box);
     const double fraction =
         cluster.indices.empty()

@@ -50,11 +50,12 @@ std::vector<int> AssociateBoxes(const std::vector<Box2D>& boxes,
                                 const PinholeCamera& camera, const BoxRefinementConfig& config);
 
 /// Splits clusters associated with more than one box (each point goes to the box it is inside,
-/// as AssociateBoxes counts it; a point inside several or none goes to the part whose centroid of exclusive in-box
-/// points is nearest in the world x-y plane, as people stand upright), and separates a cluster
-/// (or such a part) whose fraction inside its single box is below min_inside_fraction into
-/// the in-box part and the rest. Parts below min_part_points are dropped (noise). Clusters
-/// with no box are returned unchanged. Output follows the input order; it indexes `points`.
+/// as AssociateBoxes counts it; a point inside several or none goes to the part whose centroid of
+/// exclusive in-box points is nearest in the world x-y plane, as people stand upright), and
+/// separates a cluster (or such a part) whose fraction inside its single box is below
+/// min_inside_fraction into the in-box part and the rest. Parts below min_part_points are dropped
+/// (noise). Clusters with no box are returned unchanged. Output follows the input order; it indexes
+/// `points`.
 std::vector<Cluster> RefineClustersWithBoxes(const Cloud& points,
                                              const std::vector<Cluster>& clusters,
                                              const std::vector<Box2D>& boxes,

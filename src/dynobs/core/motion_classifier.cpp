@@ -180,8 +180,7 @@ std::vector<ClusterVotes> VoteClusters(const Cloud& points, double time_s,
     for (size_t c = 0; c < clusters.size(); ++c) {
         ClusterVotes& v = out[c];
         for (const int i : clusters[c].indices) {
-            const PointVote pv = voter.Vote(points[static_cast<size_t>(i)], cluster_track_ids[c]);
-            switch (pv) {
+            switch (voter.Vote(points[static_cast<size_t>(i)], cluster_track_ids[c])) {
                 case PointVote::kStatic: ++v.num_static; break;
                 case PointVote::kDynamic: ++v.num_dynamic; break;
                 case PointVote::kOutsideFov: ++v.num_outside_fov; break;

@@ -14,9 +14,9 @@ namespace dynobs {
 /// or not a model of that kind (the message names the file).
 std::unique_ptr<PeopleDetector> MakePeopleDetector(const DetectorConfig& config);
 
-/// The pipeline of `config` with `disparity` (null: the default SGBM + WLS) and, when detect_people, the
-/// configured people detector. Throws ConfigError for a bad config, InputError as above. Sets
-/// no process-wide state (OpenCV's thread pool is the front end's).
+/// The pipeline of `config` with `disparity` (null: the default SGBM + WLS) and, when
+/// detect_people, the configured people detector. Throws ConfigError for a bad config, InputError
+/// as above. Sets no process-wide state (OpenCV's thread pool is the front end's).
 std::unique_ptr<Pipeline> MakePipeline(const PipelineConfig& config,
                                        std::unique_ptr<DisparitySource> disparity = nullptr);
 

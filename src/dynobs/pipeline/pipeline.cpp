@@ -56,7 +56,8 @@ std::vector<std::pair<int, int>> BoxAssociations(const std::vector<Box2D>& peopl
                                                  const BoxRefinementConfig& config) {
     std::vector<std::pair<int, int>> associations;
     if (people.empty()) return associations;
-    const std::vector<int> cluster_of_box = AssociateBoxes(people, c.clusters, c.pixels, camera, config);
+    const std::vector<int> cluster_of_box =
+        AssociateBoxes(people, c.clusters, c.pixels, camera, config);
     for (size_t b = 0; b < people.size(); ++b)
         if (cluster_of_box[b] >= 0 && people[b].track_id >= 0)
             associations.emplace_back(people[b].track_id,
@@ -366,7 +367,9 @@ FrameResult Pipeline::ProcessCloud(const StereoFrame& frame, CameraCloud cloud) 
           [&] { s.tracks.UpdateMotion(time_s, c.clusters, c.tracks.is_new, c.tracks.track_ids); });
     // Section III-F: people boxes to cluster tracks, and their association frequency.
     Timed(r.times, Module::kFusion,
-          [&] { s.tracks.UpdateFusion(time_s, BoxAssociations(r.people, c, frame.camera, cfg.boxes)); });
+          [&] {
+              s.tracks.UpdateFusion(time_s, BoxAssociations(r.people, c, frame.camera, cfg.boxes));
+          });
     // Section III-D over tau, and III-F's rule that a person is dynamic.
     const std::vector<ObjectClass> classes = Timed(r.times, Module::kClassification, [&] {
         return s.tracks.Classify(time_s, c.tracks.track_ids, FrameClasses(votes));

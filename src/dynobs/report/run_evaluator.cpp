@@ -115,8 +115,9 @@ RunEvaluation EvaluateRunFolder(const std::string& dataset_dir, const std::strin
     if (const std::string error = Validate(selection); !error.empty())
         throw InputError("evaluation: " + error);
     if (!(std::isfinite(standing_hold_s) && standing_hold_s >= 0.0))
-        throw InputError("evaluation: classification.tau_s (the moving agents' hold) must be a "
-                         "non-negative number of seconds");
+        throw InputError(
+            "evaluation: classification.tau_s (the moving agents' hold) must be a "
+            "non-negative number of seconds");
     const fs::path dataset = dataset_dir, run = run_dir;
     RunEvaluation e;
     e.selection_config = selection;
@@ -131,9 +132,9 @@ RunEvaluation EvaluateRunFolder(const std::string& dataset_dir, const std::strin
     const ClearMotConfig mot;  // 0.4 m, the paper's matching distance
     e.all_agents =
         ScoreSelection(SelectGroundTruth(agents, true_poses, selection), agents, tracks, mot);
-    e.moving_agents = ScoreSelection(
-        SelectMovingGroundTruth(agents, true_poses, selection, standing_hold_s), agents, tracks,
-        mot);
+    e.moving_agents =
+        ScoreSelection(SelectMovingGroundTruth(agents, true_poses, selection, standing_hold_s),
+                       agents, tracks, mot);
     EvaluateClouds(dataset, run, run_to_truth, e);
     return e;
 }

@@ -13,7 +13,9 @@ std::string Format(const char* format, double value) {
 }
 
 std::string Percent(std::optional<double> v) { return v ? Format("%.1f %%", 100.0 * *v) : "n/a"; }
-std::string Fixed(std::optional<double> v, const char* f = "%.3f") { return v ? Format(f, *v) : "n/a"; }
+std::string Fixed(std::optional<double> v, const char* f = "%.3f") {
+    return v ? Format(f, *v) : "n/a";
+}
 
 /// The Markdown row of one scenario or of the total.
 struct Row {
@@ -134,8 +136,7 @@ std::string WorstScenarios(const SuiteVariant& v, size_t n) {
         out += "\n";
     }
     for (const ScenarioResult* s : worst)
-        if (!s->plot.empty())
-            out += "\n" + s->name + ":\n\n![" + s->name + "](" + s->plot + ")\n";
+        if (!s->plot.empty()) out += "\n" + s->name + ":\n\n![" + s->name + "](" + s->plot + ")\n";
     return out;
 }
 
@@ -165,16 +166,16 @@ std::string PaperTimingTable(const PaperTiming& t) {
                paper[i].first + " | " + paper[i].second + " |\n";
     out += "| core (filtering + classification + remaining), median of per-frame sums | " +
            Format("%.2f", t.core) + " | | 21 | |\n";
-    out += "| all modules, median of per-frame sums | " + Format("%.2f", t.total) +
-           " | | 119.0 | |\n";
+    out +=
+        "| all modules, median of per-frame sums | " + Format("%.2f", t.total) + " | | 119.0 | |\n";
     return out;
 }
 
 std::string SuiteTotalLine(const SuiteTotal& t) {
-    return "all agents: " + TrackingLine(t.all_agents) + "; moving agents: " +
-           TrackingLine(t.moving_agents) + "; static precision " + Percent(t.static_precision) +
-           "; " + std::to_string(t.num_scenarios) + " scenarios, " + Format("%.1f", t.mean_hz) +
-           " Hz";
+    return "all agents: " + TrackingLine(t.all_agents) +
+           "; moving agents: " + TrackingLine(t.moving_agents) + "; static precision " +
+           Percent(t.static_precision) + "; " + std::to_string(t.num_scenarios) + " scenarios, " +
+           Format("%.1f", t.mean_hz) + " Hz";
 }
 
 std::string SuiteResultsMarkdown(const std::vector<SuiteVariant>& variants,
@@ -193,20 +194,23 @@ std::string SuiteResultsMarkdown(const std::vector<SuiteVariant>& variants,
     std::vector<SuiteTotal> totals;
     for (const SuiteVariant& v : variants) {
         totals.push_back(SuiteTotalOf(v.scenarios));
-        out += "\n## " + v.label + "\n\n### All agents\n\n" +
-               ScenarioTable(v, totals.back(), false);
+        out +=
+            "\n## " + v.label + "\n\n### All agents\n\n" + ScenarioTable(v, totals.back(), false);
         out += "\n### Moving agents\n\n" + ScenarioTable(v, totals.back(), true);
         out += "\n" + SuiteTotalLine(totals.back()) + ".\n";
         if (!v.scenarios.empty() && v.scenarios.front().odometry)
-            out += "\nThe stereo odometry against the true poses (ATE after a rigid alignment, RPE "
-                   "over 1 s; docs/evaluation.md):\n\n" + OdometryTable(v);
+            out +=
+                "\nThe stereo odometry against the true poses (ATE after a rigid alignment, RPE "
+                "over 1 s; docs/evaluation.md):\n\n" +
+                OdometryTable(v);
     }
     if (variants.size() >= 2) out += SideBySide(variants);
     if (!variants.empty()) {
-        out += "\n## Per-module timing (" + variants[0].label +
-               "), in the layout of the paper's Table I\n\nMedians over every frame of the "
-               "suite, pipelined on this machine; the paper's columns are its own CPU and data.\n\n" +
-               PaperTimingTable(totals[0].timing);
+        out +=
+            "\n## Per-module timing (" + variants[0].label +
+            "), in the layout of the paper's Table I\n\nMedians over every frame of the "
+            "suite, pipelined on this machine; the paper's columns are its own CPU and data.\n\n" +
+            PaperTimingTable(totals[0].timing);
         out += WorstScenarios(variants[0], 3);
         out += "\n## Ground truth against estimated tracks (" + variants[0].label +
                "), as the paper's Fig. 7\n\n";

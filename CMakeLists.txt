@@ -37,6 +37,7 @@ add_library(dynobs_core STATIC
   src/dynobs/core/dbscan.cpp
   src/dynobs/core/box_association.cpp
   src/dynobs/core/tracker.cpp
+  src/dynobs/core/ground_position.cpp
   src/dynobs/core/kalman.cpp
   src/dynobs/core/motion.cpp
   src/dynobs/core/motion_classifier.cpp

@@ -76,7 +76,8 @@ endfunction()
 
 # core/
 foreach(name test_types test_point_grid test_stereo test_point_cloud test_filters test_dbscan
-             test_box_association test_tracker test_kalman test_motion test_motion_classifier
+             test_box_association test_tracker test_ground_position test_kalman test_motion
+             test_motion_classifier
              test_class_history test_voting_history test_cost_grid test_rolling_window
              test_box_tracker
              test_people_fusion test_input_health test_feature_tracker test_stereo_odometry)

@@ -90,6 +90,7 @@ TEST(ConfigYaml, TableMapsEachFieldOfEachSectionExactlyOnce) {
         {"stereo", Span(c, c.stereo)},         {"filter", Span(c, c.filter)},
         {"clustering", Span(c, c.clustering)}, {"boxes", Span(c, c.boxes)},
         {"tracking", Span(c, c.tracking)},     {"classification", Span(c, c.classification)},
+        {"ground_position", Span(c, c.ground_position)},
         {"motion", Span(c, c.motion)},         {"motion.kalman", Span(c, c.motion.kalman)},
         {"cost_grid", Span(c, c.cost_grid)},   {"people_detector", Span(c, c.people_detector)},
         {"box_tracking", Span(c, c.box_tracking)}, {"fusion", Span(c, c.fusion)},
@@ -115,6 +116,7 @@ TEST(ConfigYaml, TableMapsEachFieldOfEachSectionExactlyOnce) {
     EXPECT_EQ(keys_per_section["clustering"], CountFields<DbscanConfig>());
     EXPECT_EQ(keys_per_section["boxes"], CountFields<BoxRefinementConfig>());
     EXPECT_EQ(keys_per_section["tracking"], CountFields<TrackerConfig>());
+    EXPECT_EQ(keys_per_section["ground_position"], CountFields<GroundPositionConfig>());
     EXPECT_EQ(keys_per_section["classification"], CountFields<ClassifierConfig>());
     EXPECT_EQ(keys_per_section["motion"] + 1, CountFields<MotionConfig>());
     EXPECT_EQ(keys_per_section["motion.kalman"], CountFields<KalmanConfig>());
@@ -125,7 +127,7 @@ TEST(ConfigYaml, TableMapsEachFieldOfEachSectionExactlyOnce) {
     EXPECT_EQ(keys_per_section["input_health"], CountFields<InputHealthConfig>());
     EXPECT_EQ(keys_per_section["odometry"] + 1, CountFields<OdometryConfig>());
     EXPECT_EQ(keys_per_section["odometry.features"], CountFields<FeatureTrackerConfig>());
-    EXPECT_EQ(keys_per_section[""] + 13, CountFields<PipelineConfig>());
+    EXPECT_EQ(keys_per_section[""] + 14, CountFields<PipelineConfig>());
 }
 
 TEST(ConfigYaml, KeysHaveTypeUnitAndDescription) {

@@ -1,9 +1,9 @@
-#include "dynobs/core/motion.hpp"
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-#include <gtest/gtest.h>
+#include "dynobs/core/motion.hpp"
 
 namespace dynobs {
 namespace {
@@ -103,6 +103,41 @@ TEST(Motion, NewTrackFarFromPredictionIsNotReassociated) {
     EXPECT_FALSE(motion.Find(3)->lost);
     ASSERT_TRUE(motion.Find(0).has_value());
     EXPECT_TRUE(motion.Find(0)->lost);
+}
+
+TEST(Motion, APartSplitOffAMovingTrackStartsWithItsVelocity) {
+    MotionEstimator motion{MotionConfig{}};
+    const double t = Feed(motion, 0, 0.0, 1.0);
+    // Track 0 keeps a fragment; the body, 0.2 m aside, starts track 5.
+    motion.Update(
+        t, {{0, Walker(t), false, true}, {5, Walker(t) + Eigen::Vector2d(0.0, 0.2), true, false}});
+    const auto part = motion.Find(5);
+    ASSERT_TRUE(part.has_value());
+    EXPECT_LT((part->velocity - Eigen::Vector2d(1.2, 0.0)).norm(), 0.05);
+    EXPECT_LT(part->covariance(2, 2), 0.1 * KalmanConfig{}.initial_velocity_std_mps);
+    EXPECT_LT((part->position - (Walker(t) + Eigen::Vector2d(0.0, 0.2))).norm(), 1e-9);
+}
+
+TEST(Motion, ATrackBornAwayFromMovingOnesOrBesideAStaticOneStartsAtRest) {
+    for (const bool moving : {true, false}) {
+        MotionEstimator motion{MotionConfig{}};
+        const double t = Feed(motion, 0, 0.0, 1.0, moving);
+        const Eigen::Vector2d beside = Walker(t) + Eigen::Vector2d(0.0, moving ? 2.0 : 0.2);
+        motion.Update(t, {{0, Walker(t), false, moving}, {5, beside, true, false}});
+        ASSERT_TRUE(motion.Find(5).has_value());
+        EXPECT_EQ(motion.Find(5)->velocity, Eigen::Vector2d::Zero()) << moving;
+    }
+}
+
+TEST(Motion, WithoutVelocityInheritanceASplitPartStartsAtRest) {
+    MotionConfig c;
+    c.inherit_velocity = false;
+    MotionEstimator motion(c);
+    const double t = Feed(motion, 0, 0.0, 1.0);
+    motion.Update(
+        t, {{0, Walker(t), false, true}, {5, Walker(t) + Eigen::Vector2d(0.0, 0.2), true, false}});
+    ASSERT_TRUE(motion.Find(5).has_value());
+    EXPECT_EQ(motion.Find(5)->velocity, Eigen::Vector2d::Zero());
 }
 
 TEST(Motion, TrackLostLongerThanMaxLostTimeIsDropped) {

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "dynobs/pipeline/track_states.hpp"
 #include "test_utils.hpp"
 
@@ -9,9 +12,9 @@ namespace {
 constexpr double kDt = 0.1;  // 10 Hz
 constexpr int kBoxTrack = 7;
 
-/// A cluster of 50 points around (x, y, 0.9).
-Cluster ClusterAt(float x, float y, Cloud& storage) {
-    const Cloud blob = test::MakeBlob(Eigen::Vector3f(x, y, 0.9f), 50, 0.05f, 3u);
+/// A cluster of `n` points around (x, y, 0.9).
+Cluster ClusterAt(float x, float y, Cloud& storage, int n = 50) {
+    const Cloud blob = test::MakeBlob(Eigen::Vector3f(x, y, 0.9f), n, 0.05f, 3u);
     std::vector<int> indices;
     for (const auto& p : blob) {
         indices.push_back(static_cast<int>(storage.size()));
@@ -34,8 +37,8 @@ Step Frame(TrackStates& s, double t, const std::vector<Cluster>& clusters, Objec
     std::vector<std::pair<int, int>> associations;
     if (person_box && !clusters.empty()) associations.emplace_back(kBoxTrack, a.track_ids[0]);
     s.UpdateFusion(t, associations);
-    Step step{a.track_ids,
-              s.Classify(t, a.track_ids, std::vector<ObjectClass>(clusters.size(), vote))};
+    Step step{a.track_ids, s.Classify(t, a.track_ids,
+                                      std::vector<ObjectClass>(clusters.size(), vote), clusters)};
     s.EndFrame(t, a.track_ids);
     return step;
 }
@@ -125,6 +128,45 @@ TEST(TrackStates, MovingTracksAreAssociatedByTheirPrediction) {
                  ObjectClass::kUncertain, false);
     EXPECT_EQ(step.ids[1], 0);  // the walker kept its id
     EXPECT_NE(step.ids[0], 0);
+}
+
+/// A trolley of 50 points rolling `travel_m` at 1 m/s along x, then standing with
+/// `standing_points`; its votes turn static when it stops.
+std::vector<ObjectClass> RollThenStand(TrackStates& s, double travel_m, int standing_points = 50) {
+    Cloud points;
+    std::vector<ObjectClass> classes;
+    const int rolling = static_cast<int>(std::lround(travel_m / kDt));
+    for (int k = 0; k < rolling + 20; ++k) {
+        const double x = kDt * std::min(k, rolling);
+        const ObjectClass vote = k < rolling ? ObjectClass::kDynamic : ObjectClass::kStatic;
+        const int n = k < rolling ? 50 : standing_points;
+        classes.push_back(
+            Frame(s, k * kDt, {ClusterAt(static_cast<float>(x), 0.f, points, n)}, vote, false)
+                .classes[0]);
+    }
+    return classes;
+}
+
+TEST(TrackStates, AMoverThatTravelledAndStoppedStaysDynamic) {
+    ClassifierConfig c;
+    c.stopped_mover_travel_m = 1.0;
+    TrackStates s(TrackerConfig{}, c, MotionConfig{}, FusionConfig{});
+    const std::vector<ObjectClass> classes = RollThenStand(s, 2.0);
+    EXPECT_EQ(classes[15], ObjectClass::kDynamic);
+    EXPECT_EQ(classes.back(), ObjectClass::kDynamic);
+}
+
+TEST(TrackStates, AMoverThatTravelledLessOrWithTheRuleOffTurnsStaticWhenItStops) {
+    ClassifierConfig c;
+    c.stopped_mover_travel_m = 1.0;
+    TrackStates short_trip(TrackerConfig{}, c, MotionConfig{}, FusionConfig{});
+    EXPECT_EQ(RollThenStand(short_trip, 0.5).back(), ObjectClass::kStatic);
+    // A piece of the static world that kept the track's id: a fifth of the mover's points.
+    TrackStates piece(TrackerConfig{}, c, MotionConfig{}, FusionConfig{});
+    EXPECT_EQ(RollThenStand(piece, 2.0, 10).back(), ObjectClass::kStatic);
+    c.stopped_mover_travel_m = 0.0;
+    TrackStates off(TrackerConfig{}, c, MotionConfig{}, FusionConfig{});
+    EXPECT_EQ(RollThenStand(off, 2.0).back(), ObjectClass::kStatic);
 }
 
 }  // namespace

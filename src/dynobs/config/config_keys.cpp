@@ -104,9 +104,15 @@ std::vector<ConfigKey> BuildKeys() {
         DYNOBS_KEY(classification, depth_limit_margin_px),
         DYNOBS_KEY(classification, max_unseen_fraction),
         DYNOBS_KEY(classification, max_displaced_extent_m),
+        DYNOBS_KEY(classification, stopped_mover_travel_m),
+        // Beyond the paper: where a cluster stands (issue 16).
+        DYNOBS_KEY(ground_position, method),
+        DYNOBS_KEY(ground_position, silhouette_fraction),
+        DYNOBS_KEY(ground_position, border_margin_px),
         // Section III-G: motion estimation.
         DYNOBS_KEY(motion, max_lost_time_s),
         DYNOBS_KEY(motion, min_reassociation_likelihood),
+        DYNOBS_KEY(motion, inherit_velocity),
         DYNOBS_KEY(motion.kalman, process_noise),
         DYNOBS_KEY(motion.kalman, measurement_noise_m),
         DYNOBS_KEY(motion.kalman, initial_velocity_std_mps),

@@ -1,9 +1,8 @@
 #include "dynobs/core/kalman.hpp"
 
+#include <Eigen/LU>
 #include <cassert>
 #include <cmath>
-
-#include <Eigen/LU>
 
 namespace dynobs {
 namespace {
@@ -62,6 +61,13 @@ ConstantVelocityKalman::ConstantVelocityKalman(const KalmanConfig& config, const
     const double r = config.measurement_noise_m * config.measurement_noise_m;
     const double v = config.initial_velocity_std_mps * config.initial_velocity_std_mps;
     P_ = Eigen::Vector4d(r, r, v, v).asDiagonal();
+}
+
+ConstantVelocityKalman::ConstantVelocityKalman(const KalmanConfig& config, const Eigen::Vector2d& z,
+                                               const ConstantVelocityKalman& parent)
+    : ConstantVelocityKalman(config, z) {
+    x_.tail<2>() = parent.velocity();
+    P_.bottomRightCorner<2, 2>() = parent.covariance().bottomRightCorner<2, 2>();
 }
 
 void ConstantVelocityKalman::Predict(double dt_s) {

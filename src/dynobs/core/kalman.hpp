@@ -1,9 +1,8 @@
 #pragma once
 /// Constant-velocity Kalman filter on the ground plane (paper Section III-G):
 /// state x = [x y vx vy], measurement z = [cx cy] (cluster centroid in the world x-y plane).
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 namespace dynobs {
 
@@ -28,6 +27,10 @@ public:
 
     /// Starts at position z with zero velocity.
     ConstantVelocityKalman(const KalmanConfig& config, const Eigen::Vector2d& z);
+    /// Starts at position z with the velocity of `parent` and its velocity covariance: a part
+    /// of the object `parent` follows.
+    ConstantVelocityKalman(const KalmanConfig& config, const Eigen::Vector2d& z,
+                           const ConstantVelocityKalman& parent);
     /// x <- A x, P <- A P A^T + Q for a time step dt_s >= 0 (A with T_s = dt_s).
     void Predict(double dt_s);
     /// Standard update with measurement z; P kept symmetric (Joseph form).

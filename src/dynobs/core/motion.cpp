@@ -21,7 +21,8 @@ bool MoreLikely(const Candidate& a, const Candidate& b) {
     return a.old_id < b.old_id;
 }
 
-MovingObject ToObject(int id, const ConstantVelocityKalman& filter, bool lost, int updates) {
+MovingObject ToObject(int id, const ConstantVelocityKalman& filter, bool lost, int updates,
+                      double travel_m) {
     MovingObject o;
     o.track_id = id;
     o.position = filter.position();
@@ -29,6 +30,7 @@ MovingObject ToObject(int id, const ConstantVelocityKalman& filter, bool lost, i
     o.covariance = filter.covariance();
     o.lost = lost;
     o.num_updates = updates;
+    o.travel_m = travel_m;
     return o;
 }
 
@@ -53,22 +55,30 @@ std::map<int, int> MotionEstimator::Update(double time_s, std::vector<Measuremen
     has_time_ = true;
 
     const std::map<int, int> relabel = Reassociate(measurements);
+    // New filters are made after the updates, from their parents' predictions.
+    std::vector<std::pair<int, Entry>> born;
+    for (const Measurement& m : measurements) {
+        if (filters_.count(m.track_id) > 0) continue;
+        const ConstantVelocityKalman* parent = Parent(m);
+        born.emplace_back(m.track_id,
+                          Entry{parent ? ConstantVelocityKalman(config_.kalman, m.position, *parent)
+                                       : ConstantVelocityKalman(config_.kalman, m.position),
+                                time_s, 1, false, m.is_moving, m.position, 0.0});
+    }
     std::set<int> measured;
     for (const Measurement& m : measurements) {
         measured.insert(m.track_id);
         const auto it = filters_.find(m.track_id);
-        if (it == filters_.end()) {
-            filters_.emplace(m.track_id, Entry{ConstantVelocityKalman(config_.kalman, m.position),
-                                               time_s, 1, false, m.is_moving});
-            continue;
-        }
+        if (it == filters_.end()) continue;
         Entry& e = it->second;
         e.filter.Update(m.position);
         e.last_update_s = time_s;
         ++e.num_updates;
         e.lost = false;
         e.moving = m.is_moving;
+        e.travel_m = std::max(e.travel_m, (e.filter.position() - e.origin).norm());
     }
+    filters_.insert(std::make_move_iterator(born.begin()), std::make_move_iterator(born.end()));
     for (auto it = filters_.begin(); it != filters_.end();) {
         Entry& e = it->second;
         e.lost = measured.count(it->first) == 0;
@@ -109,18 +119,34 @@ std::map<int, int> MotionEstimator::Reassociate(std::vector<Measurement>& measur
     return relabel;
 }
 
+const ConstantVelocityKalman* MotionEstimator::Parent(const Measurement& m) const {
+    if (!config_.inherit_velocity) return nullptr;
+    const ConstantVelocityKalman* parent = nullptr;
+    double best = config_.min_reassociation_likelihood;
+    for (const auto& [id, e] : filters_) {
+        if (!e.moving) continue;
+        const double p = e.filter.Likelihood(m.position);
+        if (p > best) {
+            best = p;
+            parent = &e.filter;
+        }
+    }
+    return parent;
+}
+
 std::vector<MovingObject> MotionEstimator::Objects() const {
     std::vector<MovingObject> objects;
     objects.reserve(filters_.size());
     for (const auto& [id, e] : filters_)
-        objects.push_back(ToObject(id, e.filter, e.lost, e.num_updates));
+        objects.push_back(ToObject(id, e.filter, e.lost, e.num_updates, e.travel_m));
     return objects;
 }
 
 std::optional<MovingObject> MotionEstimator::Find(int track_id) const {
     const auto it = filters_.find(track_id);
     if (it == filters_.end()) return std::nullopt;
-    return ToObject(it->first, it->second.filter, it->second.lost, it->second.num_updates);
+    const Entry& e = it->second;
+    return ToObject(it->first, e.filter, e.lost, e.num_updates, e.travel_m);
 }
 
 std::optional<Eigen::Vector2d> MotionEstimator::Predicted(int track_id, double time_s) const {

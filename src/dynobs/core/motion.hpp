@@ -18,6 +18,10 @@ struct MotionConfig {
     /// A new track j joins lost track i when N(c_j | c_i, C_i) exceeds this [1/m^2]. For an
     /// innovation covariance of (0.3 m)^2 I this is a Mahalanobis distance of about 3.
     double min_reassociation_likelihood{0.02};
+    /// Beyond the paper: a new track that joins no lost one but is that likely under a moving
+    /// track still seen starts with its velocity: a moving cluster that split (an occluder cut
+    /// a person in two, one part kept the id) stays in motion instead of starting at rest.
+    bool inherit_velocity{true};
 };
 
 /// Empty string if valid, else a message naming the bad field.
@@ -30,6 +34,8 @@ struct MovingObject {
     Eigen::Matrix4d covariance{Eigen::Matrix4d::Identity()};
     bool lost{false};    ///< not measured this frame, predicted only
     int num_updates{0};  ///< measurements so far
+    /// The farthest its filtered position has been from its first measurement [m].
+    double travel_m{0.0};
 };
 
 struct Measurement {
@@ -65,11 +71,16 @@ private:
         ConstantVelocityKalman filter;
         double last_update_s;
         int num_updates;
-        bool lost;    ///< not measured in the last Update
-        bool moving;  ///< the last measurement was moving (a re-association candidate)
+        bool lost;               ///< not measured in the last Update
+        bool moving;             ///< the last measurement was moving (a re-association candidate)
+        Eigen::Vector2d origin;  ///< the first measurement
+        double travel_m;         ///< MovingObject::travel_m
     };
     /// Joins new tracks with lost filters; rewrites their ids in `measurements`.
     std::map<int, int> Reassociate(std::vector<Measurement>& measurements) const;
+    /// For a new track without a filter: the moving filter under whose prediction its
+    /// measurement is most likely (above min_reassociation_likelihood), if any.
+    const ConstantVelocityKalman* Parent(const Measurement& m) const;
     MotionConfig config_;
     std::map<int, Entry> filters_;
     double time_s_{0.0};

@@ -151,6 +151,8 @@ std::string Validate(const ClassifierConfig& c) {
         return "max_unseen_fraction must be in [0, 1]";
     if (!PositiveFinite(c.max_displaced_extent_m))
         return "max_displaced_extent_m must be a positive length [m]";
+    if (!(c.stopped_mover_travel_m >= 0.0 && c.stopped_mover_travel_m <= 1e3))
+        return "stopped_mover_travel_m must be in [0, 1000] [m]";
     return {};
 }
 

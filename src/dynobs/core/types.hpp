@@ -48,6 +48,9 @@ struct Cluster {
     Eigen::Vector3f centroid{Eigen::Vector3f::Zero()};  ///< mean of the points, world frame [m]
     Eigen::Vector3f min{Eigen::Vector3f::Zero()};       ///< bounding box, world frame [m]
     Eigen::Vector3f max{Eigen::Vector3f::Zero()};
+    /// Where it stands, x-y [m] (ground_position.hpp); unset: the centroid's x-y.
+    std::optional<Eigen::Vector2f> ground_position;
+    Eigen::Vector2f GroundXy() const { return ground_position.value_or(centroid.head<2>()); }
 };
 
 /// Computes centroid and bounding box of the given indices of `points`.

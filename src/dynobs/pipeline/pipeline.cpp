@@ -3,6 +3,7 @@
 #include <future>
 
 #include "dynobs/core/config_error.hpp"
+#include "dynobs/core/ground_position.hpp"
 #include "dynobs/core/point_cloud.hpp"
 #include "dynobs/core/voting_history.hpp"
 #include "dynobs/pipeline/cost_grid_input.hpp"
@@ -45,6 +46,9 @@ FrameClusters ClusterFrame(const Cloud& filtered, const std::vector<Box2D>& peop
         c.clusters =
             RefineClustersWithBoxes(filtered, c.clusters, people, c.pixels, camera, config.boxes);
     }
+    for (Cluster& cluster : c.clusters)
+        cluster.ground_position =
+            GroundPosition(filtered, cluster, camera, T_world_camera, config.ground_position);
     return c;
 }
 
@@ -80,6 +84,7 @@ std::string Validate(const PipelineConfig& c) {
                                  Prefixed("clustering", Validate(c.clustering)),
                                  Prefixed("boxes", Validate(c.boxes)),
                                  Prefixed("tracking", Validate(c.tracking)),
+                                 Prefixed("ground_position", Validate(c.ground_position)),
                                  Prefixed("classification", Validate(c.classification)),
                                  Prefixed("motion", Validate(c.motion)),
                                  Prefixed("cost_grid", Validate(c.cost_grid)),
@@ -201,7 +206,7 @@ void Pipeline::State::Output(FrameClusters& c, const std::vector<ClusterVotes>& 
             frame.point_track_ids[static_cast<size_t>(i)] = o.track_id;
         }
         o.cluster = std::move(c.clusters[k]);
-        o.filtered_position = o.cluster.centroid.head<2>().cast<double>();
+        o.filtered_position = o.cluster.GroundXy().cast<double>();
         if (const auto m = tracks.MovingState(o.track_id)) {
             o.filtered_position = m->position;
             o.velocity = m->velocity;
@@ -372,7 +377,7 @@ FrameResult Pipeline::ProcessCloud(const StereoFrame& frame, CameraCloud cloud) 
           });
     // Section III-D over tau, and III-F's rule that a person is dynamic.
     const std::vector<ObjectClass> classes = Timed(r.times, Module::kClassification, [&] {
-        return s.tracks.Classify(time_s, c.tracks.track_ids, FrameClasses(votes));
+        return s.tracks.Classify(time_s, c.tracks.track_ids, FrameClasses(votes), c.clusters);
     });
     Timed(r.times, Module::kOutput, [&] {
         s.Output(c, votes, classes, std::move(clouds.dense), voting_depth, cloud.camera, T_wc, r);

@@ -14,6 +14,7 @@
 #include "dynobs/core/cost_grid.hpp"
 #include "dynobs/core/dbscan.hpp"
 #include "dynobs/core/filters.hpp"
+#include "dynobs/core/ground_position.hpp"
 #include "dynobs/core/input_health.hpp"
 #include "dynobs/core/motion.hpp"
 #include "dynobs/core/motion_classifier.hpp"
@@ -32,6 +33,8 @@ struct PipelineConfig {
     DbscanConfig clustering;
     BoxRefinementConfig boxes;
     TrackerConfig tracking;
+    /// Beyond the paper (issue 16): where a cluster stands, for its track and motion model.
+    GroundPositionConfig ground_position;
     ClassifierConfig classification;
     MotionConfig motion;
     CostGridConfig cost_grid;

@@ -5,14 +5,29 @@
 namespace dynobs {
 namespace {
 
-/// The x-y measurement of a cluster for the motion model: its centroid (Section III-G).
-Eigen::Vector2d GroundPosition(const Cluster& c) { return c.centroid.head<2>().cast<double>(); }
+/// The x-y measurement of a cluster for the motion model (Section III-G; ground_position.hpp).
+Eigen::Vector2d GroundPosition(const Cluster& c) { return c.GroundXy().cast<double>(); }
 
 }  // namespace
 
 TrackStates::TrackStates(const TrackerConfig& tracking, const ClassifierConfig& classification,
                          const MotionConfig& motion, const FusionConfig& fusion)
-    : tracker_(tracking), class_history_(classification), fusion_(fusion), motion_(motion) {}
+    : tracker_(tracking),
+      class_history_(classification),
+      fusion_(fusion),
+      motion_(motion),
+      stopped_mover_travel_m_(classification.stopped_mover_travel_m),
+      max_mover_extent_m_(classification.max_displaced_extent_m) {}
+
+bool TrackStates::IsStoppedMover(int track_id, const Cluster& cluster) const {
+    const auto moving = mover_points_.find(track_id);
+    if (!(stopped_mover_travel_m_ > 0.0) || moving == mover_points_.end()) return false;
+    const auto m = motion_.Find(track_id);
+    const Eigen::Vector3f extent = cluster.max - cluster.min;
+    return m && m->travel_m >= stopped_mover_travel_m_ &&
+           static_cast<double>(extent.head<2>().maxCoeff()) <= max_mover_extent_m_ &&
+           2 * cluster.indices.size() >= moving->second;
+}
 
 bool TrackStates::WasMoving(int track_id) const {
     const auto it = last_class_.find(track_id);
@@ -27,7 +42,9 @@ TrackAssignment TrackStates::Associate(double time_s, const std::vector<Cluster>
     }
     std::vector<Eigen::Vector3f> centroids;
     centroids.reserve(clusters.size());
-    for (const Cluster& cluster : clusters) centroids.push_back(cluster.centroid);
+    for (const Cluster& cluster : clusters)
+        centroids.emplace_back(cluster.GroundXy().x(), cluster.GroundXy().y(),
+                               cluster.centroid.z());
     return tracker_.Update(centroids);
 }
 
@@ -53,7 +70,8 @@ void TrackStates::UpdateFusion(double time_s,
 }
 
 std::vector<ObjectClass> TrackStates::Classify(double time_s, const std::vector<int>& track_ids,
-                                               const std::vector<ObjectClass>& frame_classes) {
+                                               const std::vector<ObjectClass>& frame_classes,
+                                               const std::vector<Cluster>& clusters) {
     std::vector<ObjectClass> classes;
     classes.reserve(track_ids.size());
     for (size_t k = 0; k < track_ids.size(); ++k) {
@@ -61,6 +79,10 @@ std::vector<ObjectClass> TrackStates::Classify(double time_s, const std::vector<
         ObjectClass c = class_history_.Update(id, time_s, frame_classes[k]);
         // Section III-F: a person is dynamic, whatever its motion votes say.
         if (fusion_.IsPerson(id)) c = ObjectClass::kPerson;
+        // The mover's size is taken from frames that show it moving, not from tau's memory.
+        if (frame_classes[k] == ObjectClass::kDynamic || c == ObjectClass::kPerson)
+            mover_points_[id] = clusters[k].indices.size();
+        if (!IsMoving(c) && IsStoppedMover(id, clusters[k])) c = ObjectClass::kDynamic;
         last_class_[id] = c;
         classes.push_back(c);
     }
@@ -88,6 +110,8 @@ void TrackStates::EndFrame(double time_s, const std::vector<int>& track_ids) {
         if (it != last_class_.end()) kept.emplace(m.track_id, it->second);
     }
     last_class_ = std::move(kept);
+    for (auto it = mover_points_.begin(); it != mover_points_.end();)
+        it = last_class_.count(it->first) > 0 ? std::next(it) : mover_points_.erase(it);
 }
 
 }  // namespace dynobs

@@ -37,8 +37,13 @@ public:
     /// Section III-D over tau, and III-F's rule: the class of each track from this frame's
     /// decision (kUncertain: none) and its decisions within tau; a track associated with people
     /// boxes more often than gamma (after UpdateFusion) is a person, hence dynamic.
+    /// A track that was moving and has travelled ClassifierConfig::stopped_mover_travel_m stays
+    /// dynamic when its class turns static or uncertain, if its cluster is small enough and has
+    /// at least half the points it had when last moving (it is still that object, not a piece of
+    /// the static world that kept its id).
     std::vector<ObjectClass> Classify(double time_s, const std::vector<int>& track_ids,
-                                      const std::vector<ObjectClass>& frame_classes);
+                                      const std::vector<ObjectClass>& frame_classes,
+                                      const std::vector<Cluster>& clusters);
 
     /// The Kalman state of a track classified moving this frame, if it has a filter.
     std::optional<MovingObject> MovingState(int track_id) const;
@@ -51,12 +56,18 @@ public:
 
 private:
     bool WasMoving(int track_id) const;
+    /// ClassifierConfig::stopped_mover_travel_m's rule for a track that is not moving now.
+    bool IsStoppedMover(int track_id, const Cluster& cluster) const;
 
     ClusterTracker tracker_;
     ClassHistory class_history_;
     PeopleFusion fusion_;
     MotionEstimator motion_;
     std::map<int, ObjectClass> last_class_;  ///< last class output per track id
+    /// Point count of each track's cluster when it was last moving by its own votes or box.
+    std::map<int, size_t> mover_points_;
+    double stopped_mover_travel_m_;
+    double max_mover_extent_m_;
 };
 
 }  // namespace dynobs

@@ -32,6 +32,10 @@ add_library(dynobs_core STATIC
   src/dynobs/core/point_grid.cpp
   src/dynobs/core/stereo.cpp
   src/dynobs/core/wls_filter.cpp
+  src/dynobs/core/sgm_matcher.cpp
+  src/dynobs/core/sgm_rows.cpp
+  src/dynobs/core/sgm_scalar.cpp
+  src/dynobs/core/sgm_simd.cpp
   src/dynobs/core/point_cloud.cpp
   src/dynobs/core/filters.cpp
   src/dynobs/core/dbscan.cpp
@@ -55,6 +59,21 @@ add_library(dynobs_core STATIC
 target_link_libraries(dynobs_core PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d
                                          opencv_ximgproc opencv_video opencv_features2d)
 dynobs_target_options(dynobs_core)
+# sgm_simd.cpp once more with 256-bit vectors, chosen at run time where the CPU has AVX2
+# (cv::checkHardwareSupport, sgm_matcher.cpp); the default build stays at the baseline ISA.
+# Outside OpenCV's own build its universal intrinsics see SSE2 only, so the ISA macros that
+# OpenCV's dispatcher would set are set here (CV_CPU_DISPATCH_MODE: their own namespace).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_library(dynobs_sgm_avx2 OBJECT src/dynobs/core/sgm_simd.cpp)
+  target_link_libraries(dynobs_sgm_avx2 PRIVATE opencv_core)
+  dynobs_target_options(dynobs_sgm_avx2)
+  target_compile_options(dynobs_sgm_avx2 PRIVATE -mavx2 -mfma -mpopcnt -msse4.2)
+  target_compile_definitions(dynobs_sgm_avx2 PRIVATE
+    DYNOBS_SGM_SIMD_TABLE=Avx2SimdKernels CV_CPU_DISPATCH_MODE=AVX2 CV_AVX2=1 CV_AVX=1 CV_SSE3=1
+    CV_SSSE3=1 CV_SSE4_1=1 CV_SSE4_2=1 CV_POPCNT=1 CV_FMA3=1)
+  target_sources(dynobs_core PRIVATE $<TARGET_OBJECTS:dynobs_sgm_avx2>)
+  target_compile_definitions(dynobs_core PRIVATE DYNOBS_HAVE_SGM_AVX2)
+endif()
 
 # Detectors: the concrete people detectors, on OpenCV dnn networks and OpenCV's HOG.
 add_library(dynobs_detectors STATIC

@@ -71,7 +71,9 @@ int EvalDisparityCommand(int argc, char** argv) {
     if (args.Has("json")) {
         std::fputs(DisparityJson(m).c_str(), stdout);
     } else {
-        std::printf("SGBM%s, downsample_factor %d, num_disparities %d, vs %s\n",
+        const std::string matcher =
+            config.matcher == "sgm" ? "SGM (" + config.sgm.cost + " cost)" : "SGBM";
+        std::printf("%s%s, downsample_factor %d, num_disparities %d, vs %s\n", matcher.c_str(),
                     config.wls_filter ? " + WLS" : "", config.downsample_factor,
                     config.num_disparities, gt_path.c_str());
         std::fputs(DisparityTable(m).c_str(), stdout);

@@ -83,6 +83,7 @@ foreach(name test_types test_point_grid test_stereo test_point_cloud test_filter
   dynobs_test(${name} dynobs_core)
 endforeach()
 dynobs_test(test_wls_filter dynobs_core dynobs_sim)
+dynobs_test(test_sgm_matcher dynobs_core dynobs_sim)
 # pipeline/, on simulated scenes
 dynobs_test(test_timing dynobs_pipeline)
 dynobs_test(test_track_states dynobs_pipeline)

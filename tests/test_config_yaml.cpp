@@ -87,7 +87,8 @@ size_t FieldOffset(const ConfigKey& key, PipelineConfig& c) {
 TEST(ConfigYaml, TableMapsEachFieldOfEachSectionExactlyOnce) {
     PipelineConfig c;
     const std::map<std::string, std::pair<size_t, size_t>> spans{
-        {"stereo", Span(c, c.stereo)},         {"filter", Span(c, c.filter)},
+        {"stereo", Span(c, c.stereo)},         {"stereo.sgm", Span(c, c.stereo.sgm)},
+        {"filter", Span(c, c.filter)},
         {"clustering", Span(c, c.clustering)}, {"boxes", Span(c, c.boxes)},
         {"tracking", Span(c, c.tracking)},     {"classification", Span(c, c.classification)},
         {"motion", Span(c, c.motion)},         {"motion.kalman", Span(c, c.motion.kalman)},
@@ -110,7 +111,8 @@ TEST(ConfigYaml, TableMapsEachFieldOfEachSectionExactlyOnce) {
         EXPECT_LT(offset, spans.at(section).second) << key.Path();
     }
     // Every field of every struct has a key (a nested struct counts as one field).
-    EXPECT_EQ(keys_per_section["stereo"], CountFields<StereoConfig>());
+    EXPECT_EQ(keys_per_section["stereo"] + 1, CountFields<StereoConfig>());
+    EXPECT_EQ(keys_per_section["stereo.sgm"], CountFields<SgmConfig>());
     EXPECT_EQ(keys_per_section["filter"], CountFields<FilterConfig>());
     EXPECT_EQ(keys_per_section["clustering"], CountFields<DbscanConfig>());
     EXPECT_EQ(keys_per_section["boxes"], CountFields<BoxRefinementConfig>());
@@ -152,7 +154,8 @@ TEST(ConfigYaml, DumpOfDefaultsLoadsBackToTheStructDefaults) {
 /// Every field changed to another valid value, doubles chosen to need all 17 digits.
 PipelineConfig ModifiedConfig() {
     PipelineConfig c;
-    c.stereo = {1, 96, 7, 15, 50, 1, false, false, 6000.5, 0.1 + 0.2, 12.75};
+    c.stereo = {1, 96, 7, 15, 50, 1, false, false, 6000.5, 0.1 + 0.2, 12.75, false, "sgm",
+                {"bt", 8, 5, 3, 40}};
     c.filter = {4.25, 0.1 + 0.05, 2.2, 0.04, 12, 0.35};
     c.clustering = {0.17, 7, 25};
     c.boxes = {0.55, 12, 8};

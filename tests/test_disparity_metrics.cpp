@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 
 #include "dynobs/eval/disparity_metrics.hpp"
 #include "dynobs/report/eval_io.hpp"
@@ -66,26 +67,52 @@ TEST(DisparityMetrics, UpsampleScalesValuesAndLeavesCroppedBorderInvalid) {
     EXPECT_FLOAT_EQ(up.at(0, 2), 0.f);  // the cropped row
 }
 
+namespace {
+
+/// The metrics of SgbmDisparity(config) on an ETH3D scene at the ground truth's (full) resolution,
+/// or nothing without the data.
+std::optional<DisparityMetrics> Eth3dMetrics(const std::string& scene, const StereoConfig& config) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::path(DYNOBS_SHARED_DIR) / "data" / "eth3d-twoview" / scene;
+    if (!fs::is_directory(dir)) return std::nullopt;
+    const cv::Mat left = cv::imread((dir / "im0.png").string(), cv::IMREAD_COLOR);
+    const cv::Mat right = cv::imread((dir / "im1.png").string(), cv::IMREAD_COLOR);
+    const DisparityImage gt = LoadPfmDisparity((dir / "disp0.pfm").string());
+    SgbmDisparity stereo(config);
+    return EvaluateDisparity(UpsampleDisparity(stereo.Compute(left, right),
+                                               config.downsample_factor, gt.width, gt.height),
+                             gt);
+}
+
+}  // namespace
+
 /// Real data: the default SGBM + WLS (downsample 2) on ETH3D, compared at full resolution. The
 /// measured bad2 (docs/evaluation.md) was 6.77 % (playground) and 2.02 % (terrace).
 TEST(DisparityMetrics, SgbmOnEth3dMatchesMeasuredBad2) {
-    namespace fs = std::filesystem;
-    const fs::path root = fs::path(DYNOBS_SHARED_DIR) / "data" / "eth3d-twoview";
-    if (!fs::is_directory(root))
-        GTEST_SKIP() << "no " << root << ": ETH3D data missing, test skipped";
     for (const auto& [scene, bad2] : {std::pair{"playground", 0.0677}, {"terrace", 0.0202}}) {
-        const fs::path dir = root / scene;
-        const cv::Mat left = cv::imread((dir / "im0.png").string(), cv::IMREAD_COLOR);
-        const cv::Mat right = cv::imread((dir / "im1.png").string(), cv::IMREAD_COLOR);
-        const DisparityImage gt = LoadPfmDisparity((dir / "disp0.pfm").string());
-        const StereoConfig config;
-        SgbmDisparity sgbm(config);
-        const DisparityMetrics m =
-            EvaluateDisparity(UpsampleDisparity(sgbm.Compute(left, right), config.downsample_factor,
-                                                gt.width, gt.height),
-                              gt);
-        ASSERT_TRUE(m.bad2) << scene;
-        EXPECT_LT(*m.bad2, bad2 + 0.01) << scene;
-        EXPECT_GT(*m.density, 0.85) << scene;
+        const std::optional<DisparityMetrics> m = Eth3dMetrics(scene, StereoConfig{});
+        if (!m) GTEST_SKIP() << "ETH3D data missing, test skipped";
+        ASSERT_TRUE(m->bad2) << scene;
+        EXPECT_LT(*m->bad2, bad2 + 0.01) << scene;
+        EXPECT_GT(*m->density, 0.85) << scene;
+    }
+}
+
+/// Issue 17's accuracy target for stereo.matcher sgm (census, its default): bad2 within 0.5
+/// points of SGBM's above, at a density no more than a point below SGBM's (90.95 %, 96.38 %).
+/// Measured: 7.11 % at 90.66 % (playground), 1.40 % at 95.87 % (terrace).
+TEST(DisparityMetrics, SgmOnEth3dIsWithinHalfAPointOfSgbm) {
+    const struct {
+        const char* scene;
+        double bad2, density;
+    } sgbm[] = {{"playground", 0.0677, 0.9095}, {"terrace", 0.0202, 0.9638}};
+    StereoConfig config;
+    config.matcher = "sgm";
+    for (const auto& [scene, bad2, density] : sgbm) {
+        const std::optional<DisparityMetrics> m = Eth3dMetrics(scene, config);
+        if (!m) GTEST_SKIP() << "ETH3D data missing, test skipped";
+        ASSERT_TRUE(m->bad2) << scene;
+        EXPECT_LE(*m->bad2, bad2 + 0.005) << scene;
+        EXPECT_GE(*m->density, density - 0.01) << scene;
     }
 }

@@ -70,6 +70,12 @@ std::vector<ConfigKey> BuildKeys() {
         DYNOBS_KEY(stereo, wls_sigma),
         DYNOBS_KEY(stereo, min_wls_confidence),
         DYNOBS_KEY(stereo, pad_left_border),
+        DYNOBS_KEY(stereo, matcher),
+        DYNOBS_KEY(stereo.sgm, cost),
+        DYNOBS_KEY(stereo.sgm, paths),
+        DYNOBS_KEY(stereo.sgm, block_size),
+        DYNOBS_KEY(stereo.sgm, p1),
+        DYNOBS_KEY(stereo.sgm, p2),
         // Section III-B: filtering.
         DYNOBS_KEY(filter, max_depth_m),
         DYNOBS_KEY(filter, min_height_m),

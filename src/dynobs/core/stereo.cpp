@@ -94,6 +94,9 @@ cv::Mat PadLeft(const cv::Mat& image, int columns) {
 }  // namespace
 
 std::string Validate(const StereoConfig& c) {
+    if (c.matcher != "sgbm" && c.matcher != "sgm")
+        return "matcher must be sgbm or sgm, not '" + c.matcher + "'";
+    if (const std::string sgm = Validate(c.sgm); !sgm.empty()) return "sgm." + sgm;
     if (c.downsample_factor < 1 || c.downsample_factor > 8)
         return "downsample_factor must be in [1, 8]";
     if (c.num_disparities <= 0 || c.num_disparities % 16 != 0 ||
@@ -114,6 +117,9 @@ std::string Validate(const StereoConfig& c) {
         return "wls_sigma must be in (0, 1000]";
     if (!(c.min_wls_confidence >= 0.0 && c.min_wls_confidence <= 255.0))
         return "min_wls_confidence must be in [0, 255]";
+    if (c.matcher == "sgm" && c.sgm.block_size == 0 && c.block_size > kMaxSgmBlockSize)
+        return "sgm.block_size 0 takes block_size, which must then be at most " +
+               std::to_string(kMaxSgmBlockSize);
     return {};
 }
 
@@ -144,21 +150,24 @@ std::string ValidateForImage(const StereoConfig& c, int width, int height) {
 /// Matchers and filter are built once and reused for every frame (their buffers too).
 struct SgbmDisparity::Impl {
     StereoConfig config;
-    cv::Ptr<cv::StereoSGBM> left_matcher;
-    cv::Ptr<cv::StereoMatcher> right_matcher;  ///< only with wls_filter
+    cv::Ptr<cv::StereoSGBM> left_matcher;      ///< matcher "sgbm"
+    cv::Ptr<cv::StereoMatcher> right_matcher;  ///< matcher "sgbm", only with wls_filter
+    std::unique_ptr<SgmMatcher> sgm;           ///< matcher "sgm": both views
     std::unique_ptr<WlsDisparityFilter> wls;   ///< only with wls_filter
     cv::Mat left_disp, right_disp;             ///< reused CV_16S buffers
     cv::Mat disparity, confidence;             ///< reused CV_32F buffers
 };
 
-SgbmDisparity::SgbmDisparity(const StereoConfig& config) : impl_(std::make_unique<Impl>()) {
-    ThrowIfInvalid("stereo", Validate(config));
-    impl_->config = config;
+namespace {
+
+/// OpenCV's StereoSGBM with the parameters of `config` (raw, as the WLS filter wants it, with
+/// wls_filter).
+cv::Ptr<cv::StereoSGBM> MakeOpenCvMatcher(const StereoConfig& config) {
     const int block = config.block_size;
     const int cn = 1;  // matching runs on grey images
     // P1, P2: SGM smoothness penalties for disparity changes of 1 and > 1 px (Hirschmuller 2007),
     // scaled with the block area as recommended by the OpenCV documentation.
-    impl_->left_matcher = cv::StereoSGBM::create(
+    auto matcher = cv::StereoSGBM::create(
         0, config.num_disparities, block, 8 * cn * block * block, 32 * cn * block * block,
         kDisp12MaxDiff, kPreFilterCap, config.uniqueness_ratio, config.speckle_window,
         config.speckle_range,
@@ -167,13 +176,50 @@ SgbmDisparity::SgbmDisparity(const StereoConfig& config) : impl_(std::make_uniqu
         // The WLS filter wants every raw match, its confidence does the left-right check: as in
         // OpenCV's createDisparityWLSFilter, the left matcher's own check, uniqueness test and
         // speckle filter are off (so uniqueness_ratio and speckle_* act only without WLS).
-        impl_->left_matcher->setDisp12MaxDiff(kNoLeftRightCheck);
-        impl_->left_matcher->setUniquenessRatio(0);
-        impl_->left_matcher->setSpeckleWindowSize(0);
-        impl_->right_matcher = cv::ximgproc::createRightMatcher(impl_->left_matcher);
+        matcher->setDisp12MaxDiff(kNoLeftRightCheck);
+        matcher->setUniquenessRatio(0);
+        matcher->setSpeckleWindowSize(0);
+    }
+    return matcher;
+}
+
+/// Without WLS, what OpenCV's SGBM does after its winner-take-all, on the "sgm" matcher's two
+/// views: left pixels whose right pixel (where valid) disagrees by more than kDisp12MaxDiff are
+/// invalid, then speckles are (OpenCV's filterSpeckles with SGBM's own parameters).
+void CheckLeftRight(const cv::Mat& right16, const StereoConfig& config, cv::Mat& left16) {
+    constexpr std::int16_t kInvalid = -16;
+    const int invalid_right = -16 * config.num_disparities;
+    for (int v = 0; v < left16.rows; ++v) {
+        auto* l = left16.ptr<std::int16_t>(v);
+        const auto* r = right16.ptr<std::int16_t>(v);
+        for (int u = 0; u < left16.cols; ++u) {
+            if (l[u] < 0) continue;
+            const int x = u - ((l[u] + 8) >> 4);
+            if (x < 0 || r[x] == invalid_right) continue;
+            if (std::abs(l[u] + r[x]) > 16 * kDisp12MaxDiff) l[u] = kInvalid;
+        }
+    }
+    if (config.speckle_window > 0)
+        cv::filterSpeckles(left16, kInvalid, config.speckle_window, 16 * config.speckle_range);
+}
+
+}  // namespace
+
+SgbmDisparity::SgbmDisparity(const StereoConfig& config) : impl_(std::make_unique<Impl>()) {
+    ThrowIfInvalid("stereo", Validate(config));
+    impl_->config = config;
+    if (config.wls_filter)
         impl_->wls = std::make_unique<WlsDisparityFilter>(config.wls_lambda, config.wls_sigma,
                                                           config.block_size);
+    if (config.matcher == "sgm") {
+        const int block = config.sgm.block_size > 0 ? config.sgm.block_size : config.block_size;
+        impl_->sgm = std::make_unique<SgmMatcher>(config.sgm, config.num_disparities, block,
+                                                  config.wls_filter ? 0 : config.uniqueness_ratio);
+        return;
     }
+    impl_->left_matcher = MakeOpenCvMatcher(config);
+    if (config.wls_filter)
+        impl_->right_matcher = cv::ximgproc::createRightMatcher(impl_->left_matcher);
 }
 
 SgbmDisparity::~SgbmDisparity() = default;
@@ -198,13 +244,18 @@ DisparityImage SgbmDisparity::Compute(const cv::Mat& left, const cv::Mat& right)
     const cv::Mat left_small = PadLeft(Shrink(ToGrey(left), factor), pad);
     const cv::Mat right_small = PadLeft(Shrink(ToGrey(right), factor), pad);
     const cv::Rect image(pad, 0, small_size.width, small_size.height);
-    m.left_matcher->compute(left_small, right_small, m.left_disp);
+    if (m.sgm) {
+        m.sgm->Compute(left_small, right_small, &m.left_disp, &m.right_disp);
+        if (!m.config.wls_filter) CheckLeftRight(m.right_disp, m.config, m.left_disp);
+    } else {
+        m.left_matcher->compute(left_small, right_small, m.left_disp);
+    }
     if (!m.config.wls_filter) {
         m.left_disp.convertTo(m.disparity, CV_32F, kDispScale);
         return ToDisparityImage(m.disparity(image), first_valid_u - pad, cv::Mat(), 0.0);
     }
     // WLS (Min 2014) guided by the left image, with left-right confidence from the right matcher.
-    m.right_matcher->compute(right_small, left_small, m.right_disp);
+    if (!m.sgm) m.right_matcher->compute(right_small, left_small, m.right_disp);
     m.wls->Filter(m.left_disp, m.right_disp, left_small, first_valid_u, &m.disparity,
                   &m.confidence);
     const cv::Mat confidence =

@@ -7,6 +7,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "dynobs/core/sgm_matcher.hpp"
 #include "dynobs/core/types.hpp"
 
 namespace dynobs {
@@ -41,6 +42,10 @@ struct StereoConfig {
     /// band u < num_disparities (17 % of a 376 px image) gets disparities too; without it an
     /// object entering from the left loses its leading edge and its centroid lags.
     bool pad_left_border{true};
+    /// The matcher of both views: "sgbm" (OpenCV's StereoSGBM, and its createRightMatcher for the
+    /// WLS filter's right view) or "sgm" (sgm_matcher.hpp: both views from one aggregation).
+    std::string matcher{"sgbm"};
+    SgmConfig sgm;  ///< the "sgm" matcher's own parameters
 };
 
 /// Largest num_disparities Validate accepts [px]: wider than any image side we match.
@@ -65,7 +70,8 @@ public:
     virtual PinholeCamera CameraAt(const PinholeCamera& camera) const = 0;
 };
 
-/// SGBM + WLS on grey images downsampled by StereoConfig::downsample_factor.
+/// SGBM (OpenCV's or sgm_matcher.hpp's, StereoConfig::matcher) + WLS on grey images downsampled
+/// by StereoConfig::downsample_factor.
 class SgbmDisparity final : public DisparitySource {
 public:
     explicit SgbmDisparity(const StereoConfig& config);

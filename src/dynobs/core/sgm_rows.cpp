@@ -1,0 +1,92 @@
+#include "dynobs/core/sgm_rows.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <opencv2/imgproc.hpp>
+
+namespace dynobs::sgm {
+namespace {
+
+/// Truncation of the Sobel prefilter of the Birchfield-Tomasi cost, as in stereo.cpp.
+constexpr int kPreFilterCap = 63;
+
+std::uint8_t Half(int a, int b) { return static_cast<std::uint8_t>((a + b) >> 1); }
+
+/// 16 d plus the parabola's vertex through the costs at d - 1, d, d + 1 [1/16 px], or -1 where
+/// a cost beyond the neighbours of d is within `uniqueness` % of the best (not unique).
+int Refine(const std::int16_t* t, int stride, int nd, int u, int skew, int d, int uniqueness) {
+    const auto at = [&](int k) -> int { return t[k * stride + u + skew * k]; };
+    const int best = at(d);
+    if (uniqueness > 0)
+        for (int k = 0; k < nd; ++k)
+            if (std::abs(k - d) > 1 && at(k) * (100 - uniqueness) < best * 100) return -1;
+    if (d == 0 || d == nd - 1) return 16 * d;
+    const int a = at(d - 1), c = at(d + 1), den = a + c - 2 * best;
+    if (den <= 0) return 16 * d;
+    const int num = 8 * (a - c);  // 16 (a - c) / (2 den), rounded half away from zero
+    const int delta = num >= 0 ? (2 * num + den) / (2 * den) : -((-2 * num + den) / (2 * den));
+    return 16 * d + delta;
+}
+
+}  // namespace
+
+void CensusPlanes(const cv::Mat& image, const Kernels& k, cv::Mat* planes) {
+    constexpr int r = kCensusRadius;
+    cv::Mat padded;
+    cv::copyMakeBorder(image, padded, r, r, r, r, cv::BORDER_REPLICATE);
+    for (int p = 0; p < 3; ++p) planes[p].create(image.size(), CV_8UC1);
+    for (int y = 0; y < image.rows; ++y) {
+        const std::uint8_t* rows[2 * r + 1];
+        for (int i = 0; i <= 2 * r; ++i) rows[i] = padded.ptr<std::uint8_t>(y + i);
+        std::uint8_t* out[3] = {planes[0].ptr<std::uint8_t>(y), planes[1].ptr<std::uint8_t>(y),
+                                planes[2].ptr<std::uint8_t>(y)};
+        k.census(rows, image.cols, out);
+    }
+}
+
+void Prefilter(const cv::Mat& image, cv::Mat* out) {
+    cv::Mat sobel;
+    cv::Sobel(image, sobel, CV_16S, 1, 0, 3, 1.0, 0.0, cv::BORDER_REPLICATE);
+    sobel = cv::max(cv::min(sobel, kPreFilterCap), -kPreFilterCap);
+    sobel.convertTo(*out, CV_8U, 1.0, kPreFilterCap);
+}
+
+void FillInterval(const std::uint8_t* src, int w, int nd, bool reversed, std::uint8_t* value,
+                  std::uint8_t* low, std::uint8_t* high) {
+    const int n = reversed ? w + nd : w;
+    for (int k = 0; k < n; ++k) {
+        const int x = reversed ? std::max(w - 1 - k, 0) : k;
+        const int v = src[x];
+        const std::uint8_t a = Half(v, src[std::max(x - 1, 0)]);
+        const std::uint8_t b = Half(v, src[std::min(x + 1, w - 1)]);
+        value[k] = static_cast<std::uint8_t>(v);
+        low[k] = std::min({a, b, value[k]});
+        high[k] = std::max({a, b, value[k]});
+    }
+}
+
+void RowDisparities(const Kernels& k, const std::int16_t* sum, int w, int nd, int stride,
+                    int uniqueness, WtaBuffers& b, std::int16_t* left, std::int16_t* right) {
+    // OpenCV's invalid values: (min disparity - 1) * 16 of each matcher.
+    const auto invalid_left = static_cast<std::int16_t>(-16);
+    const auto invalid_right = static_cast<std::int16_t>(-16 * nd);
+    k.transpose(sum, w, nd, stride, b.transposed.data());
+    k.winner_take_all(b.transposed.data(), stride, nd, w, 0, b.best_d.data(), b.best_cost.data());
+    for (int u = 0; u < w; ++u) {  // u < nd: no whole search range, as OpenCV leaves it
+        const int d16 = u < nd ? -1
+                               : Refine(b.transposed.data(), stride, nd, u, 0,
+                                        b.best_d[static_cast<size_t>(u)], uniqueness);
+        left[u] = d16 < 0 ? invalid_left : static_cast<std::int16_t>(d16);
+    }
+    const int count = w - nd + 1;  // right pixels whose whole search range is in the left image
+    k.winner_take_all(b.transposed.data(), stride, nd, count, 1, b.best_d.data(),
+                      b.best_cost.data());
+    for (int x = 0; x < w; ++x) {  // x = 0 too is invalid in OpenCV's right matcher
+        const int d16 = x == 0 || x >= count ? -1
+                                             : Refine(b.transposed.data(), stride, nd, x, 1,
+                                                      b.best_d[static_cast<size_t>(x)], uniqueness);
+        right[x] = d16 < 0 ? invalid_right : static_cast<std::int16_t>(-d16);
+    }
+}
+
+}  // namespace dynobs::sgm

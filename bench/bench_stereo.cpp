@@ -1,7 +1,8 @@
 /// The stages of point-cloud generation on the demo frame (see bench_fixture.hpp), as
-/// SgbmDisparity::Compute runs them with the pipeline's defaults: each matcher alone, and the WLS
-/// filter (wls_filter.hpp) side by side with OpenCV's ximgproc::DisparityWLSFilter, whose
-/// definition it follows, on the same matcher outputs.
+/// SgbmDisparity::Compute runs them with the pipeline's defaults: each matcher alone, both views
+/// of OpenCV's SGBM side by side with both views of sgm_matcher.hpp (stereo.matcher sgm, each
+/// cost), and the WLS filter (wls_filter.hpp) side by side with OpenCV's
+/// ximgproc::DisparityWLSFilter, whose definition it follows, on the same matcher outputs.
 #include <benchmark/benchmark.h>
 
 #include <opencv2/calib3d.hpp>
@@ -9,6 +10,7 @@
 #include <opencv2/ximgproc/disparity_filter.hpp>
 
 #include "bench_fixture.hpp"
+#include "dynobs/core/sgm_matcher.hpp"
 #include "dynobs/core/wls_filter.hpp"
 
 namespace dynobs::bench {
@@ -57,6 +59,32 @@ void BM_SgbmRightMatcher(benchmark::State& state) {
     for (auto _ : state) s.right_matcher->compute(s.right, s.left, out);
 }
 
+/// What the WLS filter needs from OpenCV: the left and the right matcher, one after the other.
+void BM_SgbmBothViews(benchmark::State& state) {
+    const StereoStages& s = Stages();
+    cv::Mat left16, right16;
+    for (auto _ : state) {
+        s.left_matcher->compute(s.left, s.right, left16);
+        s.right_matcher->compute(s.right, s.left, right16);
+    }
+}
+
+/// Both views from one aggregation (sgm_matcher.hpp), the "sgm" matcher as the pipeline builds
+/// it (WLS on: no uniqueness test); arg 0: cost (0 census, 1 bt), arg 1: the kernel (0 the
+/// widest vectors on this CPU, 1 the baseline ISA's, 2 scalar).
+void BM_SgmBothViews(benchmark::State& state) {
+    const StereoStages& s = Stages();
+    SgmConfig config = s.config.sgm;
+    config.cost = state.range(0) == 0 ? "census" : "bt";
+    const int block = config.block_size > 0 ? config.block_size : s.config.block_size;
+    const SgmKernel kernels[] = {SgmKernel::kSimd, SgmKernel::kBaselineSimd, SgmKernel::kScalar};
+    const char* names[] = {" simd", " baseline simd", " scalar"};
+    SgmMatcher matcher(config, s.config.num_disparities, block, 0, kernels[state.range(1)]);
+    cv::Mat left16, right16;
+    for (auto _ : state) matcher.Compute(s.left, s.right, &left16, &right16);
+    state.SetLabel(config.cost + names[state.range(1)]);
+}
+
 /// dynobs's filter: confidence, smoothing weights and the fast global smoother.
 void BM_WlsFilter(benchmark::State& state) {
     const StereoStages& s = Stages();
@@ -80,6 +108,8 @@ void BM_WlsFilterOpenCv(benchmark::State& state) {
 
 DYNOBS_BENCH(BM_SgbmLeftMatcher);
 DYNOBS_BENCH(BM_SgbmRightMatcher);
+DYNOBS_BENCH(BM_SgbmBothViews);
+DYNOBS_BENCH(BM_SgmBothViews)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1})->Args({0, 2});
 DYNOBS_BENCH(BM_WlsFilter);
 DYNOBS_BENCH(BM_WlsFilterOpenCv);
 

@@ -40,6 +40,60 @@ struct PathStep {
     std::int16_t* out;  ///< L_r(p, d) is written here
 };
 
+/// One row of a sweep (SgmMatcher's AggregateRow): the column paths of row `cost`/`sum` from
+/// the previous row into `out`, with `forward` also the left-to-right path, S = their sum
+/// (added to `sum` without `forward`); and, when `back_cost`, the right-to-left path of that
+/// row added to `back_sum`. Column path buffers hold W + 2 pixels per path (a zero pixel at
+/// each end), each of nd + 2 values (the sentinels, PathStep); `row_buffers` the previous and
+/// current pixel of the row paths (->, ->, <-, <-), their first value at [0].
+struct RowSweep {
+    int width{0}, nd{0}, p1{0}, p2{0};
+    int column_paths{0};
+    int offsets[3]{};  ///< column offset of each column path's previous pixel
+    const std::int16_t* previous{nullptr};
+    const std::int16_t* previous_min{nullptr};
+    std::int16_t* out{nullptr};
+    std::int16_t* out_min{nullptr};
+    bool forward{false};
+    std::int16_t* row_buffers[4]{};
+    const std::int16_t* cost{nullptr};
+    std::int16_t* sum{nullptr};
+    const std::int16_t* back_cost{nullptr};
+    std::int16_t* back_sum{nullptr};
+};
+
+/// The loop of Kernels::aggregate_row over `update`, a Kernels::update_pixel.
+template <typename Update>
+void SweepRow(const RowSweep& r, Update update) {
+    const int nd = r.nd, pw = r.width + 2, ps = nd + 2;
+    std::int16_t forward_min = 0, back_min = 0;
+    for (int u = 0; u < r.width; ++u) {
+        if (r.cost != nullptr) {
+            PathStep steps[4];
+            std::int16_t mins[4];
+            for (int j = 0; j < r.column_paths; ++j) {
+                const int from = j * pw + u + 1 + r.offsets[j];
+                steps[j] = {r.previous + from * ps + 1, r.previous_min[from],
+                            r.out + (j * pw + u + 1) * ps + 1};
+            }
+            if (r.forward)
+                steps[r.column_paths] = {r.row_buffers[u & 1], forward_min,
+                                         r.row_buffers[(u + 1) & 1]};
+            update(steps, r.column_paths + (r.forward ? 1 : 0), r.cost + u * nd, nd, r.p1, r.p2,
+                   !r.forward, r.forward, r.sum + u * nd, mins);
+            for (int j = 0; j < r.column_paths; ++j) r.out_min[j * pw + u + 1] = mins[j];
+            if (r.forward) forward_min = mins[r.column_paths];
+        }
+        if (r.back_cost != nullptr) {
+            const int x = r.width - 1 - u;
+            const PathStep step{r.row_buffers[2 + (u & 1)], back_min,
+                                r.row_buffers[2 + ((u + 1) & 1)]};
+            update(&step, 1, r.back_cost + x * nd, nd, r.p1, r.p2, true, true, r.back_sum + x * nd,
+                   &back_min);
+        }
+    }
+}
+
 struct Kernels {
     /// Census bytes of one row: `rows` are the 5 rows around it of the image padded by
     /// kCensusRadius; bit k of byte p is set where the (8 p + k)-th neighbour (row-major, centre
@@ -62,6 +116,8 @@ struct Kernels {
     void (*update_pixel)(const PathStep* steps, int num_steps, const std::int16_t* cost, int nd,
                          int p1, int p2, bool accumulate, bool row_last, std::int16_t* sum,
                          std::int16_t* mins);
+    /// SweepRow over update_pixel.
+    void (*aggregate_row)(const RowSweep& row);
     /// The row [W * D] transposed to disparity-major [d * stride + u].
     void (*transpose)(const std::int16_t* row, int width, int nd, int stride, std::int16_t* out);
     /// Winner-take-all over a disparity-major row: for each u in [0, count), the smallest d with

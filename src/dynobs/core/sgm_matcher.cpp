@@ -197,36 +197,18 @@ void SgmMatcher::Impl::AggregateRow(Band& b, const ColumnPaths& paths, bool forw
         ResetPaths(b.path[0], nd);
         std::fill(b.path_min[0].begin(), b.path_min[0].end(), 0);
     }
-    const int pw = w + 2, ps = PathStride(nd);  // column path rows: a zero pixel at each end
     for (auto& buffer : b.horizontal) ResetPaths(buffer, nd);
-    std::int16_t forward_min = 0, back_min = 0;
-    for (int u = 0; u < w; ++u) {
-        if (row.cost != nullptr) {
-            sgm::PathStep steps[4];
-            std::int16_t mins[4];
-            for (int j = 0; j < paths.count; ++j) {
-                const int from = j * pw + u + 1 + paths.offsets[j];
-                steps[j] = {b.path[0].data() + from * ps + 1,
-                            b.path_min[0][static_cast<size_t>(from)],
-                            b.path[1].data() + (j * pw + u + 1) * ps + 1};
-            }
-            if (forward)
-                steps[paths.count] = {b.horizontal[u & 1].data() + 1, forward_min,
-                                      b.horizontal[(u + 1) & 1].data() + 1};
-            k->update_pixel(steps, paths.count + (forward ? 1 : 0), row.cost + u * nd, nd, p1, p2,
-                            !forward, forward, row.sum + u * nd, mins);
-            for (int j = 0; j < paths.count; ++j)
-                b.path_min[1][static_cast<size_t>(j * pw + u + 1)] = mins[j];
-            if (forward) forward_min = mins[paths.count];
-        }
-        if (back.cost != nullptr) {
-            const int x = w - 1 - u;
-            const sgm::PathStep step{b.horizontal[2 + (u & 1)].data() + 1, back_min,
-                                     b.horizontal[2 + ((u + 1) & 1)].data() + 1};
-            k->update_pixel(&step, 1, back.cost + x * nd, nd, p1, p2, true, true, back.sum + x * nd,
-                            &back_min);
-        }
-    }
+    sgm::RowSweep sweep;
+    sweep.width = w, sweep.nd = nd, sweep.p1 = p1, sweep.p2 = p2;
+    sweep.column_paths = paths.count;
+    std::copy(paths.offsets, paths.offsets + 3, sweep.offsets);
+    sweep.previous = b.path[0].data(), sweep.previous_min = b.path_min[0].data();
+    sweep.out = b.path[1].data(), sweep.out_min = b.path_min[1].data();
+    sweep.forward = forward;
+    for (int i = 0; i < 4; ++i) sweep.row_buffers[i] = b.horizontal[i].data() + 1;
+    sweep.cost = row.cost, sweep.sum = row.sum;
+    sweep.back_cost = back.cost, sweep.back_sum = back.sum;
+    k->aggregate_row(sweep);
     std::swap(b.path[0], b.path[1]);
     std::swap(b.path_min[0], b.path_min[1]);
 }

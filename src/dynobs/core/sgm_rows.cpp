@@ -23,9 +23,10 @@ int Refine(const std::int16_t* t, int stride, int nd, int u, int skew, int d, in
     if (d == 0 || d == nd - 1) return 16 * d;
     const int a = at(d - 1), c = at(d + 1), den = a + c - 2 * best;
     if (den <= 0) return 16 * d;
-    const int num = 8 * (a - c);  // 16 (a - c) / (2 den), rounded half away from zero
-    const int delta = num >= 0 ? (2 * num + den) / (2 * den) : -((-2 * num + den) / (2 * den));
-    return 16 * d + delta;
+    // 16 (a - c) / (2 den), rounded half away from zero; in float: an integer division per
+    // pixel and view was a tenth of the matcher's time.
+    const float delta = 8.f * static_cast<float>(a - c) / static_cast<float>(den);
+    return 16 * d + static_cast<int>(delta + (delta >= 0.f ? 0.5f : -0.5f));
 }
 
 }  // namespace

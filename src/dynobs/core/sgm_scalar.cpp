@@ -98,6 +98,8 @@ void UpdatePixel(const PathStep* steps, int num_steps, const std::int16_t* cost,
     }
 }
 
+void AggregateRow(const RowSweep& row) { SweepRow(row, UpdatePixel); }
+
 void Transpose(const std::int16_t* row, int width, int nd, int stride, std::int16_t* out) {
     for (int u = 0; u < width; ++u)
         for (int d = 0; d < nd; ++d) out[d * stride + u] = row[u * nd + d];
@@ -122,9 +124,9 @@ void WinnerTakeAll(const std::int16_t* transposed, int stride, int nd, int count
 }  // namespace
 
 const Kernels& ScalarKernels() {
-    static constexpr Kernels kKernels{Census,    CensusCost,   BirchfieldTomasiCost,
-                                      BoxSumRow, SumRows,      UpdatePixel,
-                                      Transpose, WinnerTakeAll};
+    static constexpr Kernels kKernels{Census,       CensusCost, BirchfieldTomasiCost,
+                                      BoxSumRow,    SumRows,    UpdatePixel,
+                                      AggregateRow, Transpose,  WinnerTakeAll};
     return kKernels;
 }
 

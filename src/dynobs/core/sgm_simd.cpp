@@ -200,6 +200,8 @@ void UpdatePixel(const PathStep* steps, int num_steps, const std::int16_t* cost,
                                  mins);
 }
 
+void AggregateRow(const RowSweep& row) { SweepRow(row, UpdatePixel); }
+
 /// Transposes the 8x8 block of int16 at `in` (row stride in_stride) to `out` (out_stride).
 void Transpose8x8(const std::int16_t* in, int in_stride, std::int16_t* out, int out_stride) {
     cv::v_int16x8 r[8], t[8];
@@ -253,9 +255,9 @@ void WinnerTakeAll(const std::int16_t* transposed, int stride, int nd, int count
 
 const Kernels& DYNOBS_SGM_SIMD_TABLE() {
 #if CV_SIMD
-    static constexpr Kernels kKernels{Census,    CensusCost,   BirchfieldTomasiCost,
-                                      BoxSumRow, SumRows,      UpdatePixel,
-                                      Transpose, WinnerTakeAll};
+    static constexpr Kernels kKernels{Census,       CensusCost, BirchfieldTomasiCost,
+                                      BoxSumRow,    SumRows,    UpdatePixel,
+                                      AggregateRow, Transpose,  WinnerTakeAll};
     return kKernels;
 #else
     return ScalarKernels();

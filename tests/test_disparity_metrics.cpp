@@ -100,7 +100,7 @@ TEST(DisparityMetrics, SgbmOnEth3dMatchesMeasuredBad2) {
 
 /// Issue 17's accuracy target for stereo.matcher sgm (census, its default): bad2 within 0.5
 /// points of SGBM's above, at a density no more than a point below SGBM's (90.95 %, 96.38 %).
-/// Measured: 7.11 % at 90.66 % (playground), 1.40 % at 95.87 % (terrace).
+/// Measured: 7.11 % at 90.63 % (playground), 1.40 % at 95.83 % (terrace).
 TEST(DisparityMetrics, SgmOnEth3dIsWithinHalfAPointOfSgbm) {
     const struct {
         const char* scene;

@@ -94,6 +94,11 @@ void SweepRow(const RowSweep& r, Update update) {
     }
 }
 
+/// Outputs of Kernels::winner_take_all, [count] each.
+struct Winners {
+    std::int16_t *d, *cost, *before, *after;
+};
+
 struct Kernels {
     /// Census bytes of one row: `rows` are the 5 rows around it of the image padded by
     /// kCensusRadius; bit k of byte p is set where the (8 p + k)-th neighbour (row-major, centre
@@ -121,9 +126,10 @@ struct Kernels {
     /// The row [W * D] transposed to disparity-major [d * stride + u].
     void (*transpose)(const std::int16_t* row, int width, int nd, int stride, std::int16_t* out);
     /// Winner-take-all over a disparity-major row: for each u in [0, count), the smallest d with
-    /// the least cost S(d, u + skew * d) (skew 0: left view, 1: right view), and that cost.
+    /// the least cost S(d, u + skew * d) (skew 0: left view, 1: right view), that cost and the
+    /// costs at d - 1 and d + 1 (kMaxCost beyond the range).
     void (*winner_take_all)(const std::int16_t* transposed, int stride, int nd, int count, int skew,
-                            std::int16_t* best_d, std::int16_t* best_cost);
+                            const Winners& out);
 };
 
 const Kernels& ScalarKernels();

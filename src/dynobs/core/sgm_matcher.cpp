@@ -129,8 +129,7 @@ void SgmMatcher::Impl::Allocate(Band& b, int rows) const {
     }
     for (auto& buffer : b.horizontal) buffer.resize(static_cast<size_t>(PathStride(nd)));
     b.wta.transposed.assign(static_cast<size_t>(nd * stride), sgm::kMaxCost);
-    b.wta.best_d.resize(static_cast<size_t>(w));
-    b.wta.best_cost.resize(static_cast<size_t>(w));
+    b.wta.winners.resize(static_cast<size_t>(4 * w));
 }
 
 sgm::CostRow SgmMatcher::Impl::MakeRow(Band& b, int y) const {
@@ -221,7 +220,13 @@ void SgmMatcher::Impl::Disparities(Band& b, int y, const std::int16_t* sum) cons
 
 void SgmMatcher::Impl::RunBand(int index) {
     Band& b = bands[index];
-    const int y0 = h * index / kBands, y1 = h * (index + 1) / kBands;
+    // Bands of equal work: one pass down makes every band but the first sweep kBandOverlap
+    // more rows, so the first is that much taller.
+    const int extra = TwoSweeps() ? 0 : kBandOverlap;
+    const auto start = [&](int i) {
+        return i == kBands ? h : std::min(h, i * (h + extra) / kBands);
+    };
+    const int y0 = start(index), y1 = start(index + 1);
     if (y0 >= y1) return;
     const int top = std::max(0, y0 - kBandOverlap);
     const int bottom = TwoSweeps() ? std::min(h, y1 + kBandOverlap) : y1;

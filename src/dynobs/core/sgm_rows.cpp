@@ -12,21 +12,44 @@ constexpr int kPreFilterCap = 63;
 
 std::uint8_t Half(int a, int b) { return static_cast<std::uint8_t>((a + b) >> 1); }
 
-/// 16 d plus the parabola's vertex through the costs at d - 1, d, d + 1 [1/16 px], or -1 where
-/// a cost beyond the neighbours of d is within `uniqueness` % of the best (not unique).
-int Refine(const std::int16_t* t, int stride, int nd, int u, int skew, int d, int uniqueness) {
-    const auto at = [&](int k) -> int { return t[k * stride + u + skew * k]; };
-    const int best = at(d);
-    if (uniqueness > 0)
-        for (int k = 0; k < nd; ++k)
-            if (std::abs(k - d) > 1 && at(k) * (100 - uniqueness) < best * 100) return -1;
+/// True where a cost beyond the neighbours of d is within `uniqueness` % of the best.
+bool Ambiguous(const std::int16_t* t, int stride, int nd, int u, int skew, int d, int uniqueness) {
+    const int best = t[d * stride + u + skew * d];
+    for (int k = 0; k < nd; ++k)
+        if (std::abs(k - d) > 1 && t[k * stride + u + skew * k] * (100 - uniqueness) < best * 100)
+            return true;
+    return false;
+}
+
+/// 16 d plus the parabola's vertex through the costs at d - 1, d, d + 1 [1/16 px].
+int Subpixel(int d, int nd, int before, int best, int after) {
     if (d == 0 || d == nd - 1) return 16 * d;
-    const int a = at(d - 1), c = at(d + 1), den = a + c - 2 * best;
+    const int den = before + after - 2 * best;
     if (den <= 0) return 16 * d;
     // 16 (a - c) / (2 den), rounded half away from zero; in float: an integer division per
     // pixel and view was a tenth of the matcher's time.
-    const float delta = 8.f * static_cast<float>(a - c) / static_cast<float>(den);
+    const float delta = 8.f * static_cast<float>(before - after) / static_cast<float>(den);
     return 16 * d + static_cast<int>(delta + (delta >= 0.f ? 0.5f : -0.5f));
+}
+
+/// The disparities [1/16 px] of pixels [begin, end) of one view (skew as in winner_take_all),
+/// the others `invalid`; negated for the right view.
+void ViewDisparities(const Kernels& k, const std::int16_t* t, int stride, int nd, int w, int begin,
+                     int end, int skew, int uniqueness, std::int16_t* winners, std::int16_t* out) {
+    const Winners best{winners, winners + w, winners + 2 * w, winners + 3 * w};
+    k.winner_take_all(t, stride, nd, end, skew, best);
+    // OpenCV's invalid values: (min disparity - 1) * 16 of its left and its right matcher.
+    const auto invalid = static_cast<std::int16_t>(skew == 0 ? -16 : -16 * nd);
+    for (int u = 0; u < w; ++u) {
+        const int d = best.d[u];
+        if (u < begin || u >= end ||
+            (uniqueness > 0 && Ambiguous(t, stride, nd, u, skew, d, uniqueness))) {
+            out[u] = invalid;
+            continue;
+        }
+        const int d16 = Subpixel(d, nd, best.before[u], best.cost[u], best.after[u]);
+        out[u] = static_cast<std::int16_t>(skew == 0 ? d16 : -d16);
+    }
 }
 
 }  // namespace
@@ -68,26 +91,13 @@ void FillInterval(const std::uint8_t* src, int w, int nd, bool reversed, std::ui
 
 void RowDisparities(const Kernels& k, const std::int16_t* sum, int w, int nd, int stride,
                     int uniqueness, WtaBuffers& b, std::int16_t* left, std::int16_t* right) {
-    // OpenCV's invalid values: (min disparity - 1) * 16 of each matcher.
-    const auto invalid_left = static_cast<std::int16_t>(-16);
-    const auto invalid_right = static_cast<std::int16_t>(-16 * nd);
     k.transpose(sum, w, nd, stride, b.transposed.data());
-    k.winner_take_all(b.transposed.data(), stride, nd, w, 0, b.best_d.data(), b.best_cost.data());
-    for (int u = 0; u < w; ++u) {  // u < nd: no whole search range, as OpenCV leaves it
-        const int d16 = u < nd ? -1
-                               : Refine(b.transposed.data(), stride, nd, u, 0,
-                                        b.best_d[static_cast<size_t>(u)], uniqueness);
-        left[u] = d16 < 0 ? invalid_left : static_cast<std::int16_t>(d16);
-    }
-    const int count = w - nd + 1;  // right pixels whose whole search range is in the left image
-    k.winner_take_all(b.transposed.data(), stride, nd, count, 1, b.best_d.data(),
-                      b.best_cost.data());
-    for (int x = 0; x < w; ++x) {  // x = 0 too is invalid in OpenCV's right matcher
-        const int d16 = x == 0 || x >= count ? -1
-                                             : Refine(b.transposed.data(), stride, nd, x, 1,
-                                                      b.best_d[static_cast<size_t>(x)], uniqueness);
-        right[x] = d16 < 0 ? invalid_right : static_cast<std::int16_t>(-d16);
-    }
+    // Left: u < nd has no whole search range, as OpenCV leaves it. Right: x = 0 is invalid in
+    // OpenCV's right matcher too, and x > w - nd has its range leave the left image.
+    ViewDisparities(k, b.transposed.data(), stride, nd, w, nd, w, 0, uniqueness, b.winners.data(),
+                    left);
+    ViewDisparities(k, b.transposed.data(), stride, nd, w, 1, w - nd + 1, 1, uniqueness,
+                    b.winners.data(), right);
 }
 
 }  // namespace dynobs::sgm

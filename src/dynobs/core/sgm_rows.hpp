@@ -24,9 +24,9 @@ void FillInterval(const std::uint8_t* src, int w, int nd, bool reversed, std::ui
                   std::uint8_t* low, std::uint8_t* high);
 
 /// Reused buffers of RowDisparities: `transposed` [nd * stride] with kMaxCost beyond column W,
-/// the others [W].
+/// `winners` 4 x [W] (Winners).
 struct WtaBuffers {
-    std::vector<std::int16_t> transposed, best_d, best_cost;
+    std::vector<std::int16_t> transposed, winners;
 };
 
 /// Winner-take-all with a parabola's subpixel vertex and the uniqueness test (0 = off) [%] for

@@ -106,18 +106,20 @@ void Transpose(const std::int16_t* row, int width, int nd, int stride, std::int1
 }
 
 void WinnerTakeAll(const std::int16_t* transposed, int stride, int nd, int count, int skew,
-                   std::int16_t* best_d, std::int16_t* best_cost) {
+                   const Winners& out) {
     for (int u = 0; u < count; ++u) {
+        const auto at = [&](int d) { return transposed[d * stride + u + skew * d]; };
         std::int16_t best = kMaxCost, index = 0;
         for (int d = 0; d < nd; ++d) {
-            const std::int16_t s = transposed[d * stride + u + skew * d];
-            if (s < best) {
-                best = s;
+            if (at(d) < best) {
+                best = at(d);
                 index = static_cast<std::int16_t>(d);
             }
         }
-        best_d[u] = index;
-        best_cost[u] = best;
+        out.d[u] = index;
+        out.cost[u] = best;
+        out.before[u] = index > 0 ? at(index - 1) : kMaxCost;
+        out.after[u] = index + 1 < nd ? at(index + 1) : kMaxCost;
     }
 }
 

@@ -233,21 +233,32 @@ void Transpose(const std::int16_t* row, int width, int nd, int stride, std::int1
 }
 
 void WinnerTakeAll(const std::int16_t* transposed, int stride, int nd, int count, int skew,
-                   std::int16_t* best_d, std::int16_t* best_cost) {
+                   const Winners& out) {
     const int n = cv::v_int16::nlanes;
+    const cv::v_int16 inf = cv::vx_setall_s16(kMaxCost);
     int u = 0;
     for (; u + n <= count; u += n) {
-        cv::v_int16 best = cv::vx_setall_s16(kMaxCost), index = cv::vx_setzero_s16();
+        // The costs beside the best are kept as it moves: `before` from the previous d, `after`
+        // at the d following an improvement.
+        cv::v_int16 best = inf, index = cv::vx_setzero_s16(), before = inf, after = inf;
+        cv::v_int16 previous = inf, improved = cv::vx_setzero_s16();
         for (int d = 0; d < nd; ++d) {
             const cv::v_int16 s = cv::vx_load(transposed + d * stride + u + skew * d);
-            index = cv::v_select(s < best, cv::vx_setall_s16(static_cast<std::int16_t>(d)), index);
+            after = cv::v_select(improved, s, after);
+            improved = s < best;
+            before = cv::v_select(improved, previous, before);
+            index = cv::v_select(improved, cv::vx_setall_s16(static_cast<std::int16_t>(d)), index);
             best = cv::v_min(best, s);
+            previous = s;
         }
-        cv::v_store(best_d + u, index);
-        cv::v_store(best_cost + u, best);
+        after = cv::v_select(improved, inf, after);  // the best at nd - 1 has no d + 1
+        cv::v_store(out.d + u, index);
+        cv::v_store(out.cost + u, best);
+        cv::v_store(out.before + u, before);
+        cv::v_store(out.after + u, after);
     }
-    ScalarKernels().winner_take_all(transposed + u, stride, nd, count - u, skew, best_d + u,
-                                    best_cost + u);
+    const Winners tail{out.d + u, out.cost + u, out.before + u, out.after + u};
+    ScalarKernels().winner_take_all(transposed + u, stride, nd, count - u, skew, tail);
 }
 #endif
 

@@ -41,6 +41,13 @@ void BM_SgbmDefaultModeWls(benchmark::State& state) {
     RunSgbm(state, config);
 }
 
+/// The same stage with stereo.matcher sgm: both views from one aggregation, then the same WLS.
+void BM_SgmWls(benchmark::State& state) {
+    StereoConfig config = PipelineConfig{}.stereo;
+    config.matcher = "sgm";
+    RunSgbm(state, config);
+}
+
 /// 3-way SGBM alone (no right matcher, no WLS filter, no confidence mask).
 void BM_SgbmNoWls(benchmark::State& state) {
     StereoConfig config = PipelineConfig{}.stereo;
@@ -174,6 +181,7 @@ void BM_StereoOdometryPose(benchmark::State& state) {
 DYNOBS_BENCH(BM_FeatureTracker);
 DYNOBS_BENCH(BM_StereoOdometryPose);
 DYNOBS_BENCH(BM_Sgbm3WayWls);
+DYNOBS_BENCH(BM_SgmWls);
 DYNOBS_BENCH(BM_SgbmDefaultModeWls);
 DYNOBS_BENCH(BM_SgbmNoWls);
 DYNOBS_BENCH(BM_DisparityToCloud);

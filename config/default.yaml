@@ -7,6 +7,7 @@
 stereo:
   # downsample_factor: 1        # [-] match at full resolution: denser cloud, about 4x slower
   # num_disparities: 96         # [px] at the downsampled size; raise for objects nearer the camera
+  # matcher: sgm               # [-] our semi-global matcher: both views from one aggregation
 
 filter:
   # max_depth_m: 4.0            # [m] l_d: trust the stereo depth up to here (camera dependent)

@@ -108,8 +108,15 @@ void BM_WlsFilterOpenCv(benchmark::State& state) {
 
 DYNOBS_BENCH(BM_SgbmLeftMatcher);
 DYNOBS_BENCH(BM_SgbmRightMatcher);
-DYNOBS_BENCH(BM_SgbmBothViews);
-DYNOBS_BENCH(BM_SgmBothViews)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1})->Args({0, 2});
+// CPU time of the process (both threads), beside the real time: what the 2-core robot pays.
+DYNOBS_BENCH(BM_SgbmBothViews)->MeasureProcessCPUTime();
+DYNOBS_BENCH(BM_SgmBothViews)
+    ->MeasureProcessCPUTime()
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Args({0, 2});
 DYNOBS_BENCH(BM_WlsFilter);
 DYNOBS_BENCH(BM_WlsFilterOpenCv);
 

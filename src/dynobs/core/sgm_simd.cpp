@@ -200,7 +200,20 @@ void UpdatePixel(const PathStep* steps, int num_steps, const std::int16_t* cost,
                                  mins);
 }
 
-void AggregateRow(const RowSweep& row) { SweepRow(row, UpdatePixel); }
+void AggregateRow(const RowSweep& row) {
+    if (row.nd % cv::v_int16::nlanes != 0) return ScalarKernels().aggregate_row(row);
+    // The per-pixel update inlined: the path counts of a row are constants of its loop.
+    SweepRow(
+        row, [](const PathStep* steps, int num_steps, const std::int16_t* cost, int nd, int p1,
+                int p2, bool accumulate, bool row_last, std::int16_t* sum, std::int16_t* mins) {
+            if (row_last && num_steps == 4)
+                UpdatePixelN<4, true>(steps, cost, nd, p1, p2, accumulate, sum, mins);
+            else if (row_last && num_steps == 1)
+                UpdatePixelN<1, true>(steps, cost, nd, p1, p2, accumulate, sum, mins);
+            else
+                UpdatePixel(steps, num_steps, cost, nd, p1, p2, accumulate, row_last, sum, mins);
+        });
+}
 
 /// Transposes the 8x8 block of int16 at `in` (row stride in_stride) to `out` (out_stride).
 void Transpose8x8(const std::int16_t* in, int in_stride, std::int16_t* out, int out_stride) {

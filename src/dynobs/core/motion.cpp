@@ -21,8 +21,7 @@ bool MoreLikely(const Candidate& a, const Candidate& b) {
     return a.old_id < b.old_id;
 }
 
-MovingObject ToObject(int id, const ConstantVelocityKalman& filter, bool lost, int updates,
-                      double travel_m) {
+MovingObject ToObject(int id, const ConstantVelocityKalman& filter, bool lost, int updates) {
     MovingObject o;
     o.track_id = id;
     o.position = filter.position();
@@ -30,7 +29,6 @@ MovingObject ToObject(int id, const ConstantVelocityKalman& filter, bool lost, i
     o.covariance = filter.covariance();
     o.lost = lost;
     o.num_updates = updates;
-    o.travel_m = travel_m;
     return o;
 }
 
@@ -63,7 +61,7 @@ std::map<int, int> MotionEstimator::Update(double time_s, std::vector<Measuremen
         born.emplace_back(m.track_id,
                           Entry{parent ? ConstantVelocityKalman(config_.kalman, m.position, *parent)
                                        : ConstantVelocityKalman(config_.kalman, m.position),
-                                time_s, 1, false, m.is_moving, m.position, 0.0});
+                                time_s, 1, false, m.is_moving});
     }
     std::set<int> measured;
     for (const Measurement& m : measurements) {
@@ -76,7 +74,6 @@ std::map<int, int> MotionEstimator::Update(double time_s, std::vector<Measuremen
         ++e.num_updates;
         e.lost = false;
         e.moving = m.is_moving;
-        e.travel_m = std::max(e.travel_m, (e.filter.position() - e.origin).norm());
     }
     filters_.insert(std::make_move_iterator(born.begin()), std::make_move_iterator(born.end()));
     for (auto it = filters_.begin(); it != filters_.end();) {
@@ -138,15 +135,14 @@ std::vector<MovingObject> MotionEstimator::Objects() const {
     std::vector<MovingObject> objects;
     objects.reserve(filters_.size());
     for (const auto& [id, e] : filters_)
-        objects.push_back(ToObject(id, e.filter, e.lost, e.num_updates, e.travel_m));
+        objects.push_back(ToObject(id, e.filter, e.lost, e.num_updates));
     return objects;
 }
 
 std::optional<MovingObject> MotionEstimator::Find(int track_id) const {
     const auto it = filters_.find(track_id);
     if (it == filters_.end()) return std::nullopt;
-    const Entry& e = it->second;
-    return ToObject(it->first, e.filter, e.lost, e.num_updates, e.travel_m);
+    return ToObject(it->first, it->second.filter, it->second.lost, it->second.num_updates);
 }
 
 std::optional<Eigen::Vector2d> MotionEstimator::Predicted(int track_id, double time_s) const {

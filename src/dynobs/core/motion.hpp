@@ -34,8 +34,6 @@ struct MovingObject {
     Eigen::Matrix4d covariance{Eigen::Matrix4d::Identity()};
     bool lost{false};    ///< not measured this frame, predicted only
     int num_updates{0};  ///< measurements so far
-    /// The farthest its filtered position has been from its first measurement [m].
-    double travel_m{0.0};
 };
 
 struct Measurement {
@@ -71,10 +69,8 @@ private:
         ConstantVelocityKalman filter;
         double last_update_s;
         int num_updates;
-        bool lost;               ///< not measured in the last Update
-        bool moving;             ///< the last measurement was moving (a re-association candidate)
-        Eigen::Vector2d origin;  ///< the first measurement
-        double travel_m;         ///< MovingObject::travel_m
+        bool lost;    ///< not measured in the last Update
+        bool moving;  ///< the last measurement was moving (a re-association candidate)
     };
     /// Joins new tracks with lost filters; rewrites their ids in `measurements`.
     std::map<int, int> Reassociate(std::vector<Measurement>& measurements) const;

@@ -53,11 +53,12 @@ struct ClassifierConfig {
     /// That rule only for clusters of at most this extent along the ground (x or y): a large
     /// surface's centroid moves with the part of it in view [m].
     double max_displaced_extent_m{1.5};
-    /// Beyond the paper: a track classified moving that has travelled at least this far from
-    /// where it was first seen stays dynamic when it stops and its votes turn static, while it
-    /// is tracked: a trolley let go or a dog that sits is still a movable object, not part of
-    /// the static map. Only for clusters of at most max_displaced_extent_m. 0 = the class of
-    /// the votes, as in the paper [m].
+    /// Beyond the paper: a track whose ground path, over the frames where both its class and
+    /// its own evidence (votes or a people box) said moving, is at least this long stays
+    /// dynamic when it stops and its votes turn static, while it is tracked and keeps half its
+    /// points: a trolley let go or a dog that sits is still a movable object, not part of the
+    /// static map. Only for clusters of at most max_displaced_extent_m. 0 = the class of the
+    /// votes, as in the paper [m].
     double stopped_mover_travel_m{1.0};
 };
 

@@ -19,14 +19,22 @@ TrackStates::TrackStates(const TrackerConfig& tracking, const ClassifierConfig& 
       stopped_mover_travel_m_(classification.stopped_mover_travel_m),
       max_mover_extent_m_(classification.max_displaced_extent_m) {}
 
+void TrackStates::RecordMover(int track_id, const Cluster& cluster) {
+    const Eigen::Vector2f at = cluster.GroundXy();
+    const auto [it, is_new] = movers_.try_emplace(track_id, Mover{0, 0.0, at});
+    Mover& m = it->second;
+    if (!is_new) m.path_m += static_cast<double>((at - m.last).norm());
+    m.last = at;
+    m.points = cluster.indices.size();
+}
+
 bool TrackStates::IsStoppedMover(int track_id, const Cluster& cluster) const {
-    const auto moving = mover_points_.find(track_id);
-    if (!(stopped_mover_travel_m_ > 0.0) || moving == mover_points_.end()) return false;
-    const auto m = motion_.Find(track_id);
+    const auto it = movers_.find(track_id);
+    if (!(stopped_mover_travel_m_ > 0.0) || it == movers_.end()) return false;
     const Eigen::Vector3f extent = cluster.max - cluster.min;
-    return m && m->travel_m >= stopped_mover_travel_m_ &&
+    return it->second.path_m >= stopped_mover_travel_m_ &&
            static_cast<double>(extent.head<2>().maxCoeff()) <= max_mover_extent_m_ &&
-           2 * cluster.indices.size() >= moving->second;
+           2 * cluster.indices.size() >= it->second.points;
 }
 
 bool TrackStates::WasMoving(int track_id) const {
@@ -79,10 +87,13 @@ std::vector<ObjectClass> TrackStates::Classify(double time_s, const std::vector<
         ObjectClass c = class_history_.Update(id, time_s, frame_classes[k]);
         // Section III-F: a person is dynamic, whatever its motion votes say.
         if (fusion_.IsPerson(id)) c = ObjectClass::kPerson;
-        // The mover's size is taken from frames that show it moving, not from tau's memory.
-        if (frame_classes[k] == ObjectClass::kDynamic || c == ObjectClass::kPerson)
-            mover_points_[id] = clusters[k].indices.size();
-        if (!IsMoving(c) && IsStoppedMover(id, clusters[k])) c = ObjectClass::kDynamic;
+        // A mover's path and size come from frames whose class and own evidence (its votes or
+        // a people box) both say moving, not from tau's memory of them.
+        if (c == ObjectClass::kPerson ||
+            (c == ObjectClass::kDynamic && frame_classes[k] == ObjectClass::kDynamic))
+            RecordMover(id, clusters[k]);
+        else if (!IsMoving(c) && IsStoppedMover(id, clusters[k]))
+            c = ObjectClass::kDynamic;
         last_class_[id] = c;
         classes.push_back(c);
     }
@@ -110,8 +121,8 @@ void TrackStates::EndFrame(double time_s, const std::vector<int>& track_ids) {
         if (it != last_class_.end()) kept.emplace(m.track_id, it->second);
     }
     last_class_ = std::move(kept);
-    for (auto it = mover_points_.begin(); it != mover_points_.end();)
-        it = last_class_.count(it->first) > 0 ? std::next(it) : mover_points_.erase(it);
+    for (auto it = movers_.begin(); it != movers_.end();)
+        it = last_class_.count(it->first) > 0 ? std::next(it) : movers_.erase(it);
 }
 
 }  // namespace dynobs

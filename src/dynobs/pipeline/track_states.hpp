@@ -37,7 +37,7 @@ public:
     /// Section III-D over tau, and III-F's rule: the class of each track from this frame's
     /// decision (kUncertain: none) and its decisions within tau; a track associated with people
     /// boxes more often than gamma (after UpdateFusion) is a person, hence dynamic.
-    /// A track that was moving and has travelled ClassifierConfig::stopped_mover_travel_m stays
+    /// A track that has travelled ClassifierConfig::stopped_mover_travel_m while moving stays
     /// dynamic when its class turns static or uncertain, if its cluster is small enough and has
     /// at least half the points it had when last moving (it is still that object, not a piece of
     /// the static world that kept its id).
@@ -56,6 +56,8 @@ public:
 
 private:
     bool WasMoving(int track_id) const;
+    /// Extends the track's Mover by this frame's cluster.
+    void RecordMover(int track_id, const Cluster& cluster);
     /// ClassifierConfig::stopped_mover_travel_m's rule for a track that is not moving now.
     bool IsStoppedMover(int track_id, const Cluster& cluster) const;
 
@@ -64,8 +66,13 @@ private:
     PeopleFusion fusion_;
     MotionEstimator motion_;
     std::map<int, ObjectClass> last_class_;  ///< last class output per track id
-    /// Point count of each track's cluster when it was last moving by its own votes or box.
-    std::map<int, size_t> mover_points_;
+    /// What a track did while it was moving by its class and its own evidence.
+    struct Mover {
+        size_t points;         ///< its cluster's size when last moving
+        double path_m;         ///< the length of its ground path [m]
+        Eigen::Vector2f last;  ///< where it was last
+    };
+    std::map<int, Mover> movers_;
     double stopped_mover_travel_m_;
     double max_mover_extent_m_;
 };

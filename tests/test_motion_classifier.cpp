@@ -123,6 +123,10 @@ TEST(MotionClassifier, ValidateRejectsEachBadFieldByName) {
         {"max_unseen_fraction", [](auto& c) { c.max_unseen_fraction = 1.5; }},
         {"max_unseen_fraction", [&](auto& c) { c.max_unseen_fraction = nan; }},
         {"max_displaced_extent_m", [](auto& c) { c.max_displaced_extent_m = 0.0; }},
+        {"stopped_mover_travel_m", [](auto& c) { c.stopped_mover_travel_m = -1.0; }},
+        {"stopped_mover_travel_m", [&](auto& c) { c.stopped_mover_travel_m = nan; }},
+        {"max_dynamic_spread_m", [](auto& c) { c.max_dynamic_spread_m = -1.0; }},
+        {"max_dynamic_spread_m", [&](auto& c) { c.max_dynamic_spread_m = nan; }},
     };
     for (const auto& [field, mutate] : cases) {
         ClassifierConfig c;
@@ -146,6 +150,33 @@ TEST(MotionClassifier, AbsoluteOrRelativeDynamicVotesMakeAClusterDynamic) {
     EXPECT_EQ(decide(1000, 99), ObjectClass::kStatic);
     EXPECT_EQ(decide(2, 8), ObjectClass::kDynamic);  // l_dyn^rel: 0.8 exactly
     EXPECT_EQ(decide(3, 8), ObjectClass::kStatic);
+}
+
+TEST(MotionClassifier, AbsoluteVotesSpreadOverAWallDoNotMakeItDynamicButAnObjectsDo) {
+    // A 4 m wall at 3 m with one point in 15 seen 0.3 m nearer (stereo noise at a grazing
+    // angle): over 100 dynamic votes over 4 m. Then the wall with a person-sized patch moved.
+    const Cloud wall = Wall(3.f, -2.f, 2.f, 0.2f, 1.8f, 0.05f);
+    Cloud noisy = wall, patch = wall;
+    for (size_t i = 0; i < noisy.size(); i += 15) noisy[i].x() -= 0.3f;
+    for (auto& p : patch)
+        if (p.y() > 0.2f && p.y() < 0.8f) p.x() -= 0.3f;
+    const auto previous = Frame(0.0, wall, wall, {});
+    const ClassifierConfig with_spread;
+    ClassifierConfig paper;
+    paper.max_dynamic_spread_m = 0.0;
+    const auto vote = [&](const Cloud& now, const ClassifierConfig& config) {
+        const auto current = Frame(0.4, now, now, {});
+        return Votes(current, {Range(current.filtered)}, {0}, previous, config)[0];
+    };
+    const ClusterVotes spread = vote(noisy, with_spread);
+    ASSERT_GE(spread.num_dynamic, 100);
+    EXPECT_GT(static_cast<double>(spread.dynamic_spread_m), with_spread.max_dynamic_spread_m);
+    EXPECT_EQ(spread.frame_class, ObjectClass::kStatic);
+    EXPECT_EQ(vote(noisy, paper).frame_class, ObjectClass::kDynamic);
+    const ClusterVotes object = vote(patch, with_spread);
+    ASSERT_GE(object.num_dynamic, 100);
+    EXPECT_LT(object.dynamic_spread_m, 0.7f);
+    EXPECT_EQ(object.frame_class, ObjectClass::kDynamic);
 }
 
 TEST(MotionClassifier, StaticWallSeenTwiceVotesStatic) {
@@ -188,9 +219,8 @@ TEST(MotionClassifier, DepthNoiseRadiusKeepsAFarNoisyWallStaticButNotAMovingBox)
     const Cloud before = Wall(2.5f, -0.3f, 0.3f, 0.2f, 1.8f, 0.03f);
     Cloud after = before;
     for (auto& p : after) p.y() += 0.5f;
-    const auto moved =
-        votes(with_baseline(Frame(0.4, after, after, {})),
-              with_baseline(Frame(0.0, before, before, {})), noise_aware);
+    const auto moved = votes(with_baseline(Frame(0.4, after, after, {})),
+                             with_baseline(Frame(0.0, before, before, {})), noise_aware);
     EXPECT_EQ(moved.frame_class, ObjectClass::kDynamic);
 }
 
@@ -372,12 +402,12 @@ TEST(MotionClassifier, AWallNearLdDoesNotVoteWhereTheEarlierCloudMayMissItBySter
 struct PillarScene {
     Cloud pillar = Wall(2.f, -0.5f, 0.5f, 0.3f, 1.7f, 0.01f);
     Cloud person = Wall(4.f, -0.3f, 0.3f, 0.3f, 1.7f, 0.02f);
-    Cloud background = Concat(Wall(6.f, -3.f, -1.55f, 0.f, 2.f, 0.05f),
-                              Wall(6.f, 1.55f, 3.f, 0.f, 2.f, 0.05f));
-    ClassifierFrame previous = Frame(0.0, Concat(pillar, background), pillar,
-                                     std::vector<int>(pillar.size(), 7));
-    ClassifierFrame current = Frame(0.4, Concat(Concat(pillar, person), background),
-                                    Concat(pillar, person), {});
+    Cloud background =
+        Concat(Wall(6.f, -3.f, -1.55f, 0.f, 2.f, 0.05f), Wall(6.f, 1.55f, 3.f, 0.f, 2.f, 0.05f));
+    ClassifierFrame previous =
+        Frame(0.0, Concat(pillar, background), pillar, std::vector<int>(pillar.size(), 7));
+    ClassifierFrame current =
+        Frame(0.4, Concat(Concat(pillar, person), background), Concat(pillar, person), {});
     std::vector<Cluster> clusters = {Range(current.filtered, 0, int(pillar.size())),
                                      Range(current.filtered, int(pillar.size()))};
 };
@@ -456,8 +486,8 @@ TEST(MotionClassifier, VotesMatchNaiveNearestNeighbourReference) {
         const std::vector<int> ids = {0, 1, 2, 3, 4, 5};
         const auto votes = Votes(current, clusters, ids, previous, config);
         for (size_t k = 0; k < clusters.size(); ++k) {
-            const int naive = NaiveDynamicVotes(current.filtered, clusters[k], previous.dense,
-                                                0.18f);
+            const int naive =
+                NaiveDynamicVotes(current.filtered, clusters[k], previous.dense, 0.18f);
             EXPECT_EQ(votes[k].num_dynamic, naive) << "seed " << seed << " cluster " << k;
             EXPECT_EQ(votes[k].num_static + votes[k].num_dynamic,
                       static_cast<int>(clusters[k].indices.size()));

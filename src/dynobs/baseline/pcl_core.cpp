@@ -252,7 +252,9 @@ CoreResult RunPclCore(const CoreFrame& frame, const ClassifierFrame& previous,
 CoreResult RunDynobsCore(const CoreFrame& frame, const ClassifierFrame& previous,
                          const CoreConfig& config) {
     ClassifierConfig classifier = config.classifier;
-    classifier.occlusion_samples = 0;  // like for like: the PCL core has no occlusion test
+    // Like for like: the PCL core has no occlusion test and no spread of l_dyn^abs's votes.
+    classifier.occlusion_samples = 0;
+    classifier.max_dynamic_spread_m = 0.0;
     return RunCore(frame, config, FilterCloud, Dbscan,
                    [&](const Cloud& points, double time_s, const std::vector<Cluster>& c) {
                        return VoteClusters(points, time_s, c, std::vector<int>(c.size(), -1),

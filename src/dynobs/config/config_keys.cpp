@@ -111,6 +111,7 @@ std::vector<ConfigKey> BuildKeys() {
         DYNOBS_KEY(classification, max_unseen_fraction),
         DYNOBS_KEY(classification, max_displaced_extent_m),
         DYNOBS_KEY(classification, stopped_mover_travel_m),
+        DYNOBS_KEY(classification, max_dynamic_spread_m),
         // Beyond the paper: where a cluster stands (issue 16).
         DYNOBS_KEY(ground_position, method),
         DYNOBS_KEY(ground_position, silhouette_fraction),

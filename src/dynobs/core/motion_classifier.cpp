@@ -25,18 +25,18 @@ public:
           dense_grid_(dense_grid),
           T_camera_world_(previous.T_world_camera.inverse()),
           radius_m_(radius_m),
-          noise_m_per_m2_(previous.camera.baseline_m > 0.0 && previous.camera.fx > 0.0
-                              ? static_cast<float>(config.disparity_noise_px /
-                                                   (previous.camera.fx * previous.camera.baseline_m))
-                              : 0.0f) {
+          noise_m_per_m2_(
+              previous.camera.baseline_m > 0.0 && previous.camera.fx > 0.0
+                  ? static_cast<float>(config.disparity_noise_px /
+                                       (previous.camera.fx * previous.camera.baseline_m))
+                  : 0.0f) {
         if (config.occlusion_samples > 0) occlusion_.emplace(previous, T_camera_world_, config);
     }
 
     /// Vote of the world point p of a cluster of track track_id.
     PointVote Vote(const Eigen::Vector3f& p, int track_id) {
         const Eigen::Vector3f p_camera = T_camera_world_ * p;
-        const float radius =
-            std::max(radius_m_, noise_m_per_m2_ * p_camera.z() * p_camera.z());
+        const float radius = std::max(radius_m_, noise_m_per_m2_ * p_camera.z() * p_camera.z());
         if (OutsidePreviousView(previous_, p_camera, radius)) return PointVote::kOutsideFov;
         const auto uv = previous_.camera.Project(p_camera);
         if (occlusion_ && occlusion_->Occluded(*uv, p_camera.z(), track_id))
@@ -109,6 +109,24 @@ void MarkDisplaced(const Cloud& points, const std::vector<Cluster>& clusters,
     }
 }
 
+/// The larger of the x and y extents between the 10th and 90th percentiles of `xy` (reordered).
+float Spread(std::vector<Eigen::Vector2f>& xy) {
+    if (xy.size() < 2) return 0.f;
+    float spread = 0.f;
+    const auto lo = static_cast<long>(xy.size() / 10);
+    const auto hi = static_cast<long>(xy.size() - 1) - lo;
+    for (int axis = 0; axis < 2; ++axis) {
+        const auto less = [axis](const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
+            return a[axis] < b[axis];
+        };
+        std::nth_element(xy.begin(), xy.begin() + lo, xy.end(), less);
+        const float low = xy[static_cast<size_t>(lo)][axis];
+        std::nth_element(xy.begin(), xy.begin() + hi, xy.end(), less);
+        spread = std::max(spread, xy[static_cast<size_t>(hi)][axis] - low);
+    }
+    return spread;
+}
+
 }  // namespace
 
 double VotingDepth(double max_depth_m, const PinholeCamera& camera_d,
@@ -151,6 +169,8 @@ std::string Validate(const ClassifierConfig& c) {
         return "max_unseen_fraction must be in [0, 1]";
     if (!PositiveFinite(c.max_displaced_extent_m))
         return "max_displaced_extent_m must be a positive length [m]";
+    if (!(c.max_dynamic_spread_m >= 0.0 && c.max_dynamic_spread_m <= 1e3))
+        return "max_dynamic_spread_m must be in [0, 1000] [m]";
     if (!(c.stopped_mover_travel_m >= 0.0 && c.stopped_mover_travel_m <= 1e3))
         return "stopped_mover_travel_m must be in [0, 1000] [m]";
     return {};
@@ -161,7 +181,10 @@ ObjectClass DecideClass(const ClusterVotes& votes, const ClassifierConfig& confi
     const int num_votes = votes.num_static + votes.num_dynamic;
     if (num_votes < config.min_votes || num_votes <= 0) return ObjectClass::kUncertain;
     const double fraction = static_cast<double>(votes.num_dynamic) / num_votes;
-    if (votes.num_dynamic >= config.min_dynamic_votes || fraction >= config.min_dynamic_fraction)
+    const bool compact = !(config.max_dynamic_spread_m > 0.0) ||
+                         static_cast<double>(votes.dynamic_spread_m) <= config.max_dynamic_spread_m;
+    if ((votes.num_dynamic >= config.min_dynamic_votes && compact) ||
+        fraction >= config.min_dynamic_fraction)
         return ObjectClass::kDynamic;
     return ObjectClass::kStatic;
 }
@@ -179,16 +202,29 @@ std::vector<ClusterVotes> VoteClusters(const Cloud& points, double time_s,
     // A cell of the radius keeps each query to 3^3 cells.
     const PointGrid dense_grid(previous.dense, *radius);
     Voter voter(previous, dense_grid, *radius, config);
+    std::vector<Eigen::Vector2f> dynamic_xy;
     for (size_t c = 0; c < clusters.size(); ++c) {
         ClusterVotes& v = out[c];
+        dynamic_xy.clear();
         for (const int i : clusters[c].indices) {
-            switch (voter.Vote(points[static_cast<size_t>(i)], cluster_track_ids[c])) {
-                case PointVote::kStatic: ++v.num_static; break;
-                case PointVote::kDynamic: ++v.num_dynamic; break;
-                case PointVote::kOutsideFov: ++v.num_outside_fov; break;
-                case PointVote::kOccluded: ++v.num_occluded; break;
+            const Eigen::Vector3f& p = points[static_cast<size_t>(i)];
+            switch (voter.Vote(p, cluster_track_ids[c])) {
+                case PointVote::kStatic:
+                    ++v.num_static;
+                    break;
+                case PointVote::kDynamic:
+                    ++v.num_dynamic;
+                    dynamic_xy.push_back(p.head<2>());
+                    break;
+                case PointVote::kOutsideFov:
+                    ++v.num_outside_fov;
+                    break;
+                case PointVote::kOccluded:
+                    ++v.num_occluded;
+                    break;
             }
         }
+        v.dynamic_spread_m = Spread(dynamic_xy);
     }
     MarkDisplaced(points, clusters, cluster_track_ids, previous, *radius, config, out);
     for (ClusterVotes& v : out) v.frame_class = DecideClass(v, config);

@@ -18,8 +18,8 @@ struct ClassifierConfig {
     /// voting frame, over the actual time dt between the two frames, is d / dt >= this [m/s].
     double velocity_threshold_mps{0.45};
     int min_dynamic_votes{100};  ///< l_dyn^abs: dynamic votes that make a cluster dynamic [votes]
-    double min_dynamic_fraction{0.8};    ///< l_dyn^rel: a dynamic fraction that does too [0..1]
-    double tau_s{0.4};                   ///< tau: a class inconsistent within tau is uncertain [s]
+    double min_dynamic_fraction{0.8};  ///< l_dyn^rel: a dynamic fraction that does too [0..1]
+    double tau_s{0.4};                 ///< tau: a class inconsistent within tau is uncertain [s]
     int min_votes{5};  ///< with fewer voting points a frame makes no decision [votes]
     /// A class needs this many agreeing decisions within tau (one noisy frame is no evidence)
     /// [decisions].
@@ -60,6 +60,13 @@ struct ClassifierConfig {
     /// static map. Only for clusters of at most max_displaced_extent_m. 0 = the class of the
     /// votes, as in the paper [m].
     double stopped_mover_travel_m{1.0};
+    /// Beyond the paper: l_dyn^abs's dynamic votes must lie within this extent along the
+    /// ground (x and y, between their 10th and 90th percentiles): the rule is there for a moving
+    /// object inside a larger cluster (a person merged with a wall), whose votes are where the
+    /// object is, while a 3,000-point wall near l_d or seen at a grazing angle collects 100
+    /// noisy dynamic votes spread over metres. l_dyn^rel is unchanged. 0 = off, as in the
+    /// paper [m].
+    double max_dynamic_spread_m{1.5};
 };
 
 /// Empty string if valid, else a message naming the bad field.
@@ -68,10 +75,10 @@ std::string Validate(const ClassifierConfig& config);
 /// What the classifier needs of one frame (the current one, or one kept from delta earlier).
 struct ClassifierFrame {
     double time_s{0.0};
-    Cloud dense;                     ///< h^d, world frame
-    Cloud filtered;                  ///< h^s, world frame
+    Cloud dense;                       ///< h^d, world frame
+    Cloud filtered;                    ///< h^s, world frame
     std::vector<int> point_track_ids;  ///< track id per point of `filtered`, -1 for none
-    PinholeCamera camera;            ///< image plane for the field-of-view and occlusion tests
+    PinholeCamera camera;              ///< image plane for the field-of-view and occlusion tests
     Eigen::Isometry3f T_world_camera{Eigen::Isometry3f::Identity()};
     /// How far that frame's h^d is complete (l_d, or VotingDepth within it): farther points
     /// may not have been observed [m].
@@ -87,6 +94,9 @@ struct ClusterVotes {
     /// The cluster's centroid moved by at least l_NN * dt since the previous frame, seen whole
     /// in both (ClassifierConfig::max_unseen_fraction).
     bool displaced{false};
+    /// The extent along the ground of the dynamic-voting points, x or y, between their 10th
+    /// and 90th percentiles (ClassifierConfig::max_dynamic_spread_m) [m].
+    float dynamic_spread_m{0.f};
     /// kStatic or kDynamic by l_dyn^abs / l_dyn^rel, kUncertain with fewer than min_votes;
     /// kDynamic when displaced.
     ObjectClass frame_class{ObjectClass::kUncertain};

@@ -206,7 +206,7 @@ void Pipeline::State::Output(FrameClusters& c, const std::vector<ClusterVotes>& 
             frame.point_track_ids[static_cast<size_t>(i)] = o.track_id;
         }
         o.cluster = std::move(c.clusters[k]);
-        o.filtered_position = o.cluster.GroundXy().cast<double>();
+        o.filtered_position = o.cluster.centroid.head<2>().cast<double>();
         if (const auto m = tracks.MovingState(o.track_id)) {
             o.filtered_position = m->position;
             o.velocity = m->velocity;

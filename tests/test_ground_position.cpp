@@ -95,19 +95,29 @@ TEST(GroundPosition, DefaultsAreValidAndBadFieldsNamed) {
     EXPECT_NE(Validate(m).find("border_margin_px"), std::string::npos);
 }
 
+/// A silhouette band of 10 % of the points: nearer the grazing points than the default's 20 %,
+/// which trades some of that for a steadier position on real stereo (config/README.md).
+GroundPositionConfig NarrowBands() {
+    GroundPositionConfig c;
+    c.silhouette_fraction = 0.1;
+    return c;
+}
+
 TEST(GroundPosition, APersonsTorsoIsPlacedAtItsCentreNotAtItsNearSide) {
     // The torso of the simulator's person: semi-axes 0.12 m (forward) and 0.20 m, any heading.
     for (const float yaw : {0.f, 0.7f, 1.57f, 2.4f}) {
         const Eigen::Vector2f centre(3.0f, 0.4f);
         const Cloud points = VisibleSurface(Ellipse(centre, 0.12f, 0.20f, yaw));
         const Cluster c = All(points);
-        const Eigen::Vector2f at =
-            GroundPosition(points, c, Camera(), CameraPose(), GroundPositionConfig{});
+        const Eigen::Vector2f at = GroundPosition(points, c, Camera(), CameraPose(), NarrowBands());
         const float centroid_error = (c.centroid.head<2>() - centre).norm();
         // Near the grazing point the depth changes fastest with the bearing: the silhouette
         // band of a finely sampled torso still lies a few centimetres in front of it.
         EXPECT_LT((at - centre).norm(), 0.65f * centroid_error) << "yaw " << yaw;
         EXPECT_LT((at - centre).norm(), 0.1f) << "yaw " << yaw;
+        const Eigen::Vector2f by_default =
+            GroundPosition(points, c, Camera(), CameraPose(), GroundPositionConfig{});
+        EXPECT_LT((by_default - centre).norm(), 0.8f * centroid_error) << "yaw " << yaw;
         // The centroid of the near side is about pi/4 of the depth semi-axis in front.
         EXPECT_GT(centroid_error, 0.09f) << "yaw " << yaw;
     }
@@ -119,12 +129,14 @@ TEST(GroundPosition, ABedSeenObliquelyIsPlacedAtItsCentre) {
     const Eigen::Vector2f centre(3.5f, 0.9f);
     const Cloud points = VisibleSurface(Rectangle(centre, 2.1f, 0.95f, 0.f));
     const Cluster c = All(points);
-    const Eigen::Vector2f at =
-        GroundPosition(points, c, Camera(), CameraPose(), GroundPositionConfig{});
     const float centroid_error = (c.centroid.head<2>() - centre).norm();
     EXPECT_GT(centroid_error, 0.5f);
     // The band of extreme bearings on its side runs forward from the far corner.
+    const Eigen::Vector2f at = GroundPosition(points, c, Camera(), CameraPose(), NarrowBands());
     EXPECT_LT((at - centre).norm(), 0.6f * centroid_error);
+    const Eigen::Vector2f by_default =
+        GroundPosition(points, c, Camera(), CameraPose(), GroundPositionConfig{});
+    EXPECT_LT((by_default - centre).norm(), 0.8f * centroid_error);
 }
 
 TEST(GroundPosition, TheCentroidMethodAndAClusterCutByTheImageEdgeGiveTheCentroid) {

@@ -53,7 +53,7 @@ dynobs_test_file_options(dynobs_test_pch)
 # it), COST what ctest schedules by before it has timed a run (CTestCostData.txt): the longest
 # tests first, so that the others fill the other cores beside them, even on a fresh clone.
 function(dynobs_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "DATA;COST" "")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "DATA;COST;ENVIRONMENT" "")
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main
                                         dynobs_core opencv_core)
@@ -67,6 +67,12 @@ function(dynobs_test name)
   endif()
   if(arg_COST)
     list(APPEND properties COST ${arg_COST})
+  endif()
+  if(arg_ENVIRONMENT)
+    if(arg_DATA)
+      message(FATAL_ERROR "dynobs_test(${name}): DATA sets the environment, ENVIRONMENT too")
+    endif()
+    list(APPEND properties ENVIRONMENT ${arg_ENVIRONMENT})
   endif()
   if(properties)
     set(properties PROPERTIES ${properties})
@@ -163,8 +169,12 @@ if(DYNOBS_HAVE_ROS)
 endif()
 
 # The whole suite against tests/golden/results.json, one test per scenario: refactors change no
-# output (20-60 s each, the longest tests: ctest starts them first).
-dynobs_test(test_suite_golden COST 45)
+# output (20-60 s each, the longest tests: ctest starts them first). glibc's malloc asks for
+# transparent huge pages for its mappings (where the kernel grants them on request): `dynobs`
+# maps its 128 kB-and-larger blocks afresh each frame (apps/front_end.hpp), and faulting them in
+# 4 kB at a time was a sixth of a scenario's CPU time (docs/RELIABILITY.md, "CI time"). An
+# allocator setting: the results are the same bytes.
+dynobs_test(test_suite_golden COST 45 ENVIRONMENT GLIBC_TUNABLES=glibc.malloc.hugetlb=1)
 add_dependencies(test_suite_golden dynobs)
 
 # PCL baseline (issue 6): dynobs vs PCL on the same frame. Without PCL the same test binary

@@ -37,7 +37,14 @@ case "$kind" in
     # instrumented) and whose verdicts (format conformance, the folder run's tracks) are the
     # Release run's: the MCAP reader and writers run under ASan in McapStream.* (with its
     # corrupt-byte sweep), Ros2Output.*, the other CliMcapOut tests and fuzz_mcap.
-    select=(-E '^(SuiteGolden[./]|RollingGrid\.OnA110m|PipelineOdometry\.(EstimatesItsOwnPoses|ATexturelessStretch)|EndToEnd\.MovingObject|BagStream\.CorruptBytes|CliMcap\.|CliMcapOut\.(TheReferenceImplementation|SimMcapAgreesWithTheReferenceWriter|OutFoxgloveHolds))')
+    # One ctest test per binary (tests/CMakeLists.txt, DYNOBS_TESTS_PER_BINARY), gtest's filter
+    # leaving these tests out.
+    left_out=('RollingGrid.OnA110m*' 'PipelineOdometry.EstimatesItsOwnPoses*'
+              'PipelineOdometry.ATexturelessStretch*' 'EndToEnd.MovingObject*'
+              'BagStream.CorruptBytes*' 'CliMcap.*' 'CliMcapOut.TheReferenceImplementation*'
+              'CliMcapOut.SimMcapAgreesWithTheReferenceWriter*' 'CliMcapOut.OutFoxgloveHolds*')
+    select=(-E '^test_suite_golden$')
+    export GTEST_FILTER=${GTEST_FILTER:--$(IFS=:; echo "${left_out[*]}")}
     export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}
     export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
     # The ROS node's test plays its bag at a quarter of the real rate: the instrumented node is
@@ -49,15 +56,18 @@ case "$kind" in
     # GCC's -g1: line tables and functions, no local variables (TSan's reports name the lines)
     flags=(-DDYNOBS_USE_TSAN=ON "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG")
     targets=(test_worker_thread test_pipelined_runner test_sim test_frame_mailbox)
-    select='^(WorkerThread\.|PipelinedRunner\.|Sim\.RenderIsDeterministic|FrameMailbox\.'
+    filter='WorkerThread.*:PipelinedRunner.*:Sim.RenderIsDeterministic*:FrameMailbox.*'
     # The Foxglove server, where it is built (tests/CMakeLists.txt: DYNOBS_HAVE_FOXGLOVE).
     cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${flags[@]}" >/dev/null
     buildable=$(cmake --build "$build" --target help)  # (grep -q in a pipe: SIGPIPE, pipefail)
     if grep -q ' test_foxglove_server$' <<<"$buildable"; then
       targets+=(test_foxglove_server)
-      select+='|FoxgloveServer\.'
+      filter+=':FoxgloveServer.*'
     fi
-    select=(-R "$select)")
+    # One ctest test per binary (DYNOBS_TESTS_PER_BINARY), gtest's filter picking the tests;
+    # ctest adds the renderings they read (TestData.*).
+    select=(-R "^($(IFS='|'; echo "${targets[*]}"))\$")
+    export GTEST_FILTER=${GTEST_FILTER:-$filter}
     export TSAN_OPTIONS=${TSAN_OPTIONS:-second_deadlock_stack=1}
     ;;
   *)
@@ -67,7 +77,8 @@ case "$kind" in
 esac
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${flags[@]}" "${launcher[@]}" >/dev/null
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDYNOBS_TESTS_PER_BINARY=ON "${flags[@]}" \
+      "${launcher[@]}" >/dev/null
 cmake --build "$build" -j "$jobs" --target "${targets[@]}"
 cd "$build"
 ctest --output-on-failure -j "$jobs" "${select[@]}"

@@ -47,13 +47,30 @@ target_precompile_headers(dynobs_test_pch PRIVATE
   <vector>)
 dynobs_test_file_options(dynobs_test_pch)
 
+# The whole binary as one ctest test (DYNOBS_TESTS_PER_BINARY): gtest prints only what failed;
+# GTEST_FILTER in the environment selects tests, as scripts/sanitize.sh does.
+function(dynobs_binary_test name)
+  add_test(NAME ${name} COMMAND ${name} --gtest_brief=1)
+  if(ARGN)
+    set_tests_properties(${name} PROPERTIES ${ARGN})
+  endif()
+endfunction()
+
+# One ctest test per gtest test, or, with DYNOBS_TESTS_PER_BINARY, one per test binary. The
+# sanitizer runs use the latter (scripts/sanitize.sh): an instrumented test process takes about
+# 0.25 s to start (ASan's shadow memory, the libraries' relocations), and the ASan run started
+# 1,035 of them; `make test` keeps one per test, where a skipped test is reported as skipped.
+option(DYNOBS_TESTS_PER_BINARY "One ctest test per test binary (the sanitizer runs)" OFF)
+
 # One test binary per module, test_<module>.cpp mirroring src/dynobs/, linking only the
-# targets whose headers it includes: dynobs_test(NAME TARGET... [DATA NAME] [COST SECONDS]),
-# DATA the shared rendering its tests read (each then requires that fixture and fails without
-# it), COST what ctest schedules by before it has timed a run (CTestCostData.txt): the longest
-# tests first, so that the others fill the other cores beside them, even on a fresh clone.
+# targets whose headers it includes: dynobs_test(NAME TARGET... [DATA NAME] [COST SECONDS]
+# [BINARY_COST SECONDS] [ENVIRONMENT VAR=VALUE]), DATA the shared rendering its tests read
+# (each then requires that fixture and fails without it), COST what ctest schedules by before
+# it has timed a run (CTestCostData.txt): the longest tests first, so that the others fill the
+# other cores beside them, even on a fresh clone. BINARY_COST is the whole binary's, with
+# DYNOBS_TESTS_PER_BINARY (seconds under ASan, where it is used).
 function(dynobs_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "DATA;COST;ENVIRONMENT" "")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "DATA;COST;BINARY_COST;ENVIRONMENT" "")
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main
                                         dynobs_core opencv_core)
@@ -65,14 +82,21 @@ function(dynobs_test name)
     list(APPEND properties FIXTURES_REQUIRED test_data_${arg_DATA}
                            ENVIRONMENT DYNOBS_TEST_DATA_REQUIRED=1)
   endif()
-  if(arg_COST)
-    list(APPEND properties COST ${arg_COST})
-  endif()
   if(arg_ENVIRONMENT)
     if(arg_DATA)
       message(FATAL_ERROR "dynobs_test(${name}): DATA sets the environment, ENVIRONMENT too")
     endif()
     list(APPEND properties ENVIRONMENT ${arg_ENVIRONMENT})
+  endif()
+  if(DYNOBS_TESTS_PER_BINARY)
+    if(arg_BINARY_COST)
+      list(APPEND properties COST ${arg_BINARY_COST})
+    endif()
+    dynobs_binary_test(${name} ${properties})
+    return()
+  endif()
+  if(arg_COST)
+    list(APPEND properties COST ${arg_COST})
   endif()
   if(properties)
     set(properties PROPERTIES ${properties})
@@ -96,14 +120,13 @@ dynobs_test(test_timing dynobs_pipeline)
 dynobs_test(test_track_states dynobs_pipeline)
 dynobs_test(test_frame_mailbox dynobs_pipeline)
 dynobs_test(test_worker_thread dynobs_pipeline)
-foreach(name test_pipeline test_pipelined_runner)
-  dynobs_test(${name} dynobs_pipeline dynobs_sim DATA end_to_end_3)
-endforeach()
+dynobs_test(test_pipeline dynobs_pipeline dynobs_sim DATA end_to_end_3 BINARY_COST 32)
+dynobs_test(test_pipelined_runner dynobs_pipeline dynobs_sim DATA end_to_end_3)
 dynobs_test(test_end_to_end dynobs_pipeline dynobs_sim)
 dynobs_test(test_pipeline_odometry dynobs_pipeline dynobs_sim)
 dynobs_test(test_rolling_grid dynobs_pipeline dynobs_sim_io)  # a 110 m drive, 6-10 s
 # sim/, eval/, detectors/
-dynobs_test(test_sim dynobs_sim)
+dynobs_test(test_sim dynobs_sim BINARY_COST 23)
 dynobs_test(test_simulated_detector dynobs_sim)
 foreach(name test_clear_mot test_cloud_metrics test_run_metrics test_trajectory_metrics)
   dynobs_test(${name} dynobs_eval)
@@ -139,14 +162,15 @@ dynobs_test(test_sim_writer dynobs_sim_io dynobs_io opencv_imgcodecs)
 # faults/
 dynobs_test(test_dataset_faults dynobs_faults dynobs_io opencv_imgcodecs)
 # the program, run as a user does
-dynobs_test(test_cli dynobs_sim_io opencv_imgcodecs DATA cli)
-dynobs_test(test_cli_bench)
+dynobs_test(test_cli dynobs_sim_io opencv_imgcodecs DATA cli BINARY_COST 66)
+dynobs_test(test_cli_bench BINARY_COST 83)
 # The CLI's parser (apps/args.hpp, header-only).
 dynobs_test(test_cli_args dynobs_io)
 target_include_directories(test_cli_args PRIVATE ${PROJECT_SOURCE_DIR}/apps)
-dynobs_test(test_cli_output dynobs_sim_io opencv_imgcodecs yaml-cpp DATA crossing_376x240)
-dynobs_test(test_cli_faults dynobs_sim_io DATA crossing_376x240)
-dynobs_test(test_cli_odometry dynobs_sim_io)
+dynobs_test(test_cli_output dynobs_sim_io opencv_imgcodecs yaml-cpp DATA crossing_376x240
+            BINARY_COST 41)
+dynobs_test(test_cli_faults dynobs_sim_io DATA crossing_376x240 BINARY_COST 26)
+dynobs_test(test_cli_odometry dynobs_sim_io BINARY_COST 28)
 foreach(name test_cli test_cli_bench test_cli_output test_cli_faults test_cli_odometry)
   add_dependencies(${name} dynobs)
 endforeach()
@@ -188,7 +212,11 @@ else()
   target_link_libraries(test_pcl_baseline PRIVATE GTest::gtest GTest::gtest_main)
 endif()
 dynobs_target_options(test_pcl_baseline)
-gtest_discover_tests(test_pcl_baseline DISCOVERY_TIMEOUT 60)
+if(DYNOBS_TESTS_PER_BINARY)
+  dynobs_binary_test(test_pcl_baseline COST 25)
+else()
+  gtest_discover_tests(test_pcl_baseline DISCOVERY_TIMEOUT 60)
+endif()
 
 # ROS 2 (issue 15, ros2/): the MCAP container, CDR and the ROS 2 messages (dynobs_ros2, built
 # where liblz4 and libzstd are: DYNOBS_HAVE_MCAP).
@@ -206,8 +234,8 @@ endif()
 # Bags (issue 14, docs/ros.md "Bags"): built where the ROS 1 packages are (DYNOBS_HAVE_ROS).
 if(DYNOBS_HAVE_ROS)
   dynobs_test(test_bag_stream dynobs_ros)
-  dynobs_test(test_cli_bags dynobs_ros)
-  dynobs_test(test_cli_bag_faults dynobs_ros)
+  dynobs_test(test_cli_bags dynobs_ros BINARY_COST 74)
+  dynobs_test(test_cli_bag_faults dynobs_ros BINARY_COST 36)
   foreach(name test_cli_bags test_cli_bag_faults)
     add_dependencies(${name} dynobs)
   endforeach()
@@ -221,7 +249,7 @@ dynobs_test(test_result_content dynobs_messages)
 # node_modules).
 if(DYNOBS_HAVE_MCAP)
   dynobs_test(test_ros2_output dynobs_ros2_output)
-  dynobs_test(test_cli_mcap_out dynobs_ros2)
+  dynobs_test(test_cli_mcap_out dynobs_ros2 BINARY_COST 45)
   add_dependencies(test_cli_mcap_out dynobs)
 endif()
 # Foxglove live view (issue 15, foxglove/): the protocol's encoding and the server over loopback.

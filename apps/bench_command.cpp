@@ -68,11 +68,12 @@ int PrintTiming(const SuiteTiming& s, const std::vector<TimingJob>& jobs, const 
         return 0;
     }
     const PipelineConfig& config = jobs.front().config;
-    std::printf("%zu frames of %zu scenarios, detector %s, %d threads\n", s.num_frames, jobs.size(),
-                config.detect_people ? "on" : "off", config.num_threads);
+    std::printf("%zu frames of %zu scenarios, detector %s, %d threads, matcher %s\n", s.num_frames,
+                jobs.size(), config.detect_people ? "on" : "off", config.num_threads,
+                config.stereo.matcher.c_str());
     std::fputs(PaperTimingTable(s.timing).c_str(), stdout);
-    std::printf("throughput %.1f frames/s, median latency %.1f ms -> %s\n", s.throughput_hz,
-                s.latency_ms, path.c_str());
+    std::printf("throughput %.1f frames/s, median latency %.1f ms, CPU %.1f ms per frame -> %s\n",
+                s.throughput_hz, s.latency_ms, s.cpu_ms_per_frame, path.c_str());
     const CoreComparison& c = s.cores;
     if (c.num_frames > 0) {
         const double ours = Median(c.dynobs_ms), pcl = Median(c.other_ms);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include <unistd.h>
 
@@ -117,9 +118,20 @@ TEST_F(CliBench, TimingWritesTheModuleTimesAsJson) {
     for (const char* key : {"\"timing_ms\"", "\"point_cloud_generation\"", "\"people_detector\"",
                             "\"filtering\"", "\"classification\"", "\"remaining\"", "\"core\"",
                             "\"total\"", "\"throughput_hz\"", "\"latency_ms\"", "\"pcl_core_ms\"",
-                            "\"dynobs_core_ms\"", "\"pcl_ratio\""})
+                            "\"dynobs_core_ms\"", "\"pcl_ratio\"", "\"matcher\": \"sgbm\"",
+                            "\"cpu_ms_per_frame\""})
         EXPECT_NE(r.output.find(key), std::string::npos) << key;
     EXPECT_TRUE(fs::is_regular_file(root_ / "report" / "timing.json"));
+    // The process's CPU time per frame: positive, and at most what the cores could give over
+    // the run (frames / throughput seconds, times the cores).
+    const auto number_after = [&](const std::string& key) {
+        const size_t at = r.output.find("\"" + key + "\": ");
+        return at == std::string::npos ? -1.0 : std::stod(r.output.substr(at + key.size() + 4));
+    };
+    const double cpu_ms = number_after("cpu_ms_per_frame"), hz = number_after("throughput_hz");
+    EXPECT_GT(cpu_ms, 0.0) << r.output;
+    ASSERT_GT(hz, 0.0) << r.output;
+    EXPECT_LE(cpu_ms, 1000.0 / hz * std::thread::hardware_concurrency() * 1.05) << r.output;
 }
 
 TEST_F(CliBench, BadInputIsNamed) {

@@ -1,5 +1,6 @@
 #include "dynobs/pipeline/timing.hpp"
 
+#include <ctime>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -67,6 +68,27 @@ TEST(Timing, ScopedTimerAccumulatesElapsedTime) {
     }
     EXPECT_GE(t.ms[static_cast<int>(Module::kFiltering)], 1.5);
     EXPECT_DOUBLE_EQ(t.total_ms(), t.ms[static_cast<int>(Module::kFiltering)]);
+}
+
+TEST(Timing, ProcessCpuTimeCountsAWorkingThreadAndNotASleepingOne) {
+    const double sleep_start = ProcessCpuSeconds();
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const double asleep = ProcessCpuSeconds() - sleep_start;
+    // Another thread busy for 30 ms of its own CPU time (its thread clock), while this one waits.
+    const double work_start = ProcessCpuSeconds();
+    std::thread([] {
+        const auto thread_cpu = [] {
+            timespec t{};
+            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+            return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+        };
+        const double start = thread_cpu();
+        volatile double x = 0.0;
+        while (thread_cpu() - start < 0.03) x = x + 1.0;
+    }).join();
+    const double working = ProcessCpuSeconds() - work_start;
+    EXPECT_GE(working, 0.03);
+    EXPECT_LT(asleep, 0.02);
 }
 
 TEST(Timing, TableListsEveryModuleAndTheTotal) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <numeric>
 
 namespace dynobs {
@@ -23,6 +24,12 @@ const char* ToString(Module m) {
         case Module::kCount: break;
     }
     return "unknown";
+}
+
+double ProcessCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 double ModuleTimes::total_ms() const { return std::accumulate(ms.begin(), ms.end(), 0.0); }

@@ -22,6 +22,11 @@ enum class Module : int {
 };
 const char* ToString(Module m);
 
+/// CPU time the whole process has used so far, every thread, user and system [s]
+/// (CLOCK_PROCESS_CPUTIME_ID): the difference over a run, divided by its frames, is what a frame
+/// costs the cores a robot shares with its planner.
+double ProcessCpuSeconds();
+
 /// Milliseconds per module for one frame.
 struct ModuleTimes {
     std::array<double, static_cast<int>(Module::kCount)> ms{};

@@ -22,7 +22,14 @@ struct Timed {
     std::vector<ModuleTimes> frames;
     std::vector<double> latencies_ms;
     double wall_s{0.0};
+    double cpu_s{0.0};  ///< the process's CPU time over the run, every thread
 };
+
+/// Milliseconds of process CPU time per frame, none without frames.
+std::optional<double> CpuMsPerFrame(const Timed& t) {
+    if (t.frames.empty()) return std::nullopt;
+    return 1000.0 * t.cpu_s / static_cast<double>(t.frames.size());
+}
 
 Timed TimeJob(const TimingJob& job, int max_frames, const CoreComparer& compare,
               CoreComparison& cores) {
@@ -37,6 +44,7 @@ Timed TimeJob(const TimingJob& job, int max_frames, const CoreComparer& compare,
     Timed t;
     size_t next = 0;
     const Clock::time_point start = Clock::now();
+    const double cpu_start = ProcessCpuSeconds();
     RunPipelined(
         *pipeline,
         [&]() -> std::optional<StereoFrame> {
@@ -48,6 +56,7 @@ Timed TimeJob(const TimingJob& job, int max_frames, const CoreComparer& compare,
             t.latencies_ms.push_back(timing.latency_ms);
         });
     t.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+    t.cpu_s = ProcessCpuSeconds() - cpu_start;
     if (compare) compare(job.config, frames, cores);
     return t;
 }
@@ -58,10 +67,11 @@ std::string ScenarioJson(const std::string& name, const Timed& t) {
     return "{\"name\": \"" + name + "\", \"num_frames\": " + std::to_string(t.frames.size()) +
            ", \"throughput_hz\": " + JsonNumber(hz) +
            ", \"latency_ms\": " + JsonNumber(Median(t.latencies_ms)) +
+           ", \"cpu_ms_per_frame\": " + JsonNumber(CpuMsPerFrame(t)) +
            ", \"timing_ms\": " + PaperTimingJson(SummarizePaperTiming(t.frames)) + "}";
 }
 
-std::string SuiteJson(const SuiteTiming& s, const PipelineConfig& config,
+std::string SuiteJson(const SuiteTiming& s, const Timed& all, const PipelineConfig& config,
                       const std::string& scenarios) {
     const CoreComparison& c = s.cores;
     std::optional<double> other_ms, dynobs_ms, ratio;
@@ -73,9 +83,11 @@ std::string SuiteJson(const SuiteTiming& s, const PipelineConfig& config,
     return "{\"num_frames\": " + std::to_string(s.num_frames) +
            ", \"detector\": " + (config.detect_people ? "true" : "false") +
            ", \"num_threads\": " + std::to_string(config.num_threads) +
+           ", \"matcher\": \"" + config.stereo.matcher + "\"" +
            ",\n\"timing_ms\": " + PaperTimingJson(s.timing) +
            ",\n\"throughput_hz\": " + JsonNumber(s.throughput_hz) +
            ", \"latency_ms\": " + JsonNumber(s.latency_ms) +
+           ", \"cpu_ms_per_frame\": " + JsonNumber(CpuMsPerFrame(all)) +
            ",\n\"pcl_core_ms\": " + JsonNumber(other_ms) +
            ", \"dynobs_core_ms\": " + JsonNumber(dynobs_ms) +
            ", \"pcl_ratio\": " + JsonNumber(ratio) +
@@ -99,12 +111,14 @@ SuiteTiming TimeSuite(const std::vector<TimingJob>& jobs, int max_frames,
         all.latencies_ms.insert(all.latencies_ms.end(), t.latencies_ms.begin(),
                                 t.latencies_ms.end());
         all.wall_s += t.wall_s;
+        all.cpu_s += t.cpu_s;
     }
     s.num_frames = all.frames.size();
     s.timing = SummarizePaperTiming(all.frames);
     s.throughput_hz = all.wall_s > 0.0 ? all.frames.size() / all.wall_s : 0.0;
     s.latency_ms = Median(all.latencies_ms);
-    s.json = SuiteJson(s, jobs.front().config, scenarios);
+    s.cpu_ms_per_frame = CpuMsPerFrame(all).value_or(0.0);
+    s.json = SuiteJson(s, all, jobs.front().config, scenarios);
     WriteFile((std::filesystem::path(out_dir) / "timing.json").string(), s.json);
     return s;
 }

@@ -34,6 +34,7 @@ struct SuiteTiming {
     PaperTiming timing;  ///< medians over every frame of every job
     double throughput_hz{0.0};
     double latency_ms{0.0};  ///< median, images in to tracks out
+    double cpu_ms_per_frame{0.0};  ///< the process's CPU time (every thread) over the frames
     CoreComparison cores;
     std::string json;  ///< what OUT_DIR/timing.json holds
 };

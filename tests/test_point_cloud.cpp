@@ -72,6 +72,22 @@ TEST(PointCloud, MatchesTheNaiveReferenceForEveryStride) {
     }
 }
 
+TEST(PointCloud, FillingTheLastFramesCloudGivesTheFreshResultInTheSameBuffer) {
+    const PinholeCamera cam = MakeCamera();
+    const DisparityImage first = MakeDisparity(cam.width, cam.height, 11u);
+    const DisparityImage second = MakeDisparity(cam.width, cam.height, 12u);
+    Cloud points;
+    DisparityToCloud(first, cam, points);
+    EXPECT_EQ(points, DisparityToCloud(first, cam));
+    const Eigen::Vector3f* buffer = points.data();
+    for (const int stride : {1, 3}) {
+        SCOPED_TRACE(stride);
+        DisparityToCloud(second, cam, points, stride, 5.f);
+        EXPECT_EQ(points, DisparityToCloud(second, cam, stride, 5.f));
+        EXPECT_EQ(points.data(), buffer);  // no new allocation
+    }
+}
+
 TEST(PointCloud, StrideSamplesEveryStrideThPixelInBothDirections) {
     const PinholeCamera cam{100.0, 100.0, 4.5, 3.5, 10, 8, 0.1};
     DisparityImage d{10, 8, std::vector<float>(80, 5.f)};

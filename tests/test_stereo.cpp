@@ -297,6 +297,33 @@ TEST(Stereo, RepeatedFramesGiveIdenticalResults) {
     EXPECT_EQ(sgbm.Compute(a.left, a.right).values, first.values);
 }
 
+TEST(Stereo, ComputeIntoGivesComputesResultInTheCallersBuffer) {
+    for (const std::string matcher : {"sgbm", "sgm"}) {
+        SCOPED_TRACE(matcher);
+        StereoConfig config;
+        config.matcher = matcher;
+        SgbmDisparity sgbm{config};
+        SgbmDisparity reference{config};
+        const StereoPair a = MakePlanePair(20);
+        const StereoPair b = MakePlanePair(40);
+        DisparityImage out;
+        sgbm.ComputeInto(a.left, a.right, out);
+        EXPECT_EQ(out.values, reference.Compute(a.left, a.right).values);
+        const float* buffer = out.values.data();
+        sgbm.ComputeInto(b.left, b.right, out);
+        const DisparityImage expected = reference.Compute(b.left, b.right);
+        EXPECT_EQ(out.width, expected.width);
+        EXPECT_EQ(out.height, expected.height);
+        EXPECT_EQ(out.values, expected.values);
+        EXPECT_EQ(out.values.data(), buffer);  // the frame's buffer, not a new one
+        // A smaller image after a larger one: its own size, every pixel written.
+        const cv::Mat narrow = MakeTexture(128, 48, 8u);
+        sgbm.ComputeInto(narrow, narrow, out);
+        EXPECT_EQ(out.width, 64);
+        EXPECT_EQ(out.values, std::vector<float>(64 * 24, 0.f));
+    }
+}
+
 TEST(Stereo, ColumnsWithoutAFullSearchRangeAreInvalidWithoutPadding) {
     const StereoPair pair = MakePlanePair(20);
     for (const bool wls : {true, false}) {

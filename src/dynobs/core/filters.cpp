@@ -97,6 +97,18 @@ std::vector<KeyedIndex> SortedVoxelKeys(const std::vector<VoxelEntry>& entries) 
     return keys;
 }
 
+/// l_d: a camera-frame point with 0 < z <= max_z.
+struct DepthRange {
+    float max_z;
+    bool operator()(const Eigen::Vector3f& p) const { return p.z() > 0.f && p.z() <= max_z; }
+};
+
+/// l_g and l_h: a world-frame point with min_z < z <= max_z.
+struct HeightRange {
+    float min_z, max_z;
+    bool operator()(const Eigen::Vector3f& p) const { return p.z() > min_z && p.z() <= max_z; }
+};
+
 }  // namespace
 
 std::string Validate(const FilterConfig& config) {
@@ -112,21 +124,20 @@ std::string Validate(const FilterConfig& config) {
 }
 
 Cloud CropDepth(const Cloud& points_camera, double max_depth_m) {
-    const float max_z = static_cast<float>(max_depth_m);
+    const DepthRange in_range{static_cast<float>(max_depth_m)};
     Cloud out;
     out.reserve(points_camera.size());
     for (const auto& p : points_camera)
-        if (p.z() > 0.f && p.z() <= max_z) out.push_back(p);
+        if (in_range(p)) out.push_back(p);
     return out;
 }
 
 Cloud CropHeight(const Cloud& points_world, double min_height_m, double max_height_m) {
-    const float min_z = static_cast<float>(min_height_m);
-    const float max_z = static_cast<float>(max_height_m);
+    const HeightRange in_range{static_cast<float>(min_height_m), static_cast<float>(max_height_m)};
     Cloud out;
     out.reserve(points_world.size());
     for (const auto& p : points_world)
-        if (p.z() > min_z && p.z() <= max_z) out.push_back(p);
+        if (in_range(p)) out.push_back(p);
     return out;
 }
 
@@ -161,10 +172,21 @@ Cloud RadiusOutlierRemoval(const Cloud& points, double radius_m, int min_neighbo
 
 FilteredClouds FilterCloud(const Cloud& points_camera, const Eigen::Isometry3f& T_world_camera,
                            const FilterConfig& config) {
-    Cloud world = CropDepth(points_camera, config.max_depth_m);
-    for (auto& p : world) p = T_world_camera * p;  // inline: same as TransformCloud
+    // CropDepth, the transform (inline: the same as TransformCloud) and CropHeight in one pass,
+    // counted first: h^d is kept for the vote, so it is allocated once at its size, with no
+    // intermediate cloud (a fresh megabyte-sized block is faulted in at every frame).
+    const DepthRange in_depth{static_cast<float>(config.max_depth_m)};
+    const HeightRange in_height{static_cast<float>(config.min_height_m),
+                                static_cast<float>(config.max_height_m)};
+    size_t kept = 0;
+    for (const auto& p : points_camera) kept += in_depth(p) && in_height(T_world_camera * p);
     FilteredClouds result;
-    result.dense = CropHeight(world, config.min_height_m, config.max_height_m);
+    result.dense.reserve(kept);
+    for (const auto& p : points_camera) {
+        if (!in_depth(p)) continue;
+        const Eigen::Vector3f world = T_world_camera * p;
+        if (in_height(world)) result.dense.push_back(world);
+    }
     result.filtered = RadiusOutlierRemoval(VoxelFilter(result.dense, config.voxel_size_m),
                                            config.radius_m, config.min_neighbors);
     return result;

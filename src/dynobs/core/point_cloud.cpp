@@ -7,13 +7,21 @@ namespace dynobs {
 
 Cloud DisparityToCloud(const DisparityImage& disparity, const PinholeCamera& camera_at_disparity,
                        int stride, float min_disparity_px) {
+    Cloud points;
+    DisparityToCloud(disparity, camera_at_disparity, points, stride, min_disparity_px);
+    return points;
+}
+
+void DisparityToCloud(const DisparityImage& disparity, const PinholeCamera& camera_at_disparity,
+                      Cloud& points, int stride, float min_disparity_px) {
+    points.clear();
     // Contract: the camera has the disparity's resolution (SgbmDisparity::CameraAt), stride >= 1.
     const PinholeCamera& cam = camera_at_disparity;
     const bool ok = stride >= 1 && cam.width == disparity.width && cam.height == disparity.height &&
                     disparity.values.size() == static_cast<size_t>(disparity.width) *
                                                    static_cast<size_t>(disparity.height);
     assert(ok && "DisparityToCloud: camera size must equal disparity size, stride >= 1");
-    if (!ok) return {};
+    if (!ok) return;
     // z = fx b / d; x = (u - cx) z / fx = (u - cx) b / d; y = (v - cy) z / fy. With
     // q = b / d, one division per pixel gives all three coordinates.
     const auto b = static_cast<float>(cam.baseline_m);
@@ -22,7 +30,6 @@ Cloud DisparityToCloud(const DisparityImage& disparity, const PinholeCamera& cam
     const auto cx = static_cast<float>(cam.cx);
     const auto cy = static_cast<float>(cam.cy);
     const int w = disparity.width, h = disparity.height;
-    Cloud points;
     points.reserve(static_cast<size_t>((w + stride - 1) / stride) *
                    static_cast<size_t>((h + stride - 1) / stride));
     for (int v = 0; v < h; v += stride) {
@@ -37,7 +44,6 @@ Cloud DisparityToCloud(const DisparityImage& disparity, const PinholeCamera& cam
             points.emplace_back((static_cast<float>(u) - cx) * q, y_scale * q, fx * q);
         }
     }
-    return points;
 }
 
 Cloud TransformCloud(const Cloud& points, const Eigen::Isometry3f& T_world_camera) {

@@ -10,6 +10,11 @@ namespace dynobs {
 Cloud DisparityToCloud(const DisparityImage& disparity, const PinholeCamera& camera_at_disparity,
                        int stride = 1, float min_disparity_px = 0.f);
 
+/// The same into `points`, replacing its contents and keeping its capacity, so that a caller
+/// that hands back the previous frame's cloud allocates nothing.
+void DisparityToCloud(const DisparityImage& disparity, const PinholeCamera& camera_at_disparity,
+                      Cloud& points, int stride = 1, float min_disparity_px = 0.f);
+
 /// p_world = T_world_camera * p for every point.
 Cloud TransformCloud(const Cloud& points, const Eigen::Isometry3f& T_world_camera);
 

@@ -55,21 +55,19 @@ bool IsSupportedImage(const cv::Mat& image) {
     return !image.empty() && image.depth() == CV_8U && (cn == 1 || cn == 3 || cn == 4);
 }
 
-/// An all-invalid (0) disparity image of the given size.
-DisparityImage InvalidDisparity(cv::Size size) {
-    DisparityImage out;
+/// `out` as an all-invalid (0) disparity image of the given size, in its own buffer.
+void SetInvalid(cv::Size size, DisparityImage& out) {
     out.width = size.width;
     out.height = size.height;
     out.values.assign(static_cast<size_t>(out.width) * static_cast<size_t>(out.height), 0.f);
-    return out;
 }
 
 /// CV_32F disparity [px] -> DisparityImage. Pixels left of `first_valid_u` (where the search
 /// range leaves the right image), non-positive ones and, when `confidence` is given, those below
 /// `min_confidence` are written as 0 (invalid).
-DisparityImage ToDisparityImage(const cv::Mat& disp, int first_valid_u, const cv::Mat& confidence,
-                                double min_confidence) {
-    DisparityImage out = InvalidDisparity(disp.size());
+void ToDisparityImage(const cv::Mat& disp, int first_valid_u, const cv::Mat& confidence,
+                      double min_confidence, DisparityImage& out) {
+    SetInvalid(disp.size(), out);
     const auto min_conf = static_cast<float>(min_confidence);
     for (int v = 0; v < disp.rows; ++v) {
         const float* d = disp.ptr<float>(v);
@@ -80,7 +78,6 @@ DisparityImage ToDisparityImage(const cv::Mat& disp, int first_valid_u, const cv
             o[u] = d[u];
         }
     }
-    return out;
 }
 
 /// `image` with `columns` copies of its first column prepended (replicated border).
@@ -225,12 +222,21 @@ SgbmDisparity::SgbmDisparity(const StereoConfig& config) : impl_(std::make_uniqu
 SgbmDisparity::~SgbmDisparity() = default;
 
 DisparityImage SgbmDisparity::Compute(const cv::Mat& left, const cv::Mat& right) {
+    DisparityImage out;
+    ComputeInto(left, right, out);
+    return out;
+}
+
+void SgbmDisparity::ComputeInto(const cv::Mat& left, const cv::Mat& right, DisparityImage& out) {
     // Contract: both images 8-bit grey/BGR/BGRA of the same size. Violations are programmer
     // errors: they assert in debug builds and give an empty DisparityImage in release builds.
     const bool ok = IsSupportedImage(left) && IsSupportedImage(right) &&
                     left.size() == right.size() && left.type() == right.type();
     assert(ok && "SgbmDisparity::Compute: left/right must be 8-bit images of the same size");
-    if (!ok) return {};
+    if (!ok) {
+        out = {};
+        return;
+    }
     Impl& m = *impl_;
     const int factor = m.config.downsample_factor;
     const cv::Size small_size(left.cols / factor, left.rows / factor);
@@ -240,7 +246,7 @@ DisparityImage SgbmDisparity::Compute(const cv::Mat& left, const cv::Mat& right)
     const int pad = m.config.pad_left_border ? m.config.num_disparities : 0;
     const int first_valid_u = m.config.num_disparities;
     if (small_size.width + pad <= first_valid_u || small_size.height == 0)
-        return InvalidDisparity(small_size);
+        return SetInvalid(small_size, out);
     const cv::Mat left_small = PadLeft(Shrink(ToGrey(left), factor), pad);
     const cv::Mat right_small = PadLeft(Shrink(ToGrey(right), factor), pad);
     const cv::Rect image(pad, 0, small_size.width, small_size.height);
@@ -252,7 +258,7 @@ DisparityImage SgbmDisparity::Compute(const cv::Mat& left, const cv::Mat& right)
     }
     if (!m.config.wls_filter) {
         m.left_disp.convertTo(m.disparity, CV_32F, kDispScale);
-        return ToDisparityImage(m.disparity(image), first_valid_u - pad, cv::Mat(), 0.0);
+        return ToDisparityImage(m.disparity(image), first_valid_u - pad, cv::Mat(), 0.0, out);
     }
     // WLS (Min 2014) guided by the left image, with left-right confidence from the right matcher.
     if (!m.sgm) m.right_matcher->compute(right_small, left_small, m.right_disp);
@@ -260,8 +266,8 @@ DisparityImage SgbmDisparity::Compute(const cv::Mat& left, const cv::Mat& right)
                   &m.confidence);
     const cv::Mat confidence =
         m.config.min_wls_confidence > 0.0 ? m.confidence(image) : cv::Mat();
-    return ToDisparityImage(m.disparity(image), first_valid_u - pad, confidence,
-                            m.config.min_wls_confidence);
+    ToDisparityImage(m.disparity(image), first_valid_u - pad, confidence,
+                     m.config.min_wls_confidence, out);
 }
 
 PinholeCamera SgbmDisparity::CameraAt(const PinholeCamera& camera) const {

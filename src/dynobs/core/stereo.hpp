@@ -66,6 +66,11 @@ public:
     virtual ~DisparitySource() = default;
     /// Disparity at the source's own resolution (see CameraAt()).
     virtual DisparityImage Compute(const cv::Mat& left, const cv::Mat& right) = 0;
+    /// The same into `out`, which the caller hands back every frame, so that a source can
+    /// reuse its buffer instead of faulting in a fresh one; by default Compute's result.
+    virtual void ComputeInto(const cv::Mat& left, const cv::Mat& right, DisparityImage& out) {
+        out = Compute(left, right);
+    }
     /// The camera matching the disparity resolution, for a full-resolution `camera`.
     virtual PinholeCamera CameraAt(const PinholeCamera& camera) const = 0;
 };
@@ -77,6 +82,7 @@ public:
     explicit SgbmDisparity(const StereoConfig& config);
     ~SgbmDisparity() override;
     DisparityImage Compute(const cv::Mat& left, const cv::Mat& right) override;
+    void ComputeInto(const cv::Mat& left, const cv::Mat& right, DisparityImage& out) override;
     PinholeCamera CameraAt(const PinholeCamera& camera) const override;
 
 private:

@@ -1,6 +1,7 @@
 #include "dynobs/pipeline/pipeline.hpp"
 
 #include <future>
+#include <mutex>
 
 #include "dynobs/core/config_error.hpp"
 #include "dynobs/core/ground_position.hpp"
@@ -119,6 +120,21 @@ struct Pipeline::State {
     std::optional<bool> estimate_poses;
     /// The corners the next frame's pose must not use, from this frame's classes.
     FeatureExclusion left_out;
+    /// GenerateCloud's disparity buffer, reused from frame to frame (its thread only).
+    DisparityImage disparity_buffer;
+    /// A camera cloud that ProcessCloud is done with, for GenerateCloud to fill again: a cloud
+    /// of ~1 MB allocated afresh would be faulted in again at every frame.
+    std::mutex spare_mutex;
+    Cloud spare_points;
+
+    Cloud TakeSparePoints() {
+        const std::lock_guard<std::mutex> lock(spare_mutex);
+        return std::move(spare_points);
+    }
+    void GiveBackPoints(Cloud points) {
+        const std::lock_guard<std::mutex> lock(spare_mutex);
+        spare_points = std::move(points);
+    }
 
     State(const PipelineConfig& c, std::unique_ptr<DisparitySource> source,
           std::unique_ptr<PeopleDetector> people_detector)
@@ -299,12 +315,13 @@ CameraCloud Pipeline::GenerateCloud(const StereoFrame& frame) {
             return detector->DetectNamed(frame.left, frame.image_name);
         });
     try {
-        DisparityImage disparity;
+        DisparityImage& disparity = state_->disparity_buffer;
         {
             ScopedTimer t(out.times, Module::kPointCloudGeneration);
             out.camera = source.CameraAt(frame.camera);
-            disparity = source.Compute(frame.left, frame.right);
-            out.points = DisparityToCloud(disparity, out.camera);
+            source.ComputeInto(frame.left, frame.right, disparity);
+            out.points = state_->TakeSparePoints();
+            DisparityToCloud(disparity, out.camera, out.points);
         }
         if (state_->WantsStereoOdometry(frame)) {
             ScopedTimer t(out.times, Module::kOdometry);
@@ -322,6 +339,12 @@ CameraCloud Pipeline::GenerateCloud(const StereoFrame& frame) {
 
 FrameResult Pipeline::ProcessCloud(const StereoFrame& frame, CameraCloud cloud) {
     State& s = *state_;
+    // The camera cloud goes back to GenerateCloud however this frame ends.
+    struct GiveBack {
+        State& s;
+        Cloud& points;
+        ~GiveBack() { s.GiveBackPoints(std::move(points)); }
+    } give_back{s, cloud.points};
     const PipelineConfig& cfg = s.config;
     const double time_s = frame.time_s;
     if (!s.estimate_poses) s.estimate_poses = s.WantsStereoOdometry(frame);

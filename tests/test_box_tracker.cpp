@@ -138,5 +138,52 @@ TEST(BoxTracker, IdsAreNeverReused) {
     }
 }
 
+TEST(BoxTracker, CarryMovesTheLastBoxesOnAtTheirImageVelocity) {
+    BoxTracker tracker{BoxTrackerConfig{}};
+    tracker.Update(0.0, {Box(100.f, 10.f, 40.f, 100.f)});
+    // 10 px right, 2 px down and 4 px wider in 0.1 s: 100, 20 and 40 px/s.
+    const int id = tracker.Update(0.1, {Box(110.f, 12.f, 44.f, 100.f)})[0].track_id;
+    const auto carried = tracker.Carry(0.2);
+    ASSERT_EQ(carried.size(), 1u);
+    EXPECT_EQ(carried[0].track_id, id);
+    EXPECT_NEAR(carried[0].x, 120.f, 1e-4f);
+    EXPECT_NEAR(carried[0].y, 14.f, 1e-4f);
+    EXPECT_NEAR(carried[0].w, 48.f, 1e-4f);
+    EXPECT_NEAR(carried[0].h, 100.f, 1e-4f);
+    // Carrying changes nothing: the next detection continues the track from its last box.
+    EXPECT_EQ(tracker.Carry(0.2)[0].x, carried[0].x);
+    EXPECT_EQ(tracker.Update(0.3, {Box(130.f, 16.f, 52.f, 100.f)})[0].track_id, id);
+}
+
+TEST(BoxTracker, CarryKeepsANewTrackStillAndDropsTracksTheLastDetectionMissed) {
+    BoxTracker tracker{BoxTrackerConfig{}};
+    EXPECT_TRUE(tracker.Carry(0.0).empty());  // before any detection
+    tracker.Update(0.0, {Box(0.f, 0.f), Box(300.f, 0.f)});
+    const auto out = tracker.Update(0.1, {Box(302.f, 0.f), Box(600.f, 0.f)});  // box 0 missed
+    const auto carried = tracker.Carry(0.15);
+    ASSERT_EQ(carried.size(), 2u);
+    EXPECT_EQ(carried[0].track_id, out[0].track_id);
+    EXPECT_NEAR(carried[0].x, 303.f, 1e-4f);  // 20 px/s for 0.05 s
+    EXPECT_EQ(carried[1].track_id, out[1].track_id);
+    EXPECT_EQ(carried[1].x, 600.f);  // new: no velocity yet
+}
+
+TEST(BoxTracker, CarryEndsAfterMaxAge) {
+    BoxTracker tracker{BoxTrackerConfig{}};
+    tracker.Update(0.0, {Box(0.f, 0.f)});
+    EXPECT_EQ(tracker.Carry(0.5).size(), 1u);
+    EXPECT_TRUE(tracker.Carry(0.51).empty());
+}
+
+TEST(BoxTracker, CarryDropsABoxThatShrankToNothing) {
+    BoxTrackerConfig long_lived;
+    long_lived.max_age_s = 10.0;
+    BoxTracker tracker{long_lived};
+    tracker.Update(0.0, {Box(0.f, 0.f, 40.f, 100.f)});
+    tracker.Update(0.1, {Box(0.f, 0.f, 38.f, 100.f)});  // IoU 0.95; 20 px/s narrower
+    EXPECT_EQ(tracker.Carry(0.1 + 1.8).size(), 1u);    // 2 px wide
+    EXPECT_TRUE(tracker.Carry(0.1 + 2.0).empty());     // no width left
+}
+
 }  // namespace
 }  // namespace dynobs

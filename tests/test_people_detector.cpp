@@ -74,6 +74,10 @@ TEST(PeopleDetector, ValidateNamesTheBadField) {
               std::string::npos);
     EXPECT_NE(message([](DetectorConfig& c) { c.person_class = -2; }).find("person_class"),
               std::string::npos);
+    EXPECT_NE(message([](DetectorConfig& c) { c.every_n_frames = 0; }).find("every_n_frames"),
+              std::string::npos);
+    EXPECT_NE(message([](DetectorConfig& c) { c.every_n_frames = 31; }).find("every_n_frames"),
+              std::string::npos);
     EXPECT_EQ(message([](DetectorConfig& c) {
                   c.backend = "caffe", c.input_width = c.input_height = 300;
               }),

@@ -229,5 +229,48 @@ TEST_F(FaultyInput, ABlackRightImageIsSkipped) {
     EXPECT_GT(Votes(r[25]), 0);
 }
 
+/// A detector whose one box moves 30 px right at every call.
+class MovingBoxDetector final : public PeopleDetector {
+public:
+    std::vector<Box2D> Detect(const cv::Mat&) override {
+        Box2D box;
+        box.x = 100.f + 30.f * static_cast<float>(calls++);
+        box.y = 50.f;
+        box.w = 60.f;
+        box.h = 150.f;
+        return {box};
+    }
+    int calls{0};
+};
+
+TEST(Pipeline, DetectorOnEveryThirdFrameAndTheBoxTrackerCarriesItsBoxesBetween) {
+    const test::SceneFrames frames("end_to_end_3");
+    auto* depth = new test::RenderedDepthDisparity;
+    auto* detector = new MovingBoxDetector;
+    PipelineConfig config;
+    config.people_detector.every_n_frames = 3;
+    Pipeline pipeline(config, std::unique_ptr<DisparitySource>(depth),
+                      std::unique_ptr<PeopleDetector>(detector));
+    const PinholeCamera camera = frames.sim().camera();
+    std::vector<FrameResult> r;
+    for (int i = 0; i < 10; ++i) {
+        const sim::RenderedFrame f = frames.Render(i);
+        depth->SetDepth(f.depth, camera);
+        r.push_back(pipeline.Process(
+            StereoFrame{f.time_s, f.left, f.right, camera, f.T_world_camera, true, {}, ""}));
+    }
+    EXPECT_EQ(detector->calls, 4);  // frames 0, 3, 6 and 9
+    const double frame_s = r[1].time_s - r[0].time_s;
+    for (int i = 0; i < 10; ++i) {
+        SCOPED_TRACE(i);
+        ASSERT_EQ(r[i].people.size(), 1u);
+        EXPECT_EQ(r[i].people[0].track_id, 0);
+        // Detected at 10 px a frame; carried still until a second detection gives the velocity.
+        const float expected = i < 3 ? 100.f : 100.f + 10.f * static_cast<float>(i);
+        EXPECT_NEAR(r[i].people[0].x, expected, 1e-3f);
+        EXPECT_NEAR(r[i].time_s - r[0].time_s, frame_s * i, 1e-9);  // evenly spaced frames
+    }
+}
+
 }  // namespace
 }  // namespace dynobs

@@ -47,10 +47,17 @@ std::unique_ptr<PeopleDetector> DetectorIf(bool with_detector) {
     return std::make_unique<MeanLevelDetector>();
 }
 
+/// The config with the detector on every n-th frame.
+PipelineConfig DetectingEvery(int n) {
+    PipelineConfig config;
+    config.people_detector.every_n_frames = n;
+    return config;
+}
+
 std::vector<FrameResult> RunSequential(const test::SceneFrames& frames, int num_frames,
-                                       bool with_detector) {
+                                       bool with_detector, int detect_every_n = 1) {
     auto* disparity = new test::RenderedDepthDisparity;
-    Pipeline pipeline(PipelineConfig{}, std::unique_ptr<DisparitySource>(disparity),
+    Pipeline pipeline(DetectingEvery(detect_every_n), std::unique_ptr<DisparitySource>(disparity),
                       DetectorIf(with_detector));
     Source source{&frames, disparity, 0, num_frames};
     std::vector<FrameResult> results;
@@ -61,11 +68,12 @@ std::vector<FrameResult> RunSequential(const test::SceneFrames& frames, int num_
 /// The pipelined run (stereo of frame t+1 on a worker beside the core of frame t, and the
 /// detector on its own thread when there is one) against the one-thread run; also the test
 /// that ThreadSanitizer runs (docs/RELIABILITY.md).
-void ExpectPipelinedEqualsSequential(bool with_detector) {
+void ExpectPipelinedEqualsSequential(bool with_detector, int detect_every_n = 1) {
     const test::SceneFrames frames("end_to_end_3");
-    const std::vector<FrameResult> expected = RunSequential(frames, 24, with_detector);
+    const std::vector<FrameResult> expected =
+        RunSequential(frames, 24, with_detector, detect_every_n);
     auto* disparity = new test::RenderedDepthDisparity;
-    Pipeline pipeline(PipelineConfig{}, std::unique_ptr<DisparitySource>(disparity),
+    Pipeline pipeline(DetectingEvery(detect_every_n), std::unique_ptr<DisparitySource>(disparity),
                       DetectorIf(with_detector));
     Source source{&frames, disparity, 0, 24};
     std::vector<FrameResult> got;
@@ -99,6 +107,10 @@ TEST(PipelinedRunner, GivesTheSameResultsAsSequentialProcessing) {
 
 TEST(PipelinedRunner, WithADetectorThreadGivesTheSameResultsAsSequentialProcessing) {
     ExpectPipelinedEqualsSequential(true);
+}
+
+TEST(PipelinedRunner, WithTheDetectorOnEveryOtherFrameGivesTheSameResultsAsSequentialProcessing) {
+    ExpectPipelinedEqualsSequential(true, 2);
 }
 
 TEST(PipelinedRunner, ErrorOfTheSourceReachesTheCaller) {

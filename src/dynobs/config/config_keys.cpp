@@ -146,6 +146,7 @@ std::vector<ConfigKey> BuildKeys() {
         DYNOBS_KEY(people_detector, input_height),
         DYNOBS_KEY(people_detector, image_scale),
         DYNOBS_KEY(people_detector, person_class),
+        DYNOBS_KEY(people_detector, every_n_frames),
         DYNOBS_KEY(box_tracking, min_iou),
         DYNOBS_KEY(box_tracking, max_age_s),
         DYNOBS_KEY(fusion, min_association_frequency_hz),

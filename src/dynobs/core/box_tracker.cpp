@@ -14,6 +14,8 @@ struct Pair {
 
 bool IsEmpty(const Box2D& b) { return !(b.w > 0.f && b.h > 0.f); }
 
+Eigen::Vector4f Corners(const Box2D& b) { return {b.x, b.y, b.w, b.h}; }
+
 /// Every (box, track) pair with IoU >= min_iou, highest IoU first; ties by box index, then track
 /// index, so the result does not depend on the sort implementation.
 std::vector<Pair> GatedPairsByIou(const std::vector<Box2D>& boxes,
@@ -69,6 +71,10 @@ std::vector<Box2D> BoxTracker::Update(double time_s, std::vector<Box2D> boxes) {
         Track& track = tracks_[static_cast<size_t>(p.track)];
         track_used[static_cast<size_t>(p.track)] = true;
         box.track_id = track.id;
+        const double dt = time_s - track.last_seen_s;
+        track.velocity = dt > 0.0 ? Eigen::Vector4f((Corners(box) - Corners(track.last_box)) /
+                                                    static_cast<float>(dt))
+                                  : track.velocity;
         track.last_box = box;
         track.last_seen_s = time_s;
     }
@@ -77,7 +83,26 @@ std::vector<Box2D> BoxTracker::Update(double time_s, std::vector<Box2D> boxes) {
         b.track_id = next_id_++;
         tracks_.push_back({b.track_id, b, time_s});
     }
+    last_update_s_ = time_s;
     return boxes;
+}
+
+std::vector<Box2D> BoxTracker::Carry(double time_s) const {
+    std::vector<Box2D> carried;
+    if (!last_update_s_ || time_s - *last_update_s_ > config_.max_age_s) return carried;
+    const float dt = static_cast<float>(time_s - *last_update_s_);
+    for (const Track& t : tracks_) {
+        if (t.last_seen_s != *last_update_s_) continue;  // not seen by the last detection
+        Box2D b = t.last_box;
+        const Eigen::Vector4f moved = Corners(b) + t.velocity * dt;
+        b.x = moved[0];
+        b.y = moved[1];
+        b.w = std::max(moved[2], 0.f);
+        b.h = std::max(moved[3], 0.f);
+        if (IsEmpty(b)) continue;
+        carried.push_back(b);
+    }
+    return carried;
 }
 
 }  // namespace dynobs

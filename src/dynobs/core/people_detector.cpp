@@ -34,6 +34,7 @@ std::string Validate(const DetectorConfig& c) {
     }
     if (!(c.image_scale > 0.0 && c.image_scale <= 4.0)) return "image_scale must be in (0, 4]";
     if (c.person_class < -1) return "person_class must be -1 (the backend's) or a class index";
+    if (c.every_n_frames < 1 || c.every_n_frames > 30) return "every_n_frames must be in [1, 30]";
     return "";
 }
 

@@ -30,6 +30,10 @@ struct DetectorConfig {
     double image_scale{1.0};
     /// Class index of "person"; -1 = the backend's (PersonClass()).
     int person_class{-1};
+    /// The pipeline runs the detector on every n-th frame, in [1, 30]; the box tracker carries
+    /// the last detection's boxes through the frames between (BoxTracker::Carry). 1 = every
+    /// frame (the paper) [frames].
+    int every_n_frames{1};
 
     /// Darknet 320x320, Caffe SSD 300x300, ONNX NanoDet-m 416x416 unless input_* are set.
     cv::Size InputSize() const;

@@ -120,6 +120,9 @@ struct Pipeline::State {
     std::optional<bool> estimate_poses;
     /// The corners the next frame's pose must not use, from this frame's classes.
     FeatureExclusion left_out;
+    /// Frames GenerateCloud has given the detector or skipped, for every_n_frames (its
+    /// thread only).
+    long long detector_frames{0};
     /// GenerateCloud's disparity buffer, reused from frame to frame (its thread only).
     DisparityImage disparity_buffer;
     /// A camera cloud that ProcessCloud is done with, for GenerateCloud to fill again: a cloud
@@ -149,6 +152,19 @@ struct Pipeline::State {
           cost_grid(c.cost_grid),
           features(c.odometry.features),
           odometry(c.odometry, c.input_health) {}
+
+    /// The frame's people boxes: its own or the detector's, or on a frame the detector
+    /// skipped the last detection's carried on (with their box tracks).
+    std::vector<Box2D> Boxes(const StereoFrame& frame, const CameraCloud& cloud) const {
+        if (cloud.boxes_carried) return box_tracker.Carry(frame.time_s);
+        return frame.people.empty() ? cloud.people : frame.people;
+    }
+
+    /// Section III-E: the frame's boxes with their box tracks.
+    std::vector<Box2D> People(const StereoFrame& frame, const CameraCloud& cloud) {
+        return cloud.boxes_carried ? Boxes(frame, cloud)
+                                   : box_tracker.Update(frame.time_s, Boxes(frame, cloud));
+    }
 
     /// odometry.source resolved for a frame: stereo, or auto for a frame without a pose.
     bool WantsStereoOdometry(const StereoFrame& frame) const {
@@ -250,7 +266,7 @@ bool Pipeline::State::EstimatePose(const StereoFrame& frame, const CameraCloud& 
     // This frame's own people boxes, and the previous frame's moving and uncertain objects.
     if (config.odometry.leave_out_moving)
         for (const int id :
-             FeaturesInBoxes(cloud.features, frame.people.empty() ? cloud.people : frame.people,
+             FeaturesInBoxes(cloud.features, Boxes(frame, cloud),
                              config.odometry.exclusion_margin_px))
             left.moving.insert(id);
     r.T_world_camera = odometry.Estimate(frame.time_s, cloud.features, left, cloud.points,
@@ -310,6 +326,9 @@ CameraCloud Pipeline::GenerateCloud(const StereoFrame& frame) {
     // The detector on its own thread, beside the matching; its boxes belong to this frame.
     std::future<std::vector<Box2D>> people;
     if (detector != nullptr && frame.people.empty())
+        out.boxes_carried =
+            state_->detector_frames++ % state_->config.people_detector.every_n_frames != 0;
+    if (detector != nullptr && frame.people.empty() && !out.boxes_carried)
         people = state_->detector_thread->Run([&] {
             ScopedTimer t(out.times, Module::kPeopleDetector);
             return detector->DetectNamed(frame.left, frame.image_name);
@@ -381,7 +400,7 @@ FrameResult Pipeline::ProcessCloud(const StereoFrame& frame, CameraCloud cloud) 
     r.filtered = std::move(clouds.filtered);
     // Section III-C: clusters refined by the people boxes, and their 3-D tracks.
     FrameClusters c = Timed(r.times, Module::kClustering, [&] {
-        r.people = s.box_tracker.Update(time_s, frame.people.empty() ? cloud.people : frame.people);
+        r.people = s.People(frame, cloud);
         return s.ClusterAndTrack(time_s, r.filtered, r.people, frame.camera, T_wc);
     });
     // Section III-D: per-point votes against the frame of about delta earlier.

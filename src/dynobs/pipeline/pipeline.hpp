@@ -115,6 +115,9 @@ struct CameraCloud {
     Cloud points;          ///< camera frame [m]
     PinholeCamera camera;  ///< the camera at the disparity resolution
     std::vector<Box2D> people;  ///< boxes of the pipeline's detector (none without one)
+    /// The detector skipped this frame (people_detector.every_n_frames): the box tracker
+    /// carries the last detection's boxes instead.
+    bool boxes_carried{false};
     FeatureFrame features;  ///< the odometry's corners (none when the pose is external)
     ModuleTimes times;     ///< point-cloud generation and detector times
 };

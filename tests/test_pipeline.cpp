@@ -272,5 +272,58 @@ TEST(Pipeline, DetectorOnEveryThirdFrameAndTheBoxTrackerCarriesItsBoxesBetween) 
     }
 }
 
+/// A detector that sees one box on its first `detections` calls only.
+class EarlyBoxDetector final : public PeopleDetector {
+public:
+    EarlyBoxDetector(Box2D box, int detections) : box_(box), detections_(detections) {}
+    std::vector<Box2D> Detect(const cv::Mat&) override {
+        if (calls_++ >= detections_) return {};
+        return {box_};
+    }
+
+private:
+    Box2D box_;
+    int detections_;
+    int calls_{0};
+};
+
+/// Whether any object of the first `frames` frames is a person (Section III-F's gamma), with a
+/// box over the scene's static box on the detector's first `detections` calls.
+bool AnyPerson(int detect_every_n, int detections, int frames) {
+    const test::SceneFrames scene("end_to_end_3");
+    const PinholeCamera camera = scene.sim().camera();
+    const sim::StaticBox& object = scene.sim().scene().boxes.front();
+    const Eigen::Vector3f centre = (0.5 * (object.min + object.max)).cast<float>();
+    const auto uv = camera.Project(scene.Render(0).T_world_camera.inverse().cast<float>() * centre);
+    EXPECT_TRUE(uv.has_value());
+    if (!uv) return false;
+    Box2D box;
+    box.x = uv->x() - 40.f;
+    box.y = uv->y() - 80.f;
+    box.w = 80.f;
+    box.h = 160.f;
+    auto* depth = new test::RenderedDepthDisparity;
+    PipelineConfig config;
+    config.people_detector.every_n_frames = detect_every_n;
+    Pipeline pipeline(config, std::unique_ptr<DisparitySource>(depth),
+                      std::make_unique<EarlyBoxDetector>(box, detections));
+    bool person = false;
+    for (int i = 0; i < frames; ++i) {
+        const sim::RenderedFrame f = scene.Render(i);
+        depth->SetDepth(f.depth, camera);
+        const FrameResult r = pipeline.Process(
+            StereoFrame{f.time_s, f.left, f.right, camera, f.T_world_camera, true, {}, ""});
+        for (const TrackedObject& o : r.objects) person |= o.object_class == ObjectClass::kPerson;
+    }
+    return person;
+}
+
+TEST(Pipeline, CarriedBoxesAreNoDetectionsForTheAssociationFrequency) {
+    // Two detections within a second pass gamma = 1.5 / s; one detection carried to the next
+    // frame must not.
+    ASSERT_TRUE(AnyPerson(1, 2, 6));
+    EXPECT_FALSE(AnyPerson(2, 1, 6));
+}
+
 }  // namespace
 }  // namespace dynobs

@@ -412,11 +412,13 @@ FrameResult Pipeline::ProcessCloud(const StereoFrame& frame, CameraCloud cloud) 
     // Section III-G: Kalman filters; a new track may continue a lost moving one.
     Timed(r.times, Module::kMotion,
           [&] { s.tracks.UpdateMotion(time_s, c.clusters, c.tracks.is_new, c.tracks.track_ids); });
-    // Section III-F: people boxes to cluster tracks, and their association frequency.
-    Timed(r.times, Module::kFusion,
-          [&] {
-              s.tracks.UpdateFusion(time_s, BoxAssociations(r.people, c, frame.camera, cfg.boxes));
-          });
+    // Section III-F: people boxes to cluster tracks, and their association frequency. Carried
+    // boxes are no detections: counted, a false box seen once would pass gamma at n = 2.
+    Timed(r.times, Module::kFusion, [&] {
+        s.tracks.UpdateFusion(time_s, cloud.boxes_carried
+                                          ? std::vector<std::pair<int, int>>()
+                                          : BoxAssociations(r.people, c, frame.camera, cfg.boxes));
+    });
     // Section III-D over tau, and III-F's rule that a person is dynamic.
     const std::vector<ObjectClass> classes = Timed(r.times, Module::kClassification, [&] {
         return s.tracks.Classify(time_s, c.tracks.track_ids, FrameClasses(votes), c.clusters);

@@ -229,6 +229,21 @@ TEST_F(FaultyInput, ABlackRightImageIsSkipped) {
     EXPECT_GT(Votes(r[25]), 0);
 }
 
+/// Frames 0..frames-1 of `scene` through `pipeline`, on the perfect depth of `depth` (the
+/// pipeline's disparity source).
+std::vector<FrameResult> ProcessScene(Pipeline& pipeline, test::RenderedDepthDisparity& depth,
+                                      const test::SceneFrames& scene, int frames) {
+    const PinholeCamera camera = scene.sim().camera();
+    std::vector<FrameResult> results;
+    for (int i = 0; i < frames; ++i) {
+        const sim::RenderedFrame f = scene.Render(i);
+        depth.SetDepth(f.depth, camera);
+        results.push_back(pipeline.Process(
+            StereoFrame{f.time_s, f.left, f.right, camera, f.T_world_camera, true, {}, ""}));
+    }
+    return results;
+}
+
 /// A detector whose one box moves 30 px right at every call.
 class MovingBoxDetector final : public PeopleDetector {
 public:
@@ -251,14 +266,7 @@ TEST(Pipeline, DetectorOnEveryThirdFrameAndTheBoxTrackerCarriesItsBoxesBetween) 
     config.people_detector.every_n_frames = 3;
     Pipeline pipeline(config, std::unique_ptr<DisparitySource>(depth),
                       std::unique_ptr<PeopleDetector>(detector));
-    const PinholeCamera camera = frames.sim().camera();
-    std::vector<FrameResult> r;
-    for (int i = 0; i < 10; ++i) {
-        const sim::RenderedFrame f = frames.Render(i);
-        depth->SetDepth(f.depth, camera);
-        r.push_back(pipeline.Process(
-            StereoFrame{f.time_s, f.left, f.right, camera, f.T_world_camera, true, {}, ""}));
-    }
+    const std::vector<FrameResult> r = ProcessScene(pipeline, *depth, frames, 10);
     EXPECT_EQ(detector->calls, 4);  // frames 0, 3, 6 and 9
     const double frame_s = r[1].time_s - r[0].time_s;
     for (int i = 0; i < 10; ++i) {
@@ -308,13 +316,8 @@ bool AnyPerson(int detect_every_n, int detections, int frames) {
     Pipeline pipeline(config, std::unique_ptr<DisparitySource>(depth),
                       std::make_unique<EarlyBoxDetector>(box, detections));
     bool person = false;
-    for (int i = 0; i < frames; ++i) {
-        const sim::RenderedFrame f = scene.Render(i);
-        depth->SetDepth(f.depth, camera);
-        const FrameResult r = pipeline.Process(
-            StereoFrame{f.time_s, f.left, f.right, camera, f.T_world_camera, true, {}, ""});
+    for (const FrameResult& r : ProcessScene(pipeline, *depth, scene, frames))
         for (const TrackedObject& o : r.objects) person |= o.object_class == ObjectClass::kPerson;
-    }
     return person;
 }
 

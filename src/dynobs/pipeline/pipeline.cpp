@@ -325,14 +325,17 @@ CameraCloud Pipeline::GenerateCloud(const StereoFrame& frame) {
     CameraCloud out;
     // The detector on its own thread, beside the matching; its boxes belong to this frame.
     std::future<std::vector<Box2D>> people;
-    if (detector != nullptr && frame.people.empty())
+    // The detector on every n-th frame without boxes of its own; the box tracker carries its
+    // boxes through the frames between.
+    if (detector != nullptr && frame.people.empty()) {
         out.boxes_carried =
             state_->detector_frames++ % state_->config.people_detector.every_n_frames != 0;
-    if (detector != nullptr && frame.people.empty() && !out.boxes_carried)
-        people = state_->detector_thread->Run([&] {
-            ScopedTimer t(out.times, Module::kPeopleDetector);
-            return detector->DetectNamed(frame.left, frame.image_name);
-        });
+        if (!out.boxes_carried)
+            people = state_->detector_thread->Run([&] {
+                ScopedTimer t(out.times, Module::kPeopleDetector);
+                return detector->DetectNamed(frame.left, frame.image_name);
+            });
+    }
     try {
         DisparityImage& disparity = state_->disparity_buffer;
         {
